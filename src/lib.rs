@@ -1,0 +1,10 @@
+//! Quasi-steady 3DOF (x, y, θ) aeroelastic model of an iced cable section, packaged as an
+//! FMI 2.0 co-simulation unit.
+//!
+//! Layout: [`physics`] (equations, no FMI types) → [`solver`] (time integration) →
+//! [`section`] (the section model as an FMU model: variables, start values, doStep) →
+//! [`fmi2`] (generic FMI 2.0 glue: state machine, logging, FMU state, C exports; no physics) →
+//! [`packaging`] (modelDescription.xml and the .fmu archive).
+
+pub mod physics;
+pub mod solver;

@@ -1,0 +1,209 @@
+//! Quasi-steady aerodynamic loads, seed Eqs. (1), (2) and (11)–(13), in this crate's conventions
+//! (README.md, "Conventions"):
+//!
+//! * the normal wind component U sin ϕ blows along e_w = (cos ψ, sin ψ), the axial one is U cos ϕ;
+//! * the aerodynamic reference point sits at R_δ from the rotation centre, at angle δ
+//!   counter-clockwise from the upstream direction −e_w; its velocity is (ẋ, ẏ) + θ̇ ẑ × r_δ;
+//! * β = atan2(U_PR, U_p) is the angle of the in-plane relative air velocity from e_w, and the
+//!   angle of attack is α = ψ + β − θ (the ice turns with the section);
+//! * drag acts along the in-plane relative wind, lift 90° counter-clockwise from it, the moment
+//!   counter-clockwise about the rotation centre.
+
+use super::aero_table::{AeroTable, CoeffSample};
+use super::params::SectionParams;
+
+/// The wind seen by the section.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Wind {
+    /// Wind speed U [m/s].
+    pub speed: f64,
+    /// In-plane wind angle ψ, counter-clockwise from +x [rad].
+    pub psi: f64,
+    /// Cable–wind angle ϕ (90° = wind normal to the cable) [rad].
+    pub phi: f64,
+}
+
+/// Relative flow at the reference point (seed Eqs. 1–2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RelativeFlow {
+    /// Axial component U_A = U cos ϕ (Eq. 1).
+    pub u_axial: f64,
+    /// In-plane relative velocity along e_w, U_p.
+    pub u_p: f64,
+    /// In-plane relative velocity 90° counter-clockwise from e_w, U_PR.
+    pub u_pr: f64,
+    /// In-plane relative speed U_NR.
+    pub u_normal: f64,
+    /// Total relative speed U_R.
+    pub u_rel: f64,
+    /// β = atan2(U_PR, U_p) [rad].
+    pub beta: f64,
+}
+
+/// Loads and the flow quantities they were computed from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AeroLoads {
+    pub flow: RelativeFlow,
+    /// Angle of attack α = ψ + β − θ [rad] (not wrapped).
+    pub alpha: f64,
+    /// Reynolds number Re_R = U_R D / ν.
+    pub reynolds: f64,
+    pub coeffs: CoeffSample,
+    /// Generalised aerodynamic loads (F_x, F_y [N/m], M_θ [N·m/m]).
+    pub load: [f64; 3],
+}
+
+/// Relative velocity at the reference point (seed Eqs. 1–2). `velocity` = (ẋ, ẏ, θ̇).
+pub fn relative_flow(p: &SectionParams, wind: &Wind, velocity: [f64; 3]) -> RelativeFlow {
+    let [vx, vy, omega] = velocity;
+    let (sin_psi, cos_psi) = wind.psi.sin_cos();
+    let (sin_delta, cos_delta) = p.delta.sin_cos();
+    let u_normal_wind = wind.speed * wind.phi.sin();
+    // r_δ = −R_δ (cos(ψ+δ), sin(ψ+δ)); θ̇ ẑ × r_δ projected on e_w gives R_δ θ̇ sin δ and on
+    // e_⊥ = (−sin ψ, cos ψ) gives −R_δ θ̇ cos δ.
+    let u_p = u_normal_wind - vx * cos_psi - vy * sin_psi - p.r_delta * omega * sin_delta;
+    let u_pr = vx * sin_psi - vy * cos_psi + p.r_delta * omega * cos_delta;
+    let u_axial = wind.speed * wind.phi.cos();
+    let u_normal = u_p.hypot(u_pr);
+    RelativeFlow {
+        u_axial,
+        u_p,
+        u_pr,
+        u_normal,
+        u_rel: u_axial.hypot(u_normal),
+        beta: u_pr.atan2(u_p),
+    }
+}
+
+/// Quasi-steady drag, lift and moment (seed Eqs. 11–13) resolved on the section axes.
+pub fn aero_loads(
+    p: &SectionParams,
+    table: &AeroTable,
+    wind: &Wind,
+    theta: f64,
+    velocity: [f64; 3],
+) -> AeroLoads {
+    let flow = relative_flow(p, wind, velocity);
+    let alpha = wind.psi + flow.beta - theta;
+    let reynolds = flow.u_rel * p.diameter / p.kinematic_viscosity;
+    let c = table.eval(alpha, reynolds);
+    let q = 0.5 * p.air_density * flow.u_rel * flow.u_rel * p.diameter;
+    // In-plane relative wind direction ψ + β: drag along it, lift 90° counter-clockwise.
+    let (s, co) = (wind.psi + flow.beta).sin_cos();
+    AeroLoads {
+        flow,
+        alpha,
+        reynolds,
+        coeffs: c,
+        load: [
+            q * (c.cd * co - c.cl * s),
+            q * (c.cd * s + c.cl * co),
+            q * p.diameter * c.cm,
+        ],
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::f64::consts::FRAC_PI_2;
+    use std::path::Path;
+
+    fn linear_table(cd: f64, cl0: f64, dcl: f64) -> AeroTable {
+        // C_L = cl0 + dcl·sin α (slope dcl at α = 0), C_D constant, C_M = 0.1 sin α.
+        let mut s = String::from("alpha_deg,CD,CL,CM\n");
+        for i in 0..360 {
+            let a = (i as f64).to_radians();
+            s.push_str(&format!(
+                "{i},{cd},{},{}\n",
+                cl0 + dcl * a.sin(),
+                0.1 * a.sin()
+            ));
+        }
+        AeroTable::parse(&s, Path::new("linear.csv")).unwrap()
+    }
+
+    #[test]
+    fn still_section_in_normal_wind_feels_pure_drag_along_the_wind() {
+        let p = SectionParams::default();
+        let t = linear_table(1.2, 0.0, -2.0);
+        for psi_deg in [0.0, 30.0, 135.0, -60.0] {
+            let psi = f64::to_radians(psi_deg);
+            let w = Wind {
+                speed: 10.0,
+                psi,
+                phi: FRAC_PI_2,
+            };
+            // θ = ψ keeps the angle of attack at 0, where C_L = 0.
+            let l = aero_loads(&p, &t, &w, psi, [0.0; 3]);
+            let q = 0.5 * p.air_density * 100.0 * p.diameter;
+            assert!((l.alpha).abs() < 1e-12);
+            assert!((l.load[0] - q * 1.2 * psi.cos()).abs() < 1e-9);
+            assert!((l.load[1] - q * 1.2 * psi.sin()).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn den_hartog_and_davenport_damping_by_finite_difference() {
+        // ψ = 0, ϕ = 90°: −∂F_y/∂ẏ = ½ρUD(C_D + C_L'), −∂F_x/∂ẋ = ρUDC_D.
+        let p = SectionParams::default();
+        let (cd, dcl) = (1.1, -3.0);
+        let t = linear_table(cd, 0.0, dcl);
+        let w = Wind {
+            speed: 12.0,
+            psi: 0.0,
+            phi: FRAC_PI_2,
+        };
+        let h = 1e-6;
+        let f = |v: [f64; 3]| aero_loads(&p, &t, &w, 0.0, v).load;
+        let cyy = -(f([0.0, h, 0.0])[1] - f([0.0, -h, 0.0])[1]) / (2.0 * h);
+        let cxx = -(f([h, 0.0, 0.0])[0] - f([-h, 0.0, 0.0])[0]) / (2.0 * h);
+        let rho_u_d = p.air_density * w.speed * p.diameter;
+        assert!((cyy - 0.5 * rho_u_d * (cd + dcl)).abs() < 1e-6 * rho_u_d);
+        assert!((cxx - rho_u_d * cd).abs() < 1e-6 * rho_u_d);
+    }
+
+    #[test]
+    fn reference_point_rotation_changes_the_relative_flow_as_a_rigid_body() {
+        // Upstream leading edge (δ = 0) of a section rotating counter-clockwise moves towards −y
+        // in a wind along +x, so the air comes at it from below: U_PR = +R_δ θ̇.
+        let p = SectionParams {
+            r_delta: 0.02,
+            delta: 0.0,
+            ..Default::default()
+        };
+        let w = Wind {
+            speed: 5.0,
+            psi: 0.0,
+            phi: FRAC_PI_2,
+        };
+        let f = relative_flow(&p, &w, [0.0, 0.0, 3.0]);
+        assert!((f.u_pr - 0.06).abs() < 1e-15 && (f.u_p - 5.0).abs() < 1e-15);
+        // Same as a translation of the point: vy = −R_δ θ̇.
+        let g = relative_flow(&p, &w, [0.0, -0.06, 0.0]);
+        assert!((f.u_pr - g.u_pr).abs() < 1e-15);
+        // δ = 90°: the point is at −R_δ(cos 90°, sin 90°) = (0, −R_δ), moving along +x (downwind).
+        let p90 = SectionParams {
+            delta: FRAC_PI_2,
+            ..p
+        };
+        let f = relative_flow(&p90, &w, [0.0, 0.0, 3.0]);
+        assert!((f.u_p - (5.0 - 0.06)).abs() < 1e-12 && f.u_pr.abs() < 1e-12);
+    }
+
+    #[test]
+    fn axial_component_and_reynolds_number() {
+        let p = SectionParams::default();
+        let t = linear_table(1.0, 0.0, 0.0);
+        let w = Wind {
+            speed: 10.0,
+            psi: 0.0,
+            phi: 60f64.to_radians(),
+        };
+        let l = aero_loads(&p, &t, &w, 0.0, [0.0; 3]);
+        assert!((l.flow.u_axial - 5.0).abs() < 1e-12);
+        assert!((l.flow.u_normal - 10.0 * 60f64.to_radians().sin()).abs() < 1e-12);
+        assert!((l.flow.u_rel - 10.0).abs() < 1e-12);
+        assert!((l.reynolds - 10.0 * p.diameter / p.kinematic_viscosity).abs() < 1e-6);
+    }
+}
