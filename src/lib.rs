@@ -6,5 +6,9 @@
 //! [`fmi2`] (generic FMI 2.0 glue: state machine, logging, FMU state, C exports; no physics) →
 //! [`packaging`] (modelDescription.xml and the .fmu archive).
 
+pub mod fmi2;
 pub mod physics;
 pub mod solver;
+
+pub use fmi_sys;
+pub mod section;

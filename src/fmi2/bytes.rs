@@ -1,0 +1,131 @@
+//! A tiny explicit little-endian byte format for serialized FMU states: every field is written in a
+//! fixed order with its type, so a state is portable and checkable rather than a memory dump.
+
+/// Appends fields to a byte vector.
+#[derive(Debug, Default)]
+pub struct ByteWriter {
+    pub bytes: Vec<u8>,
+}
+
+impl ByteWriter {
+    pub fn f64(&mut self, v: f64) -> &mut Self {
+        self.bytes.extend_from_slice(&v.to_le_bytes());
+        self
+    }
+    pub fn u32(&mut self, v: u32) -> &mut Self {
+        self.bytes.extend_from_slice(&v.to_le_bytes());
+        self
+    }
+    pub fn u64(&mut self, v: u64) -> &mut Self {
+        self.bytes.extend_from_slice(&v.to_le_bytes());
+        self
+    }
+    pub fn bool(&mut self, v: bool) -> &mut Self {
+        self.bytes.push(v as u8);
+        self
+    }
+    pub fn str(&mut self, v: &str) -> &mut Self {
+        self.u64(v.len() as u64);
+        self.bytes.extend_from_slice(v.as_bytes());
+        self
+    }
+    pub fn blob(&mut self, v: &[u8]) -> &mut Self {
+        self.u64(v.len() as u64);
+        self.bytes.extend_from_slice(v);
+        self
+    }
+}
+
+/// Reads fields back, failing with the name of the field that is missing or malformed.
+#[derive(Debug)]
+pub struct ByteReader<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> ByteReader<'a> {
+    pub fn new(bytes: &'a [u8]) -> Self {
+        Self { bytes, pos: 0 }
+    }
+
+    fn take(&mut self, n: usize, field: &str) -> Result<&'a [u8], String> {
+        let end = self.pos.checked_add(n).filter(|&e| e <= self.bytes.len());
+        match end {
+            Some(end) => {
+                let s = &self.bytes[self.pos..end];
+                self.pos = end;
+                Ok(s)
+            }
+            None => Err(format!(
+                "serialized state truncated while reading '{field}' at byte {}",
+                self.pos
+            )),
+        }
+    }
+
+    pub fn f64(&mut self, field: &str) -> Result<f64, String> {
+        let b = self.take(8, field)?;
+        Ok(f64::from_le_bytes(b.try_into().expect("8 bytes")))
+    }
+    pub fn u32(&mut self, field: &str) -> Result<u32, String> {
+        let b = self.take(4, field)?;
+        Ok(u32::from_le_bytes(b.try_into().expect("4 bytes")))
+    }
+    pub fn u64(&mut self, field: &str) -> Result<u64, String> {
+        let b = self.take(8, field)?;
+        Ok(u64::from_le_bytes(b.try_into().expect("8 bytes")))
+    }
+    pub fn bool(&mut self, field: &str) -> Result<bool, String> {
+        match self.take(1, field)?[0] {
+            0 => Ok(false),
+            1 => Ok(true),
+            b => Err(format!(
+                "serialized state: '{field}' has invalid boolean byte {b}"
+            )),
+        }
+    }
+    pub fn blob(&mut self, field: &str) -> Result<&'a [u8], String> {
+        let n = self.u64(field)?;
+        let n = usize::try_from(n).map_err(|_| format!("serialized state: '{field}' too long"))?;
+        self.take(n, field)
+    }
+    pub fn str(&mut self, field: &str) -> Result<String, String> {
+        let b = self.blob(field)?;
+        String::from_utf8(b.to_vec())
+            .map_err(|_| format!("serialized state: '{field}' is not valid UTF-8"))
+    }
+
+    /// Fails unless every byte was consumed.
+    pub fn finish(&self) -> Result<(), String> {
+        if self.pos == self.bytes.len() {
+            Ok(())
+        } else {
+            Err(format!(
+                "serialized state has {} unexpected trailing bytes",
+                self.bytes.len() - self.pos
+            ))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trip_and_truncation_are_detected() {
+        let mut w = ByteWriter::default();
+        w.f64(1.5).u32(7).bool(true).str("héllo").blob(&[1, 2, 3]);
+        let mut r = ByteReader::new(&w.bytes);
+        assert_eq!(r.f64("a").unwrap(), 1.5);
+        assert_eq!(r.u32("b").unwrap(), 7);
+        assert!(r.bool("c").unwrap());
+        assert_eq!(r.str("d").unwrap(), "héllo");
+        assert_eq!(r.blob("e").unwrap(), &[1, 2, 3]);
+        r.finish().unwrap();
+        let mut short = ByteReader::new(&w.bytes[..10]);
+        short.f64("a").unwrap();
+        let e = short.u32("count").unwrap_err();
+        assert!(e.contains("'count'"), "{e}");
+    }
+}

@@ -1,0 +1,525 @@
+//! An FMU instance: the FMI 2.0 co-simulation state machine, status handling and logging around a
+//! [`Model`]. Physics-free; the C entry points in [`super::api`] only convert arguments.
+
+use std::ffi::CString;
+
+use fmi_sys::fmi2::{
+    fmi2CallbackFunctions, fmi2ComponentEnvironment, fmi2Status, fmi2Status_fmi2Discard,
+    fmi2Status_fmi2Error, fmi2Status_fmi2OK, fmi2Status_fmi2Warning,
+};
+
+use super::bytes::{ByteReader, ByteWriter};
+use super::model::{find_variable, Model, ModelError, Phase, StepError, VarType, LOG_CATEGORIES};
+
+/// Status codes, mirroring fmi2Status.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Status {
+    Ok,
+    Warning,
+    Discard,
+    Error,
+}
+
+impl Status {
+    pub fn raw(self) -> fmi2Status {
+        match self {
+            Status::Ok => fmi2Status_fmi2OK,
+            Status::Warning => fmi2Status_fmi2Warning,
+            Status::Discard => fmi2Status_fmi2Discard,
+            Status::Error => fmi2Status_fmi2Error,
+        }
+    }
+}
+
+/// Co-simulation states of FMI 2.0 §4.2.4 (Fig. 10).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MachineState {
+    Instantiated,
+    InitializationMode,
+    StepComplete,
+    StepFailed,
+    Terminated,
+    Error,
+}
+
+impl MachineState {
+    fn code(self) -> u32 {
+        self as u32
+    }
+    fn from_code(c: u32) -> Option<Self> {
+        use MachineState::*;
+        [
+            Instantiated,
+            InitializationMode,
+            StepComplete,
+            StepFailed,
+            Terminated,
+            Error,
+        ]
+        .into_iter()
+        .find(|s| s.code() == c)
+    }
+}
+
+/// Which calls are legal in which state (after the Reference-FMUs' masks).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Call {
+    SetupExperiment,
+    EnterInitializationMode,
+    ExitInitializationMode,
+    Terminate,
+    Reset,
+    Get,
+    Set,
+    DoStep,
+    GetFmuState,
+    SetFmuState,
+    GetStatus,
+}
+
+impl Call {
+    fn allowed(self, s: MachineState) -> bool {
+        use MachineState::*;
+        match self {
+            Call::SetupExperiment | Call::EnterInitializationMode => s == Instantiated,
+            Call::ExitInitializationMode => s == InitializationMode,
+            Call::Terminate => matches!(s, StepComplete | StepFailed),
+            Call::Reset => true,
+            Call::Get => !matches!(s, Instantiated),
+            Call::Set => matches!(s, Instantiated | InitializationMode | StepComplete),
+            Call::DoStep => s == StepComplete,
+            Call::GetFmuState => !matches!(s, Error),
+            Call::SetFmuState => true,
+            Call::GetStatus => matches!(s, StepComplete | StepFailed | Terminated),
+        }
+    }
+}
+
+/// Callbacks given to `fmi2Instantiate`, copied (the caller's struct need not outlive the call).
+#[derive(Clone, Copy)]
+struct Callbacks {
+    logger: fmi_sys::fmi2::fmi2CallbackLogger,
+    env: fmi2ComponentEnvironment,
+}
+
+/// A snapshot made by `fmi2GetFMUstate`.
+#[derive(Clone)]
+pub struct Snapshot<M: Model> {
+    model: M,
+    state: MachineState,
+    last_successful_time: f64,
+}
+
+/// One FMU instance. Owns everything it uses: instances never share mutable state.
+pub struct Instance<M: Model> {
+    pub name: String,
+    model: M,
+    resources: Option<std::path::PathBuf>,
+    pub state: MachineState,
+    callbacks: Option<Callbacks>,
+    /// Enabled log categories, indexed like [`LOG_CATEGORIES`].
+    log_enabled: [bool; LOG_CATEGORIES.len()],
+    /// Outputs must be recomputed before the next read.
+    outputs_stale: bool,
+    last_successful_time: f64,
+    /// Keeps strings returned by fmi2GetString alive until the next call.
+    pub string_buffer: Vec<CString>,
+}
+
+/// Index of a log category by name.
+fn category_index(name: &str) -> Option<usize> {
+    LOG_CATEGORIES.iter().position(|(n, _)| *n == name)
+}
+
+/// FMI message strings treat `#` as the start of a value-reference escape: double it.
+fn escape_message(msg: &str) -> CString {
+    let escaped = msg.replace('#', "##").replace('\0', " ");
+    CString::new(escaped).expect("NUL bytes removed")
+}
+
+impl<M: Model> Instance<M> {
+    /// # Safety
+    /// `functions` is null or points to a valid fmi2CallbackFunctions.
+    pub unsafe fn new(
+        name: &str,
+        resources: Option<std::path::PathBuf>,
+        functions: *const fmi2CallbackFunctions,
+        logging_on: bool,
+    ) -> Self {
+        let callbacks = if functions.is_null() {
+            None
+        } else {
+            // SAFETY: checked non-null; the caller promises a valid struct.
+            let f = unsafe { &*functions };
+            Some(Callbacks {
+                logger: f.logger,
+                env: f.componentEnvironment,
+            })
+        };
+        let mut log_enabled = [false; LOG_CATEGORIES.len()];
+        Self::apply_default_logging(&mut log_enabled, logging_on);
+        Self {
+            name: name.to_owned(),
+            model: M::new(resources.clone()),
+            resources,
+            state: MachineState::Instantiated,
+            callbacks,
+            log_enabled,
+            outputs_stale: true,
+            last_successful_time: 0.0,
+            string_buffer: Vec::new(),
+        }
+    }
+
+    /// Status messages (warning, discard, error) are always logged; events and calls only when
+    /// debug logging is on.
+    fn apply_default_logging(enabled: &mut [bool; LOG_CATEGORIES.len()], logging_on: bool) {
+        for (i, (name, _)) in LOG_CATEGORIES.iter().enumerate() {
+            enabled[i] = logging_on || name.starts_with("logStatus");
+        }
+    }
+
+    /// Sends a message to the master's logger if its category is enabled.
+    pub fn log(&self, status: Status, category: &str, msg: &str) {
+        let enabled = category_index(category).is_none_or(|i| self.log_enabled[i]);
+        if !enabled {
+            return;
+        }
+        let Some(Callbacks {
+            logger: Some(logger),
+            env,
+        }) = self.callbacks
+        else {
+            return;
+        };
+        let name = escape_message(&self.name);
+        let cat = escape_message(category);
+        let text = escape_message(msg);
+        let fmt = c"%s";
+        // SAFETY: all strings are NUL-terminated and outlive the call; "%s" consumes one string.
+        unsafe {
+            logger(
+                env,
+                name.as_ptr(),
+                status.raw(),
+                cat.as_ptr(),
+                fmt.as_ptr(),
+                text.as_ptr(),
+            );
+        }
+    }
+
+    pub fn log_call(&self, msg: &str) {
+        self.log(Status::Ok, "logCalls", msg);
+    }
+
+    /// Logs an error and returns Error; `fatal_to_state` moves the instance to the Error state.
+    pub fn fail(&mut self, msg: &str) -> Status {
+        self.log(Status::Error, "logStatusError", msg);
+        self.state = MachineState::Error;
+        Status::Error
+    }
+
+    /// Checks that `call` is legal now; logs and returns Error otherwise (state unchanged, since
+    /// an illegal call sequence is the master's mistake, not a corrupted instance).
+    pub fn check(&mut self, call: Call, fname: &str) -> Result<(), Status> {
+        if call.allowed(self.state) {
+            Ok(())
+        } else {
+            self.log(
+                Status::Error,
+                "logStatusError",
+                &format!("{fname}: illegal call sequence in state {:?}", self.state),
+            );
+            Err(Status::Error)
+        }
+    }
+
+    pub fn set_debug_logging(&mut self, logging_on: bool, categories: &[String]) -> Status {
+        if categories.is_empty() {
+            self.log_enabled = [logging_on; LOG_CATEGORIES.len()];
+            return Status::Ok;
+        }
+        for c in categories {
+            match category_index(c) {
+                Some(i) => self.log_enabled[i] = logging_on,
+                None => {
+                    let known: Vec<_> = LOG_CATEGORIES.iter().map(|(n, _)| *n).collect();
+                    self.log(
+                        Status::Error,
+                        "logStatusError",
+                        &format!(
+                            "fmi2SetDebugLogging: unknown log category '{c}' (known: {})",
+                            known.join(", ")
+                        ),
+                    );
+                    return Status::Error;
+                }
+            }
+        }
+        Status::Ok
+    }
+
+    fn phase(&self) -> Phase {
+        match self.state {
+            MachineState::Instantiated => Phase::Instantiated,
+            MachineState::InitializationMode => Phase::Initialization,
+            _ => Phase::Stepping,
+        }
+    }
+
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Status {
+        if let Some(tol) = tolerance {
+            if !(tol.is_finite() && tol > 0.0) {
+                return self.fail(&format!(
+                    "fmi2SetupExperiment: tolerance = {tol} must be > 0"
+                ));
+            }
+        }
+        if !start.is_finite() {
+            return self.fail(&format!(
+                "fmi2SetupExperiment: startTime = {start} is not finite"
+            ));
+        }
+        if let Some(stop) = stop {
+            if !(stop >= start) {
+                return self.fail(&format!(
+                    "fmi2SetupExperiment: stopTime = {stop} is before startTime = {start}"
+                ));
+            }
+        }
+        self.model.setup_experiment(tolerance, start);
+        self.last_successful_time = start;
+        Status::Ok
+    }
+
+    pub fn enter_initialization(&mut self) -> Status {
+        self.state = MachineState::InitializationMode;
+        self.outputs_stale = true;
+        Status::Ok
+    }
+
+    pub fn exit_initialization(&mut self) -> Status {
+        match self.model.exit_initialization() {
+            Ok(events) => {
+                for e in events {
+                    self.log(Status::Ok, "logEvents", &e);
+                }
+                self.state = MachineState::StepComplete;
+                self.outputs_stale = false;
+                self.last_successful_time = self.model.time();
+                Status::Ok
+            }
+            Err(e) => self.fail(&format!("fmi2ExitInitializationMode: {e}")),
+        }
+    }
+
+    pub fn terminate(&mut self) -> Status {
+        self.state = MachineState::Terminated;
+        Status::Ok
+    }
+
+    pub fn reset(&mut self) -> Status {
+        self.model = M::new(self.resources.clone());
+        self.state = MachineState::Instantiated;
+        self.outputs_stale = true;
+        self.last_successful_time = 0.0;
+        self.log(
+            Status::Ok,
+            "logEvents",
+            "fmi2Reset: all variables back to their start values",
+        );
+        Status::Ok
+    }
+
+    /// Outputs are recomputed lazily, so that several setters cost one evaluation.
+    fn refresh(&mut self) -> Result<(), Status> {
+        if self.outputs_stale && self.state != MachineState::Error {
+            if let Err(e) = self.model.update_outputs() {
+                self.log(Status::Error, "logStatusError", &e.0);
+                return Err(Status::Error);
+            }
+            self.outputs_stale = false;
+        }
+        Ok(())
+    }
+
+    fn unknown(&mut self, fname: &str, vr: u32, ty: VarType) -> Status {
+        self.fail(&format!(
+            "{fname}: unknown value reference {vr} for type {ty:?}"
+        ))
+    }
+
+    /// Generic getter over one value type.
+    pub fn get<T>(
+        &mut self,
+        fname: &str,
+        ty: VarType,
+        vrs: &[u32],
+        out: &mut [T],
+        read: impl Fn(&M, u32) -> Result<T, ModelError>,
+    ) -> Status {
+        if let Err(s) = self.check(Call::Get, fname) {
+            return s;
+        }
+        if let Err(s) = self.refresh() {
+            return s;
+        }
+        for (i, &vr) in vrs.iter().enumerate() {
+            if find_variable(M::info(), vr, ty).is_none() {
+                return self.unknown(fname, vr, ty);
+            }
+            match read(&self.model, vr) {
+                Ok(v) => out[i] = v,
+                Err(e) => return self.fail(&format!("{fname}: {e}")),
+            }
+        }
+        Status::Ok
+    }
+
+    /// Generic setter: every value is checked before anything is applied, so a rejected call
+    /// leaves the instance exactly as it was.
+    pub fn set<T: Clone + std::fmt::Debug>(
+        &mut self,
+        fname: &str,
+        ty: VarType,
+        vrs: &[u32],
+        values: &[T],
+        write: impl Fn(&mut M, u32, T) -> Result<(), ModelError>,
+    ) -> Status {
+        if let Err(s) = self.check(Call::Set, fname) {
+            return s;
+        }
+        let phase = self.phase();
+        let mut trial = self.model.clone();
+        for (&vr, v) in vrs.iter().zip(values) {
+            let Some(var) = find_variable(M::info(), vr, ty) else {
+                return self.unknown(fname, vr, ty);
+            };
+            if !var.settable(phase) {
+                return self.fail(&format!(
+                    "{fname}: variable '{}' ({:?}, {:?}) cannot be set in {:?}",
+                    var.name, var.causality, var.variability, self.state
+                ));
+            }
+            if let Err(e) = write(&mut trial, vr, v.clone()) {
+                return self.fail(&format!("{fname}: {e}"));
+            }
+        }
+        self.model = trial;
+        self.outputs_stale = true;
+        Status::Ok
+    }
+
+    pub fn do_step(&mut self, t: f64, h: f64) -> Status {
+        if !(t.is_finite() && h.is_finite()) || h <= 0.0 {
+            return self.fail(&format!(
+                "fmi2DoStep: communicationStepSize = {h} must be finite and > 0 (at t = {t})"
+            ));
+        }
+        if let Err(s) = self.refresh() {
+            return s;
+        }
+        match self.model.do_step(t, h) {
+            Ok(()) => {
+                self.last_successful_time = self.model.time();
+                Status::Ok
+            }
+            Err(StepError::Discard(msg)) => {
+                self.log(
+                    Status::Discard,
+                    "logStatusDiscard",
+                    &format!("fmi2DoStep: {msg}"),
+                );
+                self.state = MachineState::StepFailed;
+                Status::Discard
+            }
+            Err(StepError::Error(msg)) => self.fail(&format!("fmi2DoStep: {msg}")),
+        }
+    }
+
+    pub fn last_successful_time(&self) -> f64 {
+        self.last_successful_time
+    }
+
+    /// fmi2Terminated: true once the instance can no longer step (after a discarded step).
+    pub fn terminated(&self) -> bool {
+        matches!(
+            self.state,
+            MachineState::StepFailed | MachineState::Terminated
+        )
+    }
+
+    pub fn snapshot(&self) -> Snapshot<M> {
+        Snapshot {
+            model: self.model.clone(),
+            state: self.state,
+            last_successful_time: self.last_successful_time,
+        }
+    }
+
+    pub fn restore(&mut self, s: &Snapshot<M>) {
+        self.model = s.model.clone();
+        self.state = s.state;
+        self.last_successful_time = s.last_successful_time;
+        self.outputs_stale = true;
+    }
+
+    /// Header magic and format version of serialized states.
+    const MAGIC: &'static [u8; 8] = b"FMI2SNAP";
+    const FORMAT_VERSION: u32 = 1;
+
+    pub fn serialize(snapshot: &Snapshot<M>) -> Vec<u8> {
+        let info = M::info();
+        let mut w = ByteWriter::default();
+        w.bytes.extend_from_slice(Self::MAGIC);
+        w.u32(Self::FORMAT_VERSION)
+            .str(info.guid)
+            .u32(snapshot.state.code())
+            .f64(snapshot.last_successful_time)
+            .blob(&snapshot.model.serialize());
+        w.bytes
+    }
+
+    pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot<M>, String> {
+        let magic = bytes
+            .get(..8)
+            .ok_or("serialized state shorter than its header")?;
+        if magic != Self::MAGIC {
+            return Err("not a serialized FMU state of this FMU (bad header)".into());
+        }
+        let mut r = ByteReader::new(&bytes[8..]);
+        let version = r.u32("format version")?;
+        if version != Self::FORMAT_VERSION {
+            return Err(format!(
+                "serialized state format version {version} is not supported (expected {})",
+                Self::FORMAT_VERSION
+            ));
+        }
+        let guid = r.str("guid")?;
+        if guid != M::info().guid {
+            return Err(format!(
+                "serialized state belongs to FMU {guid}, not {}",
+                M::info().guid
+            ));
+        }
+        let code = r.u32("machine state")?;
+        let state = MachineState::from_code(code)
+            .ok_or_else(|| format!("serialized state: unknown machine state {code}"))?;
+        let last_successful_time = r.f64("last successful time")?;
+        let payload = r.blob("model state")?;
+        r.finish()?;
+        let mut model = self.model.clone();
+        model.deserialize(payload).map_err(|e| e.0)?;
+        Ok(Snapshot {
+            model,
+            state,
+            last_successful_time,
+        })
+    }
+}

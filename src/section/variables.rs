@@ -1,0 +1,362 @@
+//! The section FMU's variable table: the single source of truth for `modelDescription.xml`,
+//! value-reference dispatch and start values.
+
+use crate::fmi2::model::{
+    Causality::*, ModelInfo, Start, UnitDef, VarType, Variability::*, Variable,
+};
+
+/// Value references.
+pub mod vr {
+    // Inputs
+    pub const U: u32 = 0;
+    pub const PSI: u32 = 1;
+    pub const PHI: u32 = 2;
+    // Outputs
+    pub const X: u32 = 10;
+    pub const Y: u32 = 11;
+    pub const THETA: u32 = 12;
+    pub const VX: u32 = 13;
+    pub const VY: u32 = 14;
+    pub const OMEGA: u32 = 15;
+    pub const FX: u32 = 16;
+    pub const FY: u32 = 17;
+    pub const MZ: u32 = 18;
+    pub const ALPHA: u32 = 19;
+    pub const U_REL: u32 = 20;
+    pub const RE: u32 = 21;
+    pub const ENERGY: u32 = 22;
+    // Real parameters
+    pub const MASS: u32 = 100;
+    pub const INERTIA: u32 = 101;
+    pub const DIAMETER: u32 = 102;
+    pub const RHO: u32 = 103;
+    pub const NU: u32 = 104;
+    pub const L_E: u32 = 105;
+    pub const GAMMA0: u32 = 106;
+    pub const R_DELTA: u32 = 107;
+    pub const DELTA: u32 = 108;
+    pub const F_X: u32 = 109;
+    pub const F_Y: u32 = 110;
+    pub const F_THETA: u32 = 111;
+    pub const ZETA_X: u32 = 112;
+    pub const ZETA_Y: u32 = 113;
+    pub const ZETA_THETA: u32 = 114;
+    pub const X0: u32 = 130;
+    pub const Y0: u32 = 131;
+    pub const THETA0: u32 = 132;
+    pub const VX0: u32 = 133;
+    pub const VY0: u32 = 134;
+    pub const OMEGA0: u32 = 135;
+    pub const REL_TOL: u32 = 141;
+    // Boolean parameters
+    pub const LOCK_X: u32 = 120;
+    pub const LOCK_Y: u32 = 121;
+    pub const LOCK_THETA: u32 = 122;
+    // String parameter
+    pub const TABLE: u32 = 140;
+    // Integer parameter
+    pub const MAX_STEPS: u32 = 142;
+}
+
+const WIND_INPUTS: &[u32] = &[vr::U, vr::PSI, vr::PHI];
+
+/// Default start values (also used by [`super::SectionModel::new`]).
+pub const DEFAULT_U: f64 = 10.0;
+pub const DEFAULT_PSI: f64 = 0.0;
+pub const DEFAULT_PHI: f64 = std::f64::consts::FRAC_PI_2;
+pub const DEFAULT_REL_TOL: f64 = 1e-6;
+pub const DEFAULT_MAX_STEPS: i32 = 100_000;
+/// File name of the bundled coefficient table inside `resources/`.
+pub const DEFAULT_TABLE_FILE: &str = "iced_conductor_illustrative.csv";
+
+const fn real(
+    name: &'static str,
+    vr: u32,
+    causality: crate::fmi2::Causality,
+    variability: crate::fmi2::Variability,
+    start: Start,
+    unit: &'static str,
+    description: &'static str,
+) -> Variable {
+    Variable {
+        name,
+        vr,
+        ty: VarType::Real,
+        causality,
+        variability,
+        start,
+        unit: Some(unit),
+        display_unit: None,
+        min: None,
+        max: None,
+        description,
+        depends_on: &[],
+    }
+}
+
+const fn with_display(mut v: Variable, display: &'static str) -> Variable {
+    v.display_unit = Some(display);
+    v
+}
+
+const fn with_min(mut v: Variable, min: f64) -> Variable {
+    v.min = Some(min);
+    v
+}
+
+const fn depends(mut v: Variable, on: &'static [u32]) -> Variable {
+    v.depends_on = on;
+    v
+}
+
+const fn output(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+) -> Variable {
+    real(name, vr, Output, Continuous, Start::None, unit, description)
+}
+
+const fn param(
+    name: &'static str,
+    vr: u32,
+    start: f64,
+    unit: &'static str,
+    description: &'static str,
+) -> Variable {
+    real(
+        name,
+        vr,
+        Parameter,
+        Fixed,
+        Start::Real(start),
+        unit,
+        description,
+    )
+}
+
+const fn flag(name: &'static str, vr: u32, description: &'static str) -> Variable {
+    Variable {
+        name,
+        vr,
+        ty: VarType::Boolean,
+        causality: Parameter,
+        variability: Fixed,
+        start: Start::Boolean(false),
+        unit: None,
+        display_unit: None,
+        min: None,
+        max: None,
+        description,
+        depends_on: &[],
+    }
+}
+
+pub static VARIABLES: &[Variable] = &[
+    // --- inputs (held constant over a communication step) ---
+    with_min(
+        real("U", vr::U, Input, Continuous, Start::Real(DEFAULT_U), "m/s",
+             "Wind speed U (seed Eq. 1); its normal component U sin(phi) blows along (cos psi, sin psi)"),
+        0.0,
+    ),
+    with_display(
+        real("psi", vr::PSI, Input, Continuous, Start::Real(DEFAULT_PSI), "rad",
+             "In-plane wind angle psi, counter-clockwise from +x (mean angle of attack = psi - theta)"),
+        "deg",
+    ),
+    with_display(
+        real("phi", vr::PHI, Input, Continuous, Start::Real(DEFAULT_PHI), "rad",
+             "Cable-wind angle phi (90 deg: wind normal to the cable; axial component U cos(phi))"),
+        "deg",
+    ),
+    // --- outputs ---
+    output("x", vr::X, "m", "Displacement x of the rotation centre"),
+    output("y", vr::Y, "m", "Displacement y of the rotation centre"),
+    with_display(output("theta", vr::THETA, "rad", "Rotation theta, counter-clockwise"), "deg"),
+    output("vx", vr::VX, "m/s", "Velocity dx/dt"),
+    output("vy", vr::VY, "m/s", "Velocity dy/dt"),
+    output("omega", vr::OMEGA, "rad/s", "Angular velocity dtheta/dt"),
+    depends(output("F_x", vr::FX, "N/m", "Aerodynamic force per unit length along x (seed Eq. 11)"), WIND_INPUTS),
+    depends(output("F_y", vr::FY, "N/m", "Aerodynamic force per unit length along y (seed Eq. 12)"), WIND_INPUTS),
+    depends(output("M_theta", vr::MZ, "N.m/m", "Aerodynamic moment per unit length about the rotation centre, counter-clockwise (seed Eq. 13)"), WIND_INPUTS),
+    depends(with_display(output("alpha", vr::ALPHA, "rad", "Instantaneous angle of attack alpha = psi + beta - theta, wrapped to [-180, 180) deg"), "deg"), WIND_INPUTS),
+    depends(output("U_rel", vr::U_REL, "m/s", "Relative wind speed U_R at the reference point (seed Eq. 2)"), WIND_INPUTS),
+    depends(output("Re", vr::RE, "1", "Reynolds number Re_R = U_R D / nu"), WIND_INPUTS),
+    output("E_mech", vr::ENERGY, "J/m", "Mechanical energy T + V per unit length (seed Eqs. 6-7)"),
+    // --- structural and aerodynamic parameters ---
+    param("m", vr::MASS, 1.8, "kg/m", "Mass per unit length m_tot (> 0)"),
+    param("J", vr::INERTIA, 2.0e-4, "kg.m2/m", "Rotational inertia per unit length about the mass centre (> 0)"),
+    param("D", vr::DIAMETER, 0.0286, "m", "Reference dimension D of the coefficients (bare cable diameter, > 0)"),
+    param("rho", vr::RHO, 1.25, "kg/m3", "Air density (> 0)"),
+    param("nu", vr::NU, 1.5e-5, "m2/s", "Kinematic viscosity of air (> 0)"),
+    param("L_e", vr::L_E, 0.0, "m", "Mass-centre offset L_e from the rotation centre (seed Eqs. 4-5, >= 0)"),
+    with_display(param("gamma0", vr::GAMMA0, 0.0, "rad", "Angle of the mass centre at theta = 0, counter-clockwise from +x"), "deg"),
+    param("R_delta", vr::R_DELTA, 0.0143, "m", "Distance R_delta of the aerodynamic reference point (seed Eq. 2, >= 0)"),
+    with_display(param("delta", vr::DELTA, 0.0, "rad", "Angle delta of the reference point, counter-clockwise from the upstream direction"), "deg"),
+    param("f_x", vr::F_X, 1.0, "Hz", "Natural frequency in x (k_x = m omega_x^2)"),
+    param("f_y", vr::F_Y, 1.0, "Hz", "Natural frequency in y (k_y = m omega_y^2)"),
+    param("f_theta", vr::F_THETA, 1.3, "Hz", "Natural frequency in theta (k_theta = J omega_theta^2)"),
+    real("zeta_x", vr::ZETA_X, Parameter, Tunable, Start::Real(0.005), "1", "Structural damping ratio in x (c_x = 2 zeta_x m omega_x)"),
+    real("zeta_y", vr::ZETA_Y, Parameter, Tunable, Start::Real(0.005), "1", "Structural damping ratio in y (c_y = 2 zeta_y m omega_y)"),
+    real("zeta_theta", vr::ZETA_THETA, Parameter, Tunable, Start::Real(0.005), "1", "Structural damping ratio in theta (c_theta = 2 zeta_theta J omega_theta)"),
+    flag("lock_x", vr::LOCK_X, "Lock x at x0 (1DOF/2DOF variants)"),
+    flag("lock_y", vr::LOCK_Y, "Lock y at y0 (1DOF/2DOF variants)"),
+    flag("lock_theta", vr::LOCK_THETA, "Lock theta at theta0 (2DOF Macdonald-Larose variant)"),
+    // --- initial state ---
+    param("x0", vr::X0, 0.0, "m", "Initial x"),
+    param("y0", vr::Y0, 0.0, "m", "Initial y"),
+    with_display(param("theta0", vr::THETA0, 0.0, "rad", "Initial theta"), "deg"),
+    param("vx0", vr::VX0, 0.0, "m/s", "Initial dx/dt"),
+    param("vy0", vr::VY0, 0.0, "m/s", "Initial dy/dt"),
+    param("omega0", vr::OMEGA0, 0.0, "rad/s", "Initial dtheta/dt"),
+    // --- data and numerics ---
+    Variable {
+        name: "coefficient_table",
+        vr: vr::TABLE,
+        ty: VarType::String,
+        causality: Parameter,
+        variability: Fixed,
+        start: Start::String(""),
+        unit: None,
+        display_unit: None,
+        min: None,
+        max: None,
+        description: "Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re]): absolute path or file URI; a relative path is resolved in the FMU's resources folder; empty = bundled illustrative table",
+        depends_on: &[],
+    },
+    param("rel_tol", vr::REL_TOL, DEFAULT_REL_TOL, "1", "Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one"),
+    Variable {
+        name: "max_steps",
+        vr: vr::MAX_STEPS,
+        ty: VarType::Integer,
+        causality: Parameter,
+        variability: Fixed,
+        start: Start::Integer(DEFAULT_MAX_STEPS),
+        unit: None,
+        display_unit: None,
+        min: Some(1.0),
+        max: None,
+        description: "Maximum internal integrator steps per communication step (fmi2Discard beyond)",
+        depends_on: &[],
+    },
+];
+
+pub static UNITS: &[UnitDef] = &[
+    UnitDef {
+        name: "1",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "m",
+        kg: 0,
+        m: 1,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "m/s",
+        kg: 0,
+        m: 1,
+        s: -1,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "rad",
+        kg: 0,
+        m: 0,
+        s: 0,
+        rad: 1,
+        display: &[("deg", 57.295_779_513_082_32)],
+    },
+    UnitDef {
+        name: "rad/s",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 1,
+        display: &[],
+    },
+    UnitDef {
+        name: "Hz",
+        kg: 0,
+        m: 0,
+        s: -1,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "kg/m",
+        kg: 1,
+        m: -1,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "kg.m2/m",
+        kg: 1,
+        m: 1,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "kg/m3",
+        kg: 1,
+        m: -3,
+        s: 0,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "m2/s",
+        kg: 0,
+        m: 2,
+        s: -1,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "N/m",
+        kg: 1,
+        m: 0,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "N.m/m",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+    UnitDef {
+        name: "J/m",
+        kg: 1,
+        m: 1,
+        s: -2,
+        rad: 0,
+        display: &[],
+    },
+];
+
+pub static INFO: ModelInfo = ModelInfo {
+    model_name: "IcedSection",
+    model_identifier: "IcedSection",
+    guid: "{5b0d6f4e-2c1a-4d8e-9f31-3d0f1cedc001}",
+    description: "Quasi-steady 3DOF (x, y, theta) aeroelastic section model of an iced cable \
+                  with inertia coupling through the mass-centre offset (galloping)",
+    version: env!("CARGO_PKG_VERSION"),
+    variables: VARIABLES,
+    units: UNITS,
+    default_experiment: (0.0, 60.0, 1e-6, 0.01),
+};
