@@ -12,3 +12,4 @@ pub mod solver;
 
 pub use fmi_sys;
 pub mod section;
+pub mod packaging;

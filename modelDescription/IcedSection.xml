@@ -1,0 +1,217 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="IcedSection" guid="{5b0d6f4e-2c1a-4d8e-9f31-3d0f1cedc001}" description="Quasi-steady 3DOF (x, y, theta) aeroelastic section model of an iced cable with inertia coupling through the mass-centre offset (galloping)" version="0.1.0" generationTool="icedsection 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="IcedSection" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="kg/m">
+      <BaseUnit kg="1" m="-1"/>
+    </Unit>
+    <Unit name="kg.m2/m">
+      <BaseUnit kg="1" m="1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="m2/s">
+      <BaseUnit m="2" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m/m">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="J/m">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialisation, table loading, reset and FMU-state events"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard (a step that could not be completed)"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error (bad input, illegal calls)"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="60.0" tolerance="1e-6" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="U" valueReference="0" description="Wind speed U (seed Eq. 1); its normal component U sin(phi) blows along (cos psi, sin psi)" causality="input" variability="continuous">
+      <Real unit="m/s" start="10.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="psi" valueReference="1" description="In-plane wind angle psi, counter-clockwise from +x (mean angle of attack = psi - theta)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="phi" valueReference="2" description="Cable-wind angle phi (90 deg: wind normal to the cable; axial component U cos(phi))" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+    </ScalarVariable>
+    <ScalarVariable name="x" valueReference="10" description="Displacement x of the rotation centre" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y" valueReference="11" description="Displacement y of the rotation centre" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="12" description="Rotation theta, counter-clockwise" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="vx" valueReference="13" description="Velocity dx/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="vy" valueReference="14" description="Velocity dy/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega" valueReference="15" description="Angular velocity dtheta/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_x" valueReference="16" description="Aerodynamic force per unit length along x (seed Eq. 11)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_y" valueReference="17" description="Aerodynamic force per unit length along y (seed Eq. 12)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="M_theta" valueReference="18" description="Aerodynamic moment per unit length about the rotation centre, counter-clockwise (seed Eq. 13)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha" valueReference="19" description="Instantaneous angle of attack alpha = psi + beta - theta, wrapped to [-180, 180) deg" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="U_rel" valueReference="20" description="Relative wind speed U_R at the reference point (seed Eq. 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="Re" valueReference="21" description="Reynolds number Re_R = U_R D / nu" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_mech" valueReference="22" description="Mechanical energy T + V per unit length (seed Eqs. 6-7)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="m" valueReference="100" description="Mass per unit length m_tot (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m" start="1.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="J" valueReference="101" description="Rotational inertia per unit length about the mass centre (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2/m" start="0.0002"/>
+    </ScalarVariable>
+    <ScalarVariable name="D" valueReference="102" description="Reference dimension D of the coefficients (bare cable diameter, &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0286"/>
+    </ScalarVariable>
+    <ScalarVariable name="rho" valueReference="103" description="Air density (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="1.25"/>
+    </ScalarVariable>
+    <ScalarVariable name="nu" valueReference="104" description="Kinematic viscosity of air (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m2/s" start="1.5e-5"/>
+    </ScalarVariable>
+    <ScalarVariable name="L_e" valueReference="105" description="Mass-centre offset L_e from the rotation centre (seed Eqs. 4-5, &gt;= 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gamma0" valueReference="106" description="Angle of the mass centre at theta = 0, counter-clockwise from +x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_delta" valueReference="107" description="Distance R_delta of the aerodynamic reference point (seed Eq. 2, &gt;= 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0143"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta" valueReference="108" description="Angle delta of the reference point, counter-clockwise from the upstream direction" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_x" valueReference="109" description="Natural frequency in x (k_x = m omega_x^2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_y" valueReference="110" description="Natural frequency in y (k_y = m omega_y^2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_theta" valueReference="111" description="Natural frequency in theta (k_theta = J omega_theta^2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="1.3"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta_x" valueReference="112" description="Structural damping ratio in x (c_x = 2 zeta_x m omega_x)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta_y" valueReference="113" description="Structural damping ratio in y (c_y = 2 zeta_y m omega_y)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta_theta" valueReference="114" description="Structural damping ratio in theta (c_theta = 2 zeta_theta J omega_theta)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.005"/>
+    </ScalarVariable>
+    <ScalarVariable name="lock_x" valueReference="120" description="Lock x at x0 (1DOF/2DOF variants)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="lock_y" valueReference="121" description="Lock y at y0 (1DOF/2DOF variants)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="lock_theta" valueReference="122" description="Lock theta at theta0 (2DOF Macdonald-Larose variant)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="x0" valueReference="130" description="Initial x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y0" valueReference="131" description="Initial y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta0" valueReference="132" description="Initial theta" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vx0" valueReference="133" description="Initial dx/dt" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vy0" valueReference="134" description="Initial dy/dt" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega0" valueReference="135" description="Initial dtheta/dt" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="coefficient_table" valueReference="140" description="Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re]): absolute path or file URI; a relative path is resolved in the FMU&apos;s resources folder; empty = bundled illustrative table" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="rel_tol" valueReference="141" description="Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1e-6"/>
+    </ScalarVariable>
+    <ScalarVariable name="max_steps" valueReference="142" description="Maximum internal integrator steps per communication step (fmi2Discard beyond)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="100000" min="1"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies="1 2 3"/>
+      <Unknown index="11" dependencies="1 2 3"/>
+      <Unknown index="12" dependencies="1 2 3"/>
+      <Unknown index="13" dependencies="1 2 3"/>
+      <Unknown index="14" dependencies="1 2 3"/>
+      <Unknown index="15" dependencies="1 2 3"/>
+      <Unknown index="16" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
+      <Unknown index="12"/>
+      <Unknown index="13"/>
+      <Unknown index="14"/>
+      <Unknown index="15"/>
+      <Unknown index="16"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

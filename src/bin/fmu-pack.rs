@@ -1,0 +1,88 @@
+//! Builds FMU archives and modelDescription.xml files.
+//!
+//! ```text
+//! fmu-pack model-description <kind> [--write]   print (or write to modelDescription/) the XML
+//! fmu-pack package <kind> --lib <path.so> --out <file.fmu>
+//! fmu-pack list
+//! ```
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use icedsection::packaging::archive::{write_fmu, FmuSpec};
+use icedsection::packaging::model_description::model_description_xml;
+use icedsection::packaging::{committed_model_description, fmu_kinds, repo_root, FmuKind};
+
+const USAGE: &str = "usage: fmu-pack list | model-description <kind> [--write] | \
+                     package <kind> --lib <path.so> --out <file.fmu>";
+
+fn kind(key: Option<&String>) -> Result<FmuKind, String> {
+    let key = key.ok_or_else(|| format!("missing FMU kind; {USAGE}"))?;
+    fmu_kinds()
+        .into_iter()
+        .find(|k| k.key == key)
+        .ok_or_else(|| {
+            let known: Vec<_> = fmu_kinds().iter().map(|k| k.key).collect();
+            format!("unknown FMU kind '{key}' (known: {})", known.join(", "))
+        })
+}
+
+fn option(args: &[String], name: &str) -> Result<PathBuf, String> {
+    let i = args
+        .iter()
+        .position(|a| a == name)
+        .ok_or_else(|| format!("missing {name}; {USAGE}"))?;
+    args.get(i + 1)
+        .map(PathBuf::from)
+        .ok_or_else(|| format!("{name} needs a value"))
+}
+
+fn run(args: &[String]) -> Result<(), String> {
+    match args.first().map(String::as_str) {
+        Some("list") => {
+            for k in fmu_kinds() {
+                println!("{}\t{}\t{}", k.key, k.info.model_identifier, k.cargo_package);
+            }
+            Ok(())
+        }
+        Some("model-description") => {
+            let k = kind(args.get(1))?;
+            let xml = model_description_xml(k.info);
+            if args.iter().any(|a| a == "--write") {
+                let path = committed_model_description(k.info);
+                std::fs::write(&path, xml)
+                    .map_err(|e| format!("cannot write '{}': {e}", path.display()))?;
+                println!("wrote {}", path.display());
+            } else {
+                print!("{xml}");
+            }
+            Ok(())
+        }
+        Some("package") => {
+            let k = kind(args.get(1))?;
+            let spec = FmuSpec {
+                info: k.info,
+                library: option(args, "--lib")?,
+                resources: k.resources.iter().map(|r| repo_root().join(r)).collect(),
+                documentation_intro: k.documentation_intro.to_string(),
+            };
+            let out = option(args, "--out")?;
+            write_fmu(&spec, &out).map_err(|e| e.to_string())?;
+            println!("wrote {}", out.display());
+            Ok(())
+        }
+        Some(other) => Err(format!("unknown command '{other}'; {USAGE}")),
+        None => Err(USAGE.to_string()),
+    }
+}
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    match run(&args) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("fmu-pack: {e}");
+            ExitCode::FAILURE
+        }
+    }
+}

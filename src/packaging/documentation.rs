@@ -1,0 +1,48 @@
+//! `documentation/index.html`, with the variable table generated from the same source as
+//! modelDescription.xml.
+
+use crate::fmi2::model::{Causality, ModelInfo, Start};
+
+fn escape(s: &str) -> String {
+    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+}
+
+/// Renders the documentation page; `intro` is trusted HTML placed before the variable table.
+pub fn documentation_html(info: &ModelInfo, intro: &str) -> String {
+    let mut rows = String::new();
+    for v in info.variables {
+        let start = match v.start {
+            Start::Real(x) => format!("{x}"),
+            Start::Integer(i) => i.to_string(),
+            Start::Boolean(b) => b.to_string(),
+            Start::String(s) if s.is_empty() => "\"\"".into(),
+            Start::String(s) => s.to_string(),
+            Start::None => "—".into(),
+        };
+        let causality = match v.causality {
+            Causality::Parameter => "parameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        };
+        rows.push_str(&format!(
+            "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+            escape(v.name),
+            v.vr,
+            causality,
+            escape(v.unit.unwrap_or("")),
+            escape(&start),
+            escape(v.description)
+        ));
+    }
+    format!(
+        "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>{name}</title>\
+         <style>body{{font-family:sans-serif;max-width:60em;margin:auto}}table{{border-collapse:collapse}}\
+         td,th{{border:1px solid #aaa;padding:2px 6px;font-size:90%}}</style></head><body>\n\
+         <h1>{name} {version}</h1>\n<p>{description}</p>\n{intro}\n\
+         <h2>Variables</h2>\n<table><tr><th>name</th><th>value reference</th><th>causality</th>\
+         <th>unit</th><th>start</th><th>description</th></tr>\n{rows}</table>\n</body></html>\n",
+        name = escape(info.model_name),
+        version = escape(info.version),
+        description = escape(info.description),
+    )
+}

@@ -1,0 +1,251 @@
+//! Writes FMI 2.0 `modelDescription.xml` from a [`ModelInfo`] (the variable table), element order
+//! and attributes as required by fmi2ModelDescription.xsd. Deterministic (no timestamp), so the
+//! committed copy under `modelDescription/` can be compared with a fresh one in a test.
+
+use quick_xml::events::{BytesDecl, BytesEnd, BytesStart, Event};
+use quick_xml::Writer;
+
+use crate::fmi2::model::{
+    Causality, ModelInfo, Start, VarType, Variability, Variable, LOG_CATEGORIES,
+};
+
+fn causality(c: Causality) -> &'static str {
+    match c {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    }
+}
+
+fn variability(v: Variability) -> &'static str {
+    match v {
+        Variability::Fixed => "fixed",
+        Variability::Tunable => "tunable",
+        Variability::Continuous => "continuous",
+    }
+}
+
+fn type_element(t: VarType) -> &'static str {
+    match t {
+        VarType::Real => "Real",
+        VarType::Integer => "Integer",
+        VarType::Boolean => "Boolean",
+        VarType::String => "String",
+    }
+}
+
+/// 1-based index of a variable in ModelVariables, as ModelStructure refers to it.
+fn index_of(info: &ModelInfo, vr: u32) -> usize {
+    info.variables
+        .iter()
+        .position(|v| v.vr == vr && v.causality == Causality::Input)
+        .map(|i| i + 1)
+        .unwrap_or_else(|| panic!("depends_on refers to {vr}, which is not an input"))
+}
+
+type W = Writer<Vec<u8>>;
+
+fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) {
+    let mut e = BytesStart::new(name);
+    for (k, v) in attrs {
+        e.push_attribute((*k, v.as_str()));
+    }
+    w.write_event(Event::Empty(e)).expect("write to Vec");
+}
+
+fn open(w: &mut W, name: &str, attrs: &[(&str, String)]) {
+    let mut e = BytesStart::new(name);
+    for (k, v) in attrs {
+        e.push_attribute((*k, v.as_str()));
+    }
+    w.write_event(Event::Start(e)).expect("write to Vec");
+}
+
+fn close(w: &mut W, name: &str) {
+    w.write_event(Event::End(BytesEnd::new(name))).expect("write to Vec");
+}
+
+fn num(v: f64) -> String {
+    format!("{v:?}")
+}
+
+fn variable(w: &mut W, v: &Variable) {
+    let mut attrs = vec![
+        ("name", v.name.to_string()),
+        ("valueReference", v.vr.to_string()),
+        ("description", v.description.to_string()),
+        ("causality", causality(v.causality).to_string()),
+        ("variability", variability(v.variability).to_string()),
+    ];
+    if let Some(initial) = v.initial() {
+        attrs.push(("initial", initial.to_string()));
+    }
+    open(w, "ScalarVariable", &attrs);
+    let mut t = Vec::new();
+    if let Some(u) = v.unit {
+        t.push(("unit", u.to_string()));
+    }
+    if let Some(d) = v.display_unit {
+        t.push(("displayUnit", d.to_string()));
+    }
+    match v.start {
+        Start::Real(x) => t.push(("start", num(x))),
+        Start::Integer(i) => t.push(("start", i.to_string())),
+        Start::Boolean(b) => t.push(("start", b.to_string())),
+        Start::String(s) => t.push(("start", s.to_string())),
+        Start::None => {}
+    }
+    let int = v.ty == VarType::Integer;
+    let fmt_bound = |x: f64| if int { format!("{}", x as i64) } else { num(x) };
+    if let Some(m) = v.min {
+        t.push(("min", fmt_bound(m)));
+    }
+    if let Some(m) = v.max {
+        t.push(("max", fmt_bound(m)));
+    }
+    empty(w, type_element(v.ty), &t);
+    close(w, "ScalarVariable");
+}
+
+/// The complete modelDescription.xml text.
+pub fn model_description_xml(info: &ModelInfo) -> String {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
+        .expect("write to Vec");
+    open(
+        &mut w,
+        "fmiModelDescription",
+        &[
+            ("fmiVersion", "2.0".into()),
+            ("modelName", info.model_name.into()),
+            ("guid", info.guid.into()),
+            ("description", info.description.into()),
+            ("version", info.version.into()),
+            ("generationTool", format!("icedsection {}", env!("CARGO_PKG_VERSION"))),
+            ("variableNamingConvention", "flat".into()),
+            ("numberOfEventIndicators", "0".into()),
+        ],
+    );
+    let yes = || "true".to_string();
+    let no = || "false".to_string();
+    empty(
+        &mut w,
+        "CoSimulation",
+        &[
+            ("modelIdentifier", info.model_identifier.into()),
+            ("needsExecutionTool", no()),
+            ("canHandleVariableCommunicationStepSize", yes()),
+            ("canInterpolateInputs", no()),
+            ("maxOutputDerivativeOrder", "0".into()),
+            ("canRunAsynchronuously", no()),
+            ("canBeInstantiatedOnlyOncePerProcess", no()),
+            ("canNotUseMemoryManagementFunctions", yes()),
+            ("canGetAndSetFMUstate", yes()),
+            ("canSerializeFMUstate", yes()),
+            ("providesDirectionalDerivative", no()),
+        ],
+    );
+
+    open(&mut w, "UnitDefinitions", &[]);
+    for u in info.units {
+        open(&mut w, "Unit", &[("name", u.name.into())]);
+        let mut base = Vec::new();
+        for (k, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)] {
+            if e != 0 {
+                base.push((k, e.to_string()));
+            }
+        }
+        empty(&mut w, "BaseUnit", &base);
+        for (name, factor) in u.display {
+            empty(&mut w, "DisplayUnit", &[("name", (*name).into()), ("factor", num(*factor))]);
+        }
+        close(&mut w, "Unit");
+    }
+    close(&mut w, "UnitDefinitions");
+
+    open(&mut w, "LogCategories", &[]);
+    for (name, description) in LOG_CATEGORIES {
+        empty(&mut w, "Category", &[("name", name.into()), ("description", description.into())]);
+    }
+    close(&mut w, "LogCategories");
+
+    let (start, stop, tol, step) = info.default_experiment;
+    empty(
+        &mut w,
+        "DefaultExperiment",
+        &[
+            ("startTime", num(start)),
+            ("stopTime", num(stop)),
+            ("tolerance", num(tol)),
+            ("stepSize", num(step)),
+        ],
+    );
+
+    open(&mut w, "ModelVariables", &[]);
+    for v in info.variables {
+        variable(&mut w, v);
+    }
+    close(&mut w, "ModelVariables");
+
+    open(&mut w, "ModelStructure", &[]);
+    let outputs: Vec<(usize, &Variable)> = info
+        .variables
+        .iter()
+        .enumerate()
+        .filter(|(_, v)| v.causality == Causality::Output)
+        .map(|(i, v)| (i + 1, v))
+        .collect();
+    if !outputs.is_empty() {
+        open(&mut w, "Outputs", &[]);
+        for (index, v) in &outputs {
+            let mut deps: Vec<usize> = v.depends_on.iter().map(|&r| index_of(info, r)).collect();
+            deps.sort_unstable();
+            let deps: Vec<String> = deps.iter().map(usize::to_string).collect();
+            empty(
+                &mut w,
+                "Unknown",
+                &[("index", index.to_string()), ("dependencies", deps.join(" "))],
+            );
+        }
+        close(&mut w, "Outputs");
+        // Every output has initial="calculated": all are initial unknowns; they may depend on any
+        // parameter or input, so `dependencies` is omitted (FMI 2.0 §2.2.8: "depends on all").
+        open(&mut w, "InitialUnknowns", &[]);
+        for (index, _) in &outputs {
+            empty(&mut w, "Unknown", &[("index", index.to_string())]);
+        }
+        close(&mut w, "InitialUnknowns");
+    }
+    close(&mut w, "ModelStructure");
+    close(&mut w, "fmiModelDescription");
+    let mut text = String::from_utf8(w.into_inner()).expect("UTF-8");
+    text.push('\n');
+    text
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::section::variables::INFO;
+
+    #[test]
+    fn structure_and_dependencies() {
+        let xml = model_description_xml(&INFO);
+        // Element order of fmi2ModelDescription.xsd.
+        let pos = |s: &str| xml.find(s).unwrap_or_else(|| panic!("{s} missing"));
+        assert!(pos("<CoSimulation") < pos("<UnitDefinitions"));
+        assert!(pos("<UnitDefinitions") < pos("<LogCategories"));
+        assert!(pos("<LogCategories") < pos("<DefaultExperiment"));
+        assert!(pos("<DefaultExperiment") < pos("<ModelVariables"));
+        assert!(pos("<ModelVariables") < pos("<ModelStructure"));
+        // x (index 4) has no direct feedthrough; F_x (index 10) depends on U, psi, phi.
+        assert!(xml.contains(r#"<Unknown index="4" dependencies=""/>"#), "{xml}");
+        assert!(xml.contains(r#"<Unknown index="10" dependencies="1 2 3"/>"#));
+        assert_eq!(xml.matches("<Unknown ").count(), 2 * 13);
+        // Unique value references per type.
+        let mut seen = std::collections::HashSet::new();
+        for v in INFO.variables {
+            assert!(seen.insert((v.vr, v.ty as u8)), "duplicate vr {}", v.vr);
+        }
+    }
+}
