@@ -13,3 +13,4 @@ pub mod solver;
 pub use fmi_sys;
 pub mod section;
 pub mod packaging;
+pub mod stability;

@@ -1,0 +1,401 @@
+//! `gallop-stability`: instability criterion, required damping and instability maps of the
+//! quasi-steady 3DOF iced-section model (seed Eqs. 14–24, §4.2, Fig. 8). See docs/stability.md.
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Instant;
+
+use clap::{Parser, ValueEnum};
+use indicatif::{ProgressBar, ProgressStyle};
+
+use icedsection::physics::{AeroTable, SectionParams};
+use icedsection::stability::plot::{write_plots, PlotData};
+use icedsection::stability::sweep::{self, SweepBy, SweepConfig};
+
+const DEFAULT_TABLE: &str = "iced_conductor_illustrative.csv";
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Dof {
+    X,
+    Y,
+    Theta,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum By {
+    /// Turn the wind around the section (ψ = α, θ0 = 0), as in the seed's Fig. 8.
+    Wind,
+    /// Turn the section in a fixed wind ψ (θ0 = ψ − α; the mass centre turns with the ice).
+    Section,
+}
+
+/// Galloping instability analysis of an iced cable section: seed criterion (damping only,
+/// Eqs. 14–24) and extended criterion (aerodynamic stiffness about the static equilibrium),
+/// swept over angle of attack × wind speed.
+#[derive(Debug, Parser)]
+#[command(name = "gallop-stability", version, about, long_about = None)]
+struct Cli {
+    /// Coefficient table (CSV: alpha_deg, CD, CL, CM [, Re]); default: the bundled illustrative
+    /// table.
+    #[arg(long, value_name = "FILE")]
+    table: Option<PathBuf>,
+    /// Mass per unit length m [kg/m].
+    #[arg(long, default_value_t = SectionParams::default().mass)]
+    m: f64,
+    /// Rotational inertia about the mass centre J [kg·m²/m].
+    #[arg(long = "J", alias = "j", default_value_t = SectionParams::default().inertia)]
+    inertia: f64,
+    /// Reference diameter D [m].
+    #[arg(long = "D", alias = "d", default_value_t = SectionParams::default().diameter)]
+    diameter: f64,
+    /// Air density ρ [kg/m³].
+    #[arg(long, default_value_t = SectionParams::default().air_density)]
+    rho: f64,
+    /// Kinematic viscosity ν [m²/s].
+    #[arg(long, default_value_t = SectionParams::default().kinematic_viscosity)]
+    nu: f64,
+    /// Natural frequency f_x [Hz].
+    #[arg(long = "f-x", default_value_t = SectionParams::default().frequency[0])]
+    f_x: f64,
+    /// Natural frequency f_y [Hz].
+    #[arg(long = "f-y", default_value_t = SectionParams::default().frequency[1])]
+    f_y: f64,
+    /// Natural frequency f_θ [Hz].
+    #[arg(long = "f-theta", default_value_t = SectionParams::default().frequency[2])]
+    f_theta: f64,
+    /// Structural damping ratio of every DOF [-].
+    #[arg(long, default_value_t = SectionParams::default().damping_ratio[0], allow_negative_numbers = true)]
+    zeta: f64,
+    /// Structural damping ratio ζ_x (overrides --zeta).
+    #[arg(long = "zeta-x", allow_negative_numbers = true)]
+    zeta_x: Option<f64>,
+    /// Structural damping ratio ζ_y (overrides --zeta).
+    #[arg(long = "zeta-y", allow_negative_numbers = true)]
+    zeta_y: Option<f64>,
+    /// Structural damping ratio ζ_θ (overrides --zeta).
+    #[arg(long = "zeta-theta", allow_negative_numbers = true)]
+    zeta_theta: Option<f64>,
+    /// Mass-centre eccentricity L_e [m].
+    #[arg(
+        long = "L-e",
+        alias = "le",
+        default_value_t = 0.0,
+        allow_negative_numbers = true
+    )]
+    l_e: f64,
+    /// Mass-centre angle γ0 [deg].
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    gamma0: f64,
+    /// Distance of the aerodynamic reference point R_δ [m].
+    #[arg(long = "R-delta", alias = "r-delta", default_value_t = SectionParams::default().r_delta, allow_negative_numbers = true)]
+    r_delta: f64,
+    /// Angle of the reference point δ from the upstream direction [deg].
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    delta: f64,
+    /// Locked DOFs, comma-separated (x, y, theta).
+    #[arg(long, value_enum, value_delimiter = ',')]
+    lock: Vec<Dof>,
+    /// How α is varied.
+    #[arg(long = "sweep-by", value_enum, default_value_t = By::Wind)]
+    sweep_by: By,
+    /// Wind direction ψ [deg] (with --sweep-by section).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    psi: f64,
+    /// Cable–wind angle ϕ [deg] (90 = wind normal to the cable).
+    #[arg(long, default_value_t = 90.0, allow_negative_numbers = true)]
+    phi: f64,
+    /// Angle-of-attack resolution over the full turn [deg].
+    #[arg(
+        long = "alpha-step",
+        default_value_t = 1.0,
+        allow_negative_numbers = true
+    )]
+    alpha_step: f64,
+    /// Wind speeds [m/s], comma-separated.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        allow_negative_numbers = true,
+        conflicts_with = "speed_range"
+    )]
+    speeds: Vec<f64>,
+    /// Wind speeds as START:STOP:COUNT (COUNT equally spaced values, ends included).
+    #[arg(long = "speed-range", value_name = "START:STOP:COUNT")]
+    speed_range: Option<String>,
+    /// Speed of the line plot and of the printed summary [m/s] (default: the largest).
+    #[arg(long = "plot-speed")]
+    plot_speed: Option<f64>,
+    /// Upper bound of the required-damping search.
+    #[arg(
+        long = "zeta-max",
+        default_value_t = 1.0,
+        allow_negative_numbers = true
+    )]
+    zeta_max: f64,
+    /// Skip the extended criterion.
+    #[arg(long = "no-extended")]
+    no_extended: bool,
+    /// Skip the required-damping bisections.
+    #[arg(long = "no-required")]
+    no_required: bool,
+    /// Do not write the PNG/SVG plot.
+    #[arg(long = "no-plot")]
+    no_plot: bool,
+    /// Output directory (stability.csv, stability_map.png, stability_map.svg, ranges.txt).
+    #[arg(long, short, default_value = "stability_out")]
+    out: PathBuf,
+    /// No progress bar and no summary on stdout.
+    #[arg(long, short)]
+    quiet: bool,
+}
+
+/// Parses `START:STOP:COUNT`.
+fn parse_range(s: &str) -> Result<Vec<f64>, String> {
+    let parts: Vec<&str> = s.split(':').collect();
+    if parts.len() != 3 {
+        return Err(format!(
+            "--speed-range '{s}' must be START:STOP:COUNT, e.g. 2:30:15"
+        ));
+    }
+    let start: f64 = parts[0]
+        .trim()
+        .parse()
+        .map_err(|_| format!("--speed-range: '{}' is not a number", parts[0]))?;
+    let stop: f64 = parts[1]
+        .trim()
+        .parse()
+        .map_err(|_| format!("--speed-range: '{}' is not a number", parts[1]))?;
+    let count: usize = parts[2]
+        .trim()
+        .parse()
+        .map_err(|_| format!("--speed-range: count '{}' is not a whole number", parts[2]))?;
+    if count == 0 {
+        return Err(format!("--speed-range '{s}' has no points (COUNT = 0)"));
+    }
+    if count > 1 && stop < start {
+        return Err(format!(
+            "--speed-range '{s}' is empty: STOP is smaller than START"
+        ));
+    }
+    Ok(if count == 1 {
+        vec![start]
+    } else {
+        (0..count)
+            .map(|i| start + (stop - start) * i as f64 / (count - 1) as f64)
+            .collect()
+    })
+}
+
+fn default_table() -> Result<PathBuf, String> {
+    let mut candidates = vec![Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fmu")
+        .join("resources")
+        .join(DEFAULT_TABLE)];
+    if let Ok(exe) = std::env::current_exe() {
+        if let Some(dir) = exe.parent() {
+            candidates.push(dir.join(DEFAULT_TABLE));
+            candidates.push(dir.join("resources").join(DEFAULT_TABLE));
+        }
+    }
+    candidates.into_iter().find(|p| p.is_file()).ok_or_else(|| {
+        format!("the bundled table {DEFAULT_TABLE} was not found; pass --table FILE")
+    })
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    let table_path = match &cli.table {
+        Some(p) => p.clone(),
+        None => default_table()?,
+    };
+    let table = AeroTable::from_file(&table_path).map_err(|e| e.to_string())?;
+    let mut locked = [false; 3];
+    for d in &cli.lock {
+        locked[*d as usize] = true;
+    }
+    let params = SectionParams {
+        mass: cli.m,
+        inertia: cli.inertia,
+        diameter: cli.diameter,
+        air_density: cli.rho,
+        kinematic_viscosity: cli.nu,
+        eccentricity: cli.l_e,
+        gamma0: cli.gamma0.to_radians(),
+        r_delta: cli.r_delta,
+        delta: cli.delta.to_radians(),
+        frequency: [cli.f_x, cli.f_y, cli.f_theta],
+        damping_ratio: [
+            cli.zeta_x.unwrap_or(cli.zeta),
+            cli.zeta_y.unwrap_or(cli.zeta),
+            cli.zeta_theta.unwrap_or(cli.zeta),
+        ],
+        locked,
+    };
+    params.validate().map_err(|e| e.to_string())?;
+    if locked.iter().all(|&l| l) {
+        return Err("all three degrees of freedom are locked: nothing to analyse".into());
+    }
+    if !(cli.alpha_step.is_finite() && cli.alpha_step > 0.0 && cli.alpha_step <= 360.0) {
+        return Err(format!(
+            "--alpha-step {} must be in (0, 360] degrees",
+            cli.alpha_step
+        ));
+    }
+    let n_alpha = (360.0 / cli.alpha_step).round().max(1.0) as usize;
+    if n_alpha > 3_600_000 {
+        return Err(format!("--alpha-step {} is too fine", cli.alpha_step));
+    }
+    let mut speeds = match &cli.speed_range {
+        Some(r) => parse_range(r)?,
+        None if cli.speeds.is_empty() => parse_range("2:30:15")?,
+        None => cli.speeds.clone(),
+    };
+    if let Some(u) = speeds.iter().find(|u| !(u.is_finite() && **u >= 0.0)) {
+        return Err(format!("wind speed {u} must be finite and >= 0"));
+    }
+    speeds.sort_by(f64::total_cmp);
+    speeds.dedup();
+    if !(cli.phi > 0.0 && cli.phi < 180.0) {
+        return Err(format!(
+            "--phi {} must be strictly between 0 and 180 degrees",
+            cli.phi
+        ));
+    }
+    if !(cli.zeta_max.is_finite() && cli.zeta_max > 0.0) {
+        return Err(format!(
+            "--zeta-max {} must be finite and > 0",
+            cli.zeta_max
+        ));
+    }
+    if !cli.psi.is_finite() {
+        return Err("--psi must be finite".into());
+    }
+    let cfg = SweepConfig {
+        params,
+        alpha_deg: sweep::full_turn(n_alpha),
+        speeds: speeds.clone(),
+        sweep_by: match cli.sweep_by {
+            By::Wind => SweepBy::Wind,
+            By::Section => SweepBy::Section,
+        },
+        psi: cli.psi.to_radians(),
+        phi: cli.phi.to_radians(),
+        extended: !cli.no_extended,
+        required_damping: !cli.no_required,
+        zeta_max: cli.zeta_max,
+        zeta_tol: 1e-6,
+    };
+    let plot_speed = match cli.plot_speed {
+        Some(u) => *speeds
+            .iter()
+            .min_by(|a, b| (*a - u).abs().total_cmp(&(*b - u).abs()))
+            .unwrap_or(&u),
+        None => speeds[speeds.len() - 1],
+    };
+
+    std::fs::create_dir_all(&cli.out)
+        .map_err(|e| format!("cannot create output directory {}: {e}", cli.out.display()))?;
+    let progress = if !cli.quiet && cfg.len() >= 2000 && std::io::stderr().is_terminal() {
+        let pb = ProgressBar::new(cfg.len() as u64);
+        pb.set_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} points  {elapsed} (eta {eta})")
+                .map_err(|e| e.to_string())?,
+        );
+        Some(pb)
+    } else {
+        None
+    };
+    let t0 = Instant::now();
+    let rows = sweep::run_sweep(&table, &cfg, progress.as_ref()).map_err(|e| e.to_string())?;
+    if let Some(pb) = &progress {
+        pb.finish_and_clear();
+    }
+    let elapsed = t0.elapsed();
+
+    let csv = cli.out.join("stability.csv");
+    sweep::write_csv(&csv, &rows).map_err(|e| format!("cannot write {}: {e}", csv.display()))?;
+    let report = sweep::report(&rows, &cfg);
+    let ranges = cli.out.join("ranges.txt");
+    std::fs::write(&ranges, &report)
+        .map_err(|e| format!("cannot write {}: {e}", ranges.display()))?;
+    if !cli.no_plot {
+        let data = PlotData {
+            rows: &rows,
+            speeds: &speeds,
+            line_speed: plot_speed,
+            title: format!(
+                "Instability map, table {}",
+                table_path
+                    .file_name()
+                    .map(|f| f.to_string_lossy().into_owned())
+                    .unwrap_or_default()
+            ),
+        };
+        write_plots(
+            &data,
+            &cli.out.join("stability_map.png"),
+            &cli.out.join("stability_map.svg"),
+        )?;
+    }
+    if !cli.quiet {
+        println!(
+            "{} points ({} angles x {} speeds) in {:.3} s; table {}",
+            cfg.len(),
+            n_alpha,
+            speeds.len(),
+            elapsed.as_secs_f64(),
+            table_path.display()
+        );
+        let r = sweep::rows_at_speed(&rows, plot_speed);
+        println!(
+            "{}",
+            sweep::format_ranges(&sweep::unstable_ranges(
+                &r,
+                icedsection::stability::Criterion::Seed
+            ))
+        );
+        print!("{report}");
+        println!("wrote {}", cli.out.display());
+    }
+    Ok(())
+}
+
+fn main() -> ExitCode {
+    // Any unexpected panic still ends with one line and a non-zero code, no backtrace.
+    std::panic::set_hook(Box::new(|info| {
+        let msg = info
+            .payload()
+            .downcast_ref::<&str>()
+            .map(|s| s.to_string())
+            .or_else(|| info.payload().downcast_ref::<String>().cloned())
+            .unwrap_or_else(|| "unknown".into());
+        eprintln!(
+            "error: internal error: {}",
+            msg.lines().next().unwrap_or("")
+        );
+    }));
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
+                let _ = e.print();
+                return ExitCode::SUCCESS;
+            }
+            let text = e.render().to_string();
+            let line = text
+                .lines()
+                .find(|l| !l.trim().is_empty())
+                .unwrap_or("error: invalid arguments");
+            eprintln!("{line}");
+            return ExitCode::from(2);
+        }
+    };
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {}", e.lines().next().unwrap_or(&e));
+            ExitCode::from(1)
+        }
+    }
+}

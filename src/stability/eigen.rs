@@ -1,0 +1,99 @@
+//! Eigenvalues of the state matrix (seed Eq. 20), modal frequencies and damping ratios.
+
+use nalgebra::{Complex, DMatrix};
+
+use super::StabilityError;
+
+/// One eigenvalue λ of the state matrix and the modal quantities derived from it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mode {
+    /// λ [rad/s].
+    pub eigenvalue: Complex<f64>,
+    /// Damped frequency |Im λ| / 2π [Hz] (0 for a real eigenvalue).
+    pub frequency_hz: f64,
+    /// Damping ratio ζ = −Re λ / |λ| (1 or −1 for a real eigenvalue, 0 for λ = 0).
+    pub damping_ratio: f64,
+}
+
+impl Mode {
+    pub fn from_eigenvalue(eigenvalue: Complex<f64>) -> Self {
+        let modulus = eigenvalue.norm();
+        Self {
+            eigenvalue,
+            frequency_hz: eigenvalue.im.abs() / std::f64::consts::TAU,
+            damping_ratio: if modulus > 0.0 {
+                -eigenvalue.re / modulus
+            } else {
+                0.0
+            },
+        }
+    }
+
+    /// True when λ is real (within round-off of the eigenvalue solver).
+    pub fn is_real(&self) -> bool {
+        self.eigenvalue.im.abs() <= 1e-9 * self.eigenvalue.norm()
+    }
+}
+
+/// Eigenvalues of a real square matrix (real Schur form, at most 10 000 QR iterations).
+pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex<f64>>, StabilityError> {
+    if a.iter().any(|v| !v.is_finite()) {
+        return Err(StabilityError::Singular(
+            "state matrix has non-finite entries".into(),
+        ));
+    }
+    let schur = nalgebra::linalg::Schur::try_new(a.clone(), f64::EPSILON, 10_000)
+        .ok_or_else(|| StabilityError::Singular("eigenvalue iteration did not converge".into()))?;
+    Ok(schur.complex_eigenvalues().iter().copied().collect())
+}
+
+/// Modes of the state matrix, one per eigenvalue, sorted by damping ratio (least damped first).
+/// `scale` multiplies the eigenvalues (the time scale of a balanced matrix, see
+/// [`super::linearise::ReducedModel::scaled_state_matrix`]).
+pub fn modes(a: &DMatrix<f64>, scale: f64) -> Result<Vec<Mode>, StabilityError> {
+    let mut m: Vec<Mode> = eigenvalues(a)?
+        .into_iter()
+        .map(|l| Mode::from_eigenvalue(l * scale))
+        .collect();
+    m.sort_by(|a, b| {
+        a.damping_ratio
+            .total_cmp(&b.damping_ratio)
+            .then(b.eigenvalue.re.total_cmp(&a.eigenvalue.re))
+    });
+    Ok(m)
+}
+
+/// Characteristic polynomial det(λI − A) = λⁿ + c₁λⁿ⁻¹ + … + cₙ by Faddeev–LeVerrier:
+/// M₁ = I, c_k = −tr(A M_k)/k, M_{k+1} = A M_k + c_k I. Returns [1, c₁, …, cₙ].
+pub fn characteristic_polynomial(a: &DMatrix<f64>) -> Vec<f64> {
+    let n = a.nrows();
+    let mut coeffs = Vec::with_capacity(n + 1);
+    coeffs.push(1.0);
+    let mut m = DMatrix::<f64>::identity(n, n);
+    for k in 1..=n {
+        let am = a * &m;
+        let c = -am.trace() / k as f64;
+        coeffs.push(c);
+        if k < n {
+            m = am;
+            for i in 0..n {
+                m[(i, i)] += c;
+            }
+        }
+    }
+    coeffs
+}
+
+/// Characteristic polynomial from the eigenvalues: ∏(λ − λ_i), coefficients [1, c₁, …, cₙ].
+pub fn polynomial_from_roots(roots: &[Complex<f64>]) -> Vec<f64> {
+    let mut p = vec![Complex::new(1.0, 0.0)];
+    for &r in roots {
+        let mut next = vec![Complex::new(0.0, 0.0); p.len() + 1];
+        for (i, &c) in p.iter().enumerate() {
+            next[i] += c;
+            next[i + 1] -= c * r;
+        }
+        p = next;
+    }
+    p.into_iter().map(|c| c.re).collect()
+}

@@ -1,0 +1,387 @@
+//! Exact linearisation of the quasi-steady loads and of the equations of motion.
+//!
+//! The derivatives are the analytic chain rule through exactly the quantities that
+//! [`aero_loads`] computes (seed Eqs. 1–2 and 11–13 in this crate's conventions):
+//!
+//! ```text
+//! U_p  = U sin ϕ − ẋ cos ψ − ẏ sin ψ − R_δ θ̇ sin δ         U_PR = ẋ sin ψ − ẏ cos ψ + R_δ θ̇ cos δ
+//! U_R² = (U cos ϕ)² + U_p² + U_PR²                         β = atan2(U_PR, U_p)
+//! α    = ψ + β − θ                                          Re = U_R D / ν
+//! q    = ½ ρ U_R² D
+//! F_x  = q (C_D cos(ψ+β) − C_L sin(ψ+β))   F_y = q (C_D sin(ψ+β) + C_L cos(ψ+β))   M = q D C_M
+//! ```
+//!
+//! so that, for v = (ẋ, ẏ, θ̇),
+//!
+//! ```text
+//! ∂β/∂v   = (U_p ∂U_PR/∂v − U_PR ∂U_p/∂v) / U_NR²      ∂U_R/∂v = (U_p ∂U_p/∂v + U_PR ∂U_PR/∂v) / U_R
+//! ∂C/∂v   = C'(α) ∂β/∂v + ∂C/∂Re · (D/ν) ∂U_R/∂v       (Macdonald & Larose 2006, unified approach)
+//! ∂F_x/∂v = ρ D U_R ∂U_R/∂v (C_D c − C_L s) + q (∂C_D/∂v c − ∂C_L/∂v s) − q (C_D s + C_L c) ∂β/∂v
+//! ```
+//!
+//! and similarly for F_y and M. The aerodynamic damping matrix is C_a = −∂F/∂v at rest
+//! (seed Eq. 15); the θ̇ column enters through the reference point (R_δ, δ). The only position
+//! the loads depend on is θ, through α (∂α/∂θ = −1), which gives the aerodynamic stiffness
+//! K_a = −∂F/∂q used by the extended criterion. The coefficient tables of this crate have no
+//! cable–wind-angle (ϕ) axis, so there is no ∂C/∂ϕ term; ϕ enters only through U_R.
+
+use nalgebra::Matrix3;
+
+use crate::physics::aero_table::AeroTable;
+use crate::physics::aerodynamics::{aero_loads, AeroLoads, Wind};
+use crate::physics::dynamics::mass_matrix;
+use crate::physics::params::{SectionParams, THETA};
+
+use super::StabilityError;
+
+/// Loads at one state together with their exact first derivatives.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AeroDerivatives {
+    /// The loads themselves, exactly as [`aero_loads`] returns them.
+    pub loads: AeroLoads,
+    /// ∂F_i/∂v_j with F = (F_x, F_y, M_θ) and v = (ẋ, ẏ, θ̇).
+    pub d_velocity: [[f64; 3]; 3],
+    /// ∂F_i/∂θ (through α = ψ + β − θ); the loads do not depend on x or y.
+    pub d_theta: [f64; 3],
+}
+
+impl AeroDerivatives {
+    /// Aerodynamic damping matrix C_a = −∂F/∂(ẋ, ẏ, θ̇) (seed Eq. 15).
+    pub fn damping(&self) -> Matrix3<f64> {
+        Matrix3::from_fn(|i, j| -self.d_velocity[i][j])
+    }
+
+    /// Aerodynamic stiffness K_a = −∂F/∂(x, y, θ): only its θ column is non-zero.
+    pub fn stiffness(&self) -> Matrix3<f64> {
+        Matrix3::from_fn(|i, j| if j == THETA { -self.d_theta[i] } else { 0.0 })
+    }
+}
+
+/// Exact derivatives of [`aero_loads`] at (θ, v).
+///
+/// At a relative in-plane speed of zero the loads are not differentiable unless they vanish
+/// (U = 0, no axial flow): that limit gives zero derivatives, any other case is an error.
+pub fn aero_derivatives(
+    p: &SectionParams,
+    table: &AeroTable,
+    wind: &Wind,
+    theta: f64,
+    velocity: [f64; 3],
+) -> Result<AeroDerivatives, StabilityError> {
+    let loads = aero_loads(p, table, wind, theta, velocity);
+    let f = loads.flow;
+    let un2 = f.u_p * f.u_p + f.u_pr * f.u_pr;
+    if un2 == 0.0 {
+        if f.u_rel == 0.0 {
+            return Ok(AeroDerivatives {
+                loads,
+                d_velocity: [[0.0; 3]; 3],
+                d_theta: [0.0; 3],
+            });
+        }
+        return Err(StabilityError::Singular(
+            "the in-plane relative wind is zero (ϕ = 0° or 180°): the loads are not differentiable"
+                .into(),
+        ));
+    }
+    let (s_psi, c_psi) = wind.psi.sin_cos();
+    let (s_delta, c_delta) = p.delta.sin_cos();
+    // Partial derivatives of U_p and U_PR with respect to (ẋ, ẏ, θ̇) (Eqs. 1–2).
+    let d_up = [-c_psi, -s_psi, -p.r_delta * s_delta];
+    let d_upr = [s_psi, -c_psi, p.r_delta * c_delta];
+    let c = loads.coeffs;
+    let q = 0.5 * p.air_density * f.u_rel * f.u_rel * p.diameter;
+    let (s, co) = (wind.psi + f.beta).sin_cos();
+    let dir_x = c.cd * co - c.cl * s;
+    let dir_y = c.cd * s + c.cl * co;
+    let re_per_u = p.diameter / p.kinematic_viscosity;
+    let mut d_velocity = [[0.0; 3]; 3];
+    for j in 0..3 {
+        let d_beta = (f.u_p * d_upr[j] - f.u_pr * d_up[j]) / un2;
+        let d_ur = (f.u_p * d_up[j] + f.u_pr * d_upr[j]) / f.u_rel;
+        let d_q = p.air_density * p.diameter * f.u_rel * d_ur;
+        let d_re = re_per_u * d_ur;
+        // dα/dv = dβ/dv; dC/dv = C' dβ/dv + C_Re dRe/dv.
+        let d_cd = c.dcd_dalpha * d_beta + c.dcd_dre * d_re;
+        let d_cl = c.dcl_dalpha * d_beta + c.dcl_dre * d_re;
+        let d_cm = c.dcm_dalpha * d_beta + c.dcm_dre * d_re;
+        d_velocity[0][j] = d_q * dir_x + q * (d_cd * co - d_cl * s) - q * dir_y * d_beta;
+        d_velocity[1][j] = d_q * dir_y + q * (d_cd * s + d_cl * co) + q * dir_x * d_beta;
+        d_velocity[2][j] = p.diameter * (d_q * c.cm + q * d_cm);
+    }
+    // ∂α/∂θ = −1, nothing else depends on θ.
+    let d_theta = [
+        -q * (c.dcd_dalpha * co - c.dcl_dalpha * s),
+        -q * (c.dcd_dalpha * s + c.dcl_dalpha * co),
+        -q * p.diameter * c.dcm_dalpha,
+    ];
+    Ok(AeroDerivatives {
+        loads,
+        d_velocity,
+        d_theta,
+    })
+}
+
+/// Which linearisation the stability verdict is based on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Criterion {
+    /// The seed's criterion (Eqs. 14–24): section at rest at its reference orientation, the static
+    /// wind load ignored (F_Z = 0), only the aerodynamic damping C_a linearised.
+    Seed,
+    /// Full linearisation of the equations of motion about the static equilibrium under the mean
+    /// wind: C_a and the aerodynamic stiffness K_a (α changes with θ), i.e. the Jacobian of
+    /// [`crate::physics::state_derivative`] at the equilibrium.
+    Extended,
+}
+
+impl Criterion {
+    pub fn name(self) -> &'static str {
+        match self {
+            Criterion::Seed => "seed",
+            Criterion::Extended => "extended",
+        }
+    }
+}
+
+/// Where the section is linearised: the wind and the section's unloaded orientation θ0
+/// (mean angle of attack at rest α0 = ψ − θ0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OperatingPoint {
+    pub wind: Wind,
+    /// Orientation of the unloaded section [rad]: the spring k_θ is relaxed at θ = θ0.
+    pub theta0: f64,
+}
+
+impl OperatingPoint {
+    /// Mean angle of attack of the section at rest, α0 = ψ − θ0.
+    pub fn alpha0(&self) -> f64 {
+        self.wind.psi - self.theta0
+    }
+}
+
+/// Static equilibrium under the mean wind: K (q − q0) = F(q, 0), q0 = (0, 0, θ0).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Equilibrium {
+    /// q* = (x*, y*, θ*).
+    pub position: [f64; 3],
+    /// Newton iterations used on the moment balance.
+    pub iterations: usize,
+}
+
+/// Solves the static equilibrium with Newton's method on the moment balance
+/// g(θ) = k_θ (θ − θ0) − M_θ(θ) = 0, g'(θ) = k_θ − ∂M_θ/∂θ (F does not depend on x, y, so
+/// x* = F_x(θ*)/k_x and y* = F_y(θ*)/k_y follow). Locked DOFs stay at their reference value.
+pub fn static_equilibrium(
+    p: &SectionParams,
+    table: &AeroTable,
+    op: &OperatingPoint,
+) -> Result<Equilibrium, StabilityError> {
+    let k = p.stiffness();
+    let mut theta = op.theta0;
+    let mut iterations = 0;
+    if !p.locked[THETA] {
+        let mut converged = false;
+        for it in 1..=100 {
+            iterations = it;
+            let d = aero_derivatives(p, table, &op.wind, theta, [0.0; 3])?;
+            let g = k[THETA] * (theta - op.theta0) - d.loads.load[THETA];
+            let dg = k[THETA] - d.d_theta[THETA];
+            if !(g.is_finite() && dg.is_finite()) || dg == 0.0 {
+                break;
+            }
+            // Damped Newton step, limited to 0.1 rad per iteration.
+            let step = (g / dg).clamp(-0.1, 0.1);
+            theta -= step;
+            if step.abs() <= 1e-14 * (1.0 + theta.abs()) {
+                converged = true;
+                break;
+            }
+        }
+        if !converged {
+            return Err(StabilityError::NoEquilibrium {
+                alpha_deg: op.alpha0().to_degrees(),
+                speed: op.wind.speed,
+            });
+        }
+    }
+    let loads = aero_loads(p, table, &op.wind, theta, [0.0; 3]).load;
+    let mut position = [0.0, 0.0, theta];
+    for i in 0..2 {
+        if !p.locked[i] {
+            position[i] = loads[i] / k[i];
+        }
+    }
+    Ok(Equilibrium {
+        position,
+        iterations,
+    })
+}
+
+/// The linearised equations M q̈ + (C_s + C_a) q̇ + (K + K_a) q = 0 restricted to the free DOFs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LinearModel {
+    pub criterion: Criterion,
+    /// Indices of the free DOFs (0 = x, 1 = y, 2 = θ).
+    pub free: Vec<usize>,
+    /// Mass matrix M(θ) of Eqs. (8)–(10) at the linearisation point (full 3×3).
+    pub mass: Matrix3<f64>,
+    /// Structural stiffness K = diag(k_x, k_y, k_θ).
+    pub stiffness: Matrix3<f64>,
+    /// Aerodynamic stiffness K_a (zero for the seed criterion).
+    pub aero_stiffness: Matrix3<f64>,
+    /// Aerodynamic damping C_a (seed Eq. 15).
+    pub aero_damping: Matrix3<f64>,
+    /// Structural damping per unit damping ratio: C_s = diag(ζ_i · unit_damping_i) (seed Eq. 16).
+    pub unit_damping: [f64; 3],
+    /// Structural damping ratios the model was built with.
+    pub damping_ratio: [f64; 3],
+    /// Linearisation point (θ = θ0 at rest for the seed criterion, the equilibrium otherwise).
+    pub position: [f64; 3],
+    /// Time scale used to balance the state matrix (largest natural angular frequency).
+    pub omega_ref: f64,
+    /// Loads and derivatives at the linearisation point.
+    pub aero: AeroDerivatives,
+}
+
+impl LinearModel {
+    /// Linearises the section at `op` for the given criterion.
+    pub fn new(
+        p: &SectionParams,
+        table: &AeroTable,
+        op: &OperatingPoint,
+        criterion: Criterion,
+    ) -> Result<Self, StabilityError> {
+        p.validate()
+            .map_err(|e| StabilityError::Parameter(e.to_string()))?;
+        let free: Vec<usize> = (0..3).filter(|&i| !p.locked[i]).collect();
+        if free.is_empty() {
+            return Err(StabilityError::Parameter(
+                "all three degrees of freedom are locked".into(),
+            ));
+        }
+        let position = match criterion {
+            Criterion::Seed => [0.0, 0.0, op.theta0],
+            Criterion::Extended => static_equilibrium(p, table, op)?.position,
+        };
+        let aero = aero_derivatives(p, table, &op.wind, position[THETA], [0.0; 3])?;
+        let aero_stiffness = match criterion {
+            Criterion::Seed => Matrix3::zeros(),
+            Criterion::Extended => aero.stiffness(),
+        };
+        let w = p.omega();
+        let unit_damping = [
+            2.0 * p.mass * w[0],
+            2.0 * p.mass * w[1],
+            2.0 * p.inertia * w[2],
+        ];
+        let omega_ref = free.iter().map(|&i| w[i]).fold(0.0, f64::max);
+        Ok(Self {
+            criterion,
+            free,
+            mass: mass_matrix(p, position[THETA]),
+            stiffness: Matrix3::from_diagonal(&p.stiffness().into()),
+            aero_stiffness,
+            aero_damping: aero.damping(),
+            unit_damping,
+            damping_ratio: p.damping_ratio,
+            position,
+            omega_ref,
+            aero,
+        })
+    }
+
+    /// Number of first-order states, 2 × (number of free DOFs).
+    pub fn order(&self) -> usize {
+        2 * self.free.len()
+    }
+
+    /// Total damping C_s + C_a (seed Eq. 16) for structural damping ratios `zeta`.
+    pub fn total_damping(&self, zeta: [f64; 3]) -> Matrix3<f64> {
+        let mut c = self.aero_damping;
+        for i in 0..3 {
+            c[(i, i)] += zeta[i] * self.unit_damping[i];
+        }
+        c
+    }
+
+    /// Precomputes the reduced blocks M_ff⁻¹(K + K_a)_ff, M_ff⁻¹ C_a,ff and M_ff⁻¹ diag(unit C_s),
+    /// from which state matrices for any damping ratio are assembled cheaply.
+    pub fn reduced(&self) -> Result<ReducedModel, StabilityError> {
+        let n = self.free.len();
+        let pick = |m: &Matrix3<f64>| {
+            nalgebra::DMatrix::from_fn(n, n, |i, j| m[(self.free[i], self.free[j])])
+        };
+        let m = pick(&self.mass);
+        let m_inv = m
+            .cholesky()
+            .ok_or_else(|| StabilityError::Singular("mass matrix is not positive definite".into()))?
+            .inverse();
+        let k = pick(&(self.stiffness + self.aero_stiffness));
+        let ca = pick(&self.aero_damping);
+        let unit = nalgebra::DMatrix::from_fn(n, n, |i, j| {
+            if i == j {
+                self.unit_damping[self.free[i]]
+            } else {
+                0.0
+            }
+        });
+        Ok(ReducedModel {
+            free: self.free.clone(),
+            stiffness: &m_inv * k,
+            aero_damping: &m_inv * ca,
+            unit_damping: &m_inv * unit,
+            damping_ratio: self.damping_ratio,
+            omega_ref: if self.omega_ref > 0.0 {
+                self.omega_ref
+            } else {
+                1.0
+            },
+        })
+    }
+
+    /// State matrix [[0, I], [−M⁻¹(K + K_a), −M⁻¹(C_s + C_a)]] of the free DOFs, in physical
+    /// time (eigenvalues in rad/s), for the model's own damping ratios.
+    pub fn state_matrix(&self) -> Result<nalgebra::DMatrix<f64>, StabilityError> {
+        let r = self.reduced()?;
+        Ok(r.state_matrix(r.damping_ratio, 1.0))
+    }
+}
+
+/// Free-DOF blocks of the linear model, already multiplied by M_ff⁻¹.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReducedModel {
+    pub free: Vec<usize>,
+    /// M⁻¹(K + K_a).
+    pub stiffness: nalgebra::DMatrix<f64>,
+    /// M⁻¹ C_a.
+    pub aero_damping: nalgebra::DMatrix<f64>,
+    /// M⁻¹ diag(2 m ω_x, 2 m ω_y, 2 J ω_θ) (structural damping per unit damping ratio).
+    pub unit_damping: nalgebra::DMatrix<f64>,
+    pub damping_ratio: [f64; 3],
+    /// Time scale s used by [`ReducedModel::scaled_state_matrix`].
+    pub omega_ref: f64,
+}
+
+impl ReducedModel {
+    /// State matrix for damping ratios `zeta` (full 3-vector, locked entries ignored) in the time
+    /// scale τ = s·t: A/s = [[0, I], [−M⁻¹K/s², −M⁻¹C/s]] acting on (q, q̇/s). Its eigenvalues are
+    /// λ/s. `s = 1` gives the physical state matrix.
+    pub fn state_matrix(&self, zeta: [f64; 3], s: f64) -> nalgebra::DMatrix<f64> {
+        let n = self.free.len();
+        let mut a = nalgebra::DMatrix::zeros(2 * n, 2 * n);
+        for i in 0..n {
+            a[(i, n + i)] = 1.0;
+            for j in 0..n {
+                a[(n + i, j)] = -self.stiffness[(i, j)] / (s * s);
+                let c = self.aero_damping[(i, j)] + self.unit_damping[(i, j)] * zeta[self.free[j]];
+                a[(n + i, n + j)] = -c / s;
+            }
+        }
+        a
+    }
+
+    /// The balanced state matrix (s = ω_ref) used for eigenvalues and Routh–Hurwitz.
+    pub fn scaled_state_matrix(&self, zeta: [f64; 3]) -> nalgebra::DMatrix<f64> {
+        self.state_matrix(zeta, self.omega_ref)
+    }
+}

@@ -1,0 +1,358 @@
+//! Exact linearisation (seed Eq. 15) against finite differences of the very functions the FMU
+//! integrates, and the closed forms of Den Hartog, Davenport and Macdonald & Larose (2006).
+
+use std::f64::consts::FRAC_PI_2;
+use std::path::Path;
+
+use icedsection::physics::dynamics::state_derivative;
+use icedsection::physics::{aero_loads, AeroTable, SectionParams, Wind};
+use icedsection::stability::linearise::static_equilibrium;
+use icedsection::stability::{aero_derivatives, Criterion, LinearModel, OperatingPoint};
+
+/// Smooth synthetic table; with `re_blocks` the coefficients also depend on Re (one full-turn
+/// block per Reynolds number, scaled differently so that dC/dRe ≠ 0).
+fn table(re_blocks: &[f64]) -> AeroTable {
+    let mut s = String::from(if re_blocks.is_empty() {
+        "alpha_deg,CD,CL,CM\n"
+    } else {
+        "alpha_deg,Re,CD,CL,CM\n"
+    });
+    let blocks: Vec<Option<f64>> = if re_blocks.is_empty() {
+        vec![None]
+    } else {
+        re_blocks.iter().map(|&r| Some(r)).collect()
+    };
+    for (k, re) in blocks.iter().enumerate() {
+        let g = 1.0 + 0.15 * k as f64;
+        for i in 0..72 {
+            let a = (5.0 * i as f64).to_radians();
+            let cd = g * (1.1 + 0.3 * (2.0 * a).cos() + 0.05 * a.sin());
+            let cl = g * (-0.6 * (2.0 * a).sin() + 0.2 * a.cos() + 0.1 * (3.0 * a).sin());
+            let cm = 0.08 * (2.0 * a).sin() * g - 0.02 * a.cos();
+            match re {
+                Some(r) => s.push_str(&format!("{},{r},{cd},{cl},{cm}\n", 5 * i)),
+                None => s.push_str(&format!("{},{cd},{cl},{cm}\n", 5 * i)),
+            }
+        }
+    }
+    AeroTable::parse(&s, Path::new("synthetic.csv")).unwrap()
+}
+
+fn params() -> SectionParams {
+    SectionParams {
+        eccentricity: 0.008,
+        gamma0: 0.6,
+        r_delta: 0.02,
+        delta: 0.4,
+        inertia: 4.0e-3,
+        ..Default::default()
+    }
+}
+
+fn fd_velocity(
+    p: &SectionParams,
+    t: &AeroTable,
+    w: &Wind,
+    theta: f64,
+    v: [f64; 3],
+) -> [[f64; 3]; 3] {
+    let mut d = [[0.0; 3]; 3];
+    for j in 0..3 {
+        let h = 1e-6;
+        let mut vp = v;
+        let mut vm = v;
+        vp[j] += h;
+        vm[j] -= h;
+        let fp = aero_loads(p, t, w, theta, vp).load;
+        let fm = aero_loads(p, t, w, theta, vm).load;
+        for i in 0..3 {
+            d[i][j] = (fp[i] - fm[i]) / (2.0 * h);
+        }
+    }
+    d
+}
+
+fn max_abs(m: &[[f64; 3]; 3]) -> f64 {
+    m.iter().flatten().fold(0.0f64, |a, v| a.max(v.abs()))
+}
+
+#[test]
+fn aerodynamic_damping_matches_central_differences_with_and_without_reynolds_axis() {
+    let p = params();
+    for t in [table(&[]), table(&[8e3, 2.5e4, 6e4])] {
+        for (psi_deg, phi_deg, speed, theta) in [
+            (0.0, 90.0, 12.0, 0.0),
+            (37.0, 90.0, 8.0, 0.1),
+            (-120.0, 70.0, 15.0, -0.3),
+            (200.0, 55.0, 20.0, 0.05),
+        ] {
+            let w = Wind {
+                speed,
+                psi: f64::to_radians(psi_deg),
+                phi: f64::to_radians(phi_deg),
+            };
+            // At rest and at a moving state (the derivatives hold anywhere).
+            for v in [[0.0; 3], [0.3, -0.2, 1.5]] {
+                let exact = aero_derivatives(&p, &t, &w, theta, v).unwrap();
+                let fd = fd_velocity(&p, &t, &w, theta, v);
+                let scale = max_abs(&fd);
+                for i in 0..3 {
+                    for j in 0..3 {
+                        let e = (exact.d_velocity[i][j] - fd[i][j]).abs();
+                        assert!(
+                            e <= 1e-6 * scale,
+                            "dF{i}/dv{j}: exact {} fd {} (psi {psi_deg}, Re axis {})",
+                            exact.d_velocity[i][j],
+                            fd[i][j],
+                            t.has_reynolds_axis()
+                        );
+                    }
+                }
+                // θ derivative (through α).
+                let h = 1e-6;
+                let fp = aero_loads(&p, &t, &w, theta + h, v).load;
+                let fm = aero_loads(&p, &t, &w, theta - h, v).load;
+                for i in 0..3 {
+                    let fd = (fp[i] - fm[i]) / (2.0 * h);
+                    assert!((exact.d_theta[i] - fd).abs() <= 1e-6 * (scale + fd.abs()));
+                }
+                assert_eq!(exact.loads, aero_loads(&p, &t, &w, theta, v));
+            }
+        }
+    }
+}
+
+#[test]
+fn reynolds_terms_are_present_and_matter() {
+    // The Re derivative of the unified approach changes C_xx: without it the FD check fails.
+    let p = params();
+    let t = table(&[8e3, 2.5e4, 6e4]);
+    let w = Wind {
+        speed: 12.0,
+        psi: 0.0,
+        phi: FRAC_PI_2,
+    };
+    let d = aero_derivatives(&p, &t, &w, 0.0, [0.0; 3]).unwrap();
+    let c = d.loads.coeffs;
+    assert!(c.dcd_dre.abs() > 0.0);
+    let q = 0.5 * p.air_density * 144.0 * p.diameter;
+    let re = d.loads.reynolds;
+    // −∂F_x/∂ẋ = ρUD C_D + ½ρU²D (∂C_D/∂Re)(Re/U) (Macdonald & Larose 2006).
+    let expected = p.air_density * 12.0 * p.diameter * c.cd + q * c.dcd_dre * re / 12.0;
+    assert!((-d.d_velocity[0][0] - expected).abs() < 1e-12 * expected.abs());
+    assert!((c.dcd_dre * re / 12.0 * q).abs() > 1e-3 * expected.abs());
+}
+
+#[test]
+fn closed_forms_den_hartog_davenport_and_two_dof_off_diagonals() {
+    // ψ = 0, ϕ = 90°, no Re axis, reference point at the rotation centre for the θ̇ column check.
+    let p = SectionParams {
+        r_delta: 0.0,
+        ..Default::default()
+    };
+    let t = table(&[]);
+    for alpha_deg in [0.0, 25.0, 40.0, 95.0, 176.0, 300.0] {
+        let w = Wind {
+            speed: 14.0,
+            psi: 0.0,
+            phi: FRAC_PI_2,
+        };
+        // α0 = ψ − θ0.
+        let theta0 = -f64::to_radians(alpha_deg);
+        let d = aero_derivatives(&p, &t, &w, theta0, [0.0; 3]).unwrap();
+        let c = t.eval(f64::to_radians(alpha_deg), d.loads.reynolds);
+        let ca = d.damping();
+        let h = 0.5 * p.air_density * w.speed * p.diameter;
+        let tol = 1e-12 * h * 10.0;
+        // Den Hartog: C_yy = ½ρUD(C_D + C_L').
+        assert!((ca[(1, 1)] - h * (c.cd + c.dcl_dalpha)).abs() < tol);
+        // Along-wind (Davenport): C_xx = ρUD C_D.
+        assert!((ca[(0, 0)] - 2.0 * h * c.cd).abs() < tol);
+        // Macdonald & Larose 2DOF off-diagonals in our conventions (lift 90° CCW from the wind):
+        // C_xy = ½ρUD(C_D' − C_L), C_yx = ½ρUD(2 C_L).
+        assert!((ca[(0, 1)] - h * (c.dcd_dalpha - c.cl)).abs() < tol);
+        assert!((ca[(1, 0)] - h * 2.0 * c.cl).abs() < tol);
+        // Moment row: C_θx = ρUD² C_M, C_θy = ½ρUD² C_M'.
+        assert!((ca[(2, 0)] - 2.0 * h * p.diameter * c.cm).abs() < tol);
+        assert!((ca[(2, 1)] - h * p.diameter * c.dcm_dalpha).abs() < tol);
+        // With R_δ = 0 the θ̇ column vanishes.
+        for i in 0..3 {
+            assert_eq!(ca[(i, 2)], 0.0);
+        }
+    }
+}
+
+#[test]
+fn theta_dot_column_is_the_translation_of_the_reference_point() {
+    // θ̇ moves the reference point like a translation (ẋ, ẏ) = R_δ θ̇ (sin δ, −cos δ) for ψ = 0,
+    // so the θ̇ column of ∂F/∂v is R_δ (sin δ ∂F/∂ẋ − cos δ ∂F/∂ẏ).
+    let p = params();
+    let t = table(&[]);
+    let w = Wind {
+        speed: 11.0,
+        psi: 0.0,
+        phi: FRAC_PI_2,
+    };
+    let d = aero_derivatives(&p, &t, &w, 0.2, [0.0; 3]).unwrap();
+    let (s, c) = p.delta.sin_cos();
+    for i in 0..3 {
+        let expected = p.r_delta * (s * d.d_velocity[i][0] - c * d.d_velocity[i][1]);
+        assert!((d.d_velocity[i][2] - expected).abs() < 1e-12 * (1.0 + expected.abs()));
+    }
+    assert!(d.d_velocity[1][2].abs() > 1e-6);
+}
+
+/// Central-difference Jacobian of the FMU's right-hand side, restricted to the free DOFs.
+fn fd_jacobian(
+    p: &SectionParams,
+    t: &AeroTable,
+    w: &Wind,
+    s0: [f64; 6],
+    free: &[usize],
+) -> Vec<Vec<f64>> {
+    let idx: Vec<usize> = free
+        .iter()
+        .copied()
+        .chain(free.iter().map(|i| i + 3))
+        .collect();
+    let n = idx.len();
+    let mut j = vec![vec![0.0; n]; n];
+    for (c, &k) in idx.iter().enumerate() {
+        let h = 1e-6 * (1.0 + s0[k].abs());
+        let mut sp = s0;
+        let mut sm = s0;
+        sp[k] += h;
+        sm[k] -= h;
+        let fp = state_derivative(p, t, w, &sp).unwrap();
+        let fm = state_derivative(p, t, w, &sm).unwrap();
+        for (r, &i) in idx.iter().enumerate() {
+            j[r][c] = (fp[i] - fm[i]) / (2.0 * h);
+        }
+    }
+    j
+}
+
+fn assert_close(a: &nalgebra::DMatrix<f64>, b: &[Vec<f64>], rel: f64) {
+    let n = a.nrows();
+    let half = n / 2;
+    // Compare block by block (stiffness and damping blocks differ by orders of magnitude).
+    for (r0, c0) in [(0, 0), (0, half), (half, 0), (half, half)] {
+        let mut scale = 0.0f64;
+        for i in 0..half {
+            for j in 0..half {
+                scale = scale.max(a[(r0 + i, c0 + j)].abs());
+            }
+        }
+        for i in 0..half {
+            for j in 0..half {
+                let (x, y) = (a[(r0 + i, c0 + j)], b[r0 + i][c0 + j]);
+                assert!(
+                    (x - y).abs() <= rel * scale.max(1e-12),
+                    "entry ({}, {}): {x} vs {y}",
+                    r0 + i,
+                    c0 + j
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn seed_state_matrix_is_the_still_air_jacobian_plus_aerodynamic_damping() {
+    for locked in [
+        [false; 3],
+        [true, false, false],
+        [false, false, true],
+        [true, false, true],
+    ] {
+        let p = SectionParams { locked, ..params() };
+        let t = table(&[]);
+        let w = Wind {
+            speed: 13.0,
+            psi: f64::to_radians(35.0),
+            phi: FRAC_PI_2,
+        };
+        let op = OperatingPoint {
+            wind: w,
+            theta0: 0.0,
+        };
+        let m = LinearModel::new(&p, &t, &op, Criterion::Seed).unwrap();
+        let a = m.state_matrix().unwrap();
+        let free = m.free.clone();
+        assert_eq!(a.nrows(), 2 * free.len());
+        let still = Wind { speed: 0.0, ..w };
+        let mut j = fd_jacobian(&p, &t, &still, [0.0; 6], &free);
+        // Add −M⁻¹ C_a to the velocity block.
+        let n = free.len();
+        let mf = nalgebra::DMatrix::from_fn(n, n, |i, k| m.mass[(free[i], free[k])]);
+        let ca = nalgebra::DMatrix::from_fn(n, n, |i, k| m.aero_damping[(free[i], free[k])]);
+        let add = mf.try_inverse().unwrap() * ca;
+        for i in 0..n {
+            for k in 0..n {
+                j[n + i][n + k] -= add[(i, k)];
+            }
+        }
+        assert_close(&a, &j, 1e-6);
+    }
+}
+
+#[test]
+fn extended_state_matrix_is_the_jacobian_of_the_fmu_rhs_at_equilibrium() {
+    for locked in [[false; 3], [false, true, false]] {
+        let p = SectionParams { locked, ..params() };
+        for t in [table(&[]), table(&[8e3, 2.5e4, 6e4])] {
+            for psi_deg in [10.0, 38.0, 140.0, 250.0] {
+                let w = Wind {
+                    speed: 12.0,
+                    psi: f64::to_radians(psi_deg),
+                    phi: f64::to_radians(80.0),
+                };
+                let op = OperatingPoint {
+                    wind: w,
+                    theta0: 0.0,
+                };
+                let eq = static_equilibrium(&p, &t, &op).unwrap();
+                let s0 = [
+                    eq.position[0],
+                    eq.position[1],
+                    eq.position[2],
+                    0.0,
+                    0.0,
+                    0.0,
+                ];
+                // Equilibrium: the FMU's accelerations vanish there.
+                let f = state_derivative(&p, &t, &w, &s0).unwrap();
+                assert!(f.iter().all(|v| v.abs() < 1e-9), "{f:?}");
+                let m = LinearModel::new(&p, &t, &op, Criterion::Extended).unwrap();
+                let a = m.state_matrix().unwrap();
+                let j = fd_jacobian(&p, &t, &w, s0, &m.free);
+                assert_close(&a, &j, 1e-6);
+                // The seed criterion ignores the aerodynamic stiffness: its matrix differs.
+                let seed = LinearModel::new(&p, &t, &op, Criterion::Seed)
+                    .unwrap()
+                    .state_matrix()
+                    .unwrap();
+                assert!((&seed - &a).amax() > 1e-3);
+            }
+        }
+    }
+}
+
+#[test]
+fn zero_wind_has_no_aerodynamic_damping_and_axial_flow_is_rejected() {
+    let p = params();
+    let t = table(&[]);
+    let still = Wind {
+        speed: 0.0,
+        psi: 0.3,
+        phi: FRAC_PI_2,
+    };
+    let d = aero_derivatives(&p, &t, &still, 0.0, [0.0; 3]).unwrap();
+    assert_eq!(d.damping(), nalgebra::Matrix3::zeros());
+    let axial = Wind {
+        speed: 10.0,
+        psi: 0.3,
+        phi: 0.0,
+    };
+    assert!(aero_derivatives(&p, &t, &axial, 0.0, [0.0; 3]).is_err());
+}
