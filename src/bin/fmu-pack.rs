@@ -41,7 +41,10 @@ fn run(args: &[String]) -> Result<(), String> {
     match args.first().map(String::as_str) {
         Some("list") => {
             for k in fmu_kinds() {
-                println!("{}\t{}\t{}", k.key, k.info.model_identifier, k.cargo_package);
+                println!(
+                    "{}\t{}\t{}",
+                    k.key, k.info.model_identifier, k.cargo_package
+                );
             }
             Ok(())
         }

@@ -42,13 +42,17 @@ fn read(path: &Path) -> Result<Vec<u8>, PackError> {
 /// Writes the FMU archive to `out`.
 pub fn write_fmu(spec: &FmuSpec, out: &Path) -> Result<(), PackError> {
     let io = |e: std::io::Error| PackError(format!("cannot write '{}': {e}", out.display()));
-    let zerr = |e: zip::result::ZipError| PackError(format!("cannot write '{}': {e}", out.display()));
+    let zerr =
+        |e: zip::result::ZipError| PackError(format!("cannot write '{}': {e}", out.display()));
     if let Some(dir) = out.parent() {
         fs::create_dir_all(dir).map_err(io)?;
     }
     let library = read(&spec.library)?;
     let mut entries: Vec<(String, Vec<u8>)> = vec![
-        ("modelDescription.xml".into(), model_description_xml(spec.info).into_bytes()),
+        (
+            "modelDescription.xml".into(),
+            model_description_xml(spec.info).into_bytes(),
+        ),
         (
             format!("binaries/linux64/{}.so", spec.info.model_identifier),
             library,

@@ -4,7 +4,10 @@
 use crate::fmi2::model::{Causality, ModelInfo, Start};
 
 fn escape(s: &str) -> String {
-    s.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 /// Renders the documentation page; `intro` is trusted HTML placed before the variable table.

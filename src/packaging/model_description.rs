@@ -62,7 +62,8 @@ fn open(w: &mut W, name: &str, attrs: &[(&str, String)]) {
 }
 
 fn close(w: &mut W, name: &str) {
-    w.write_event(Event::End(BytesEnd::new(name))).expect("write to Vec");
+    w.write_event(Event::End(BytesEnd::new(name)))
+        .expect("write to Vec");
 }
 
 fn num(v: f64) -> String {
@@ -121,7 +122,10 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
             ("guid", info.guid.into()),
             ("description", info.description.into()),
             ("version", info.version.into()),
-            ("generationTool", format!("icedsection {}", env!("CARGO_PKG_VERSION"))),
+            (
+                "generationTool",
+                format!("icedsection {}", env!("CARGO_PKG_VERSION")),
+            ),
             ("variableNamingConvention", "flat".into()),
             ("numberOfEventIndicators", "0".into()),
         ],
@@ -157,7 +161,11 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
         }
         empty(&mut w, "BaseUnit", &base);
         for (name, factor) in u.display {
-            empty(&mut w, "DisplayUnit", &[("name", (*name).into()), ("factor", num(*factor))]);
+            empty(
+                &mut w,
+                "DisplayUnit",
+                &[("name", (*name).into()), ("factor", num(*factor))],
+            );
         }
         close(&mut w, "Unit");
     }
@@ -165,7 +173,11 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
 
     open(&mut w, "LogCategories", &[]);
     for (name, description) in LOG_CATEGORIES {
-        empty(&mut w, "Category", &[("name", name.into()), ("description", description.into())]);
+        empty(
+            &mut w,
+            "Category",
+            &[("name", name.into()), ("description", description.into())],
+        );
     }
     close(&mut w, "LogCategories");
 
@@ -204,7 +216,10 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
             empty(
                 &mut w,
                 "Unknown",
-                &[("index", index.to_string()), ("dependencies", deps.join(" "))],
+                &[
+                    ("index", index.to_string()),
+                    ("dependencies", deps.join(" ")),
+                ],
             );
         }
         close(&mut w, "Outputs");
@@ -239,7 +254,10 @@ mod tests {
         assert!(pos("<DefaultExperiment") < pos("<ModelVariables"));
         assert!(pos("<ModelVariables") < pos("<ModelStructure"));
         // x (index 4) has no direct feedthrough; F_x (index 10) depends on U, psi, phi.
-        assert!(xml.contains(r#"<Unknown index="4" dependencies=""/>"#), "{xml}");
+        assert!(
+            xml.contains(r#"<Unknown index="4" dependencies=""/>"#),
+            "{xml}"
+        );
         assert!(xml.contains(r#"<Unknown index="10" dependencies="1 2 3"/>"#));
         assert_eq!(xml.matches("<Unknown ").count(), 2 * 13);
         // Unique value references per type.
