@@ -1,0 +1,226 @@
+//! The `gallop-stability` command line: outputs of a small run, and one clear error line with a
+//! non-zero exit code for bad input.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use icedsection::stability::sweep::CSV_COLUMNS;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_gallop-stability"))
+}
+
+fn tmp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!(
+        "gallop-stability-test-{}-{name}",
+        std::process::id()
+    ));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Runs the binary and checks it failed with exactly one non-empty stderr line; returns it.
+fn one_error_line(args: &[&str]) -> String {
+    let out: Output = bin().args(args).output().unwrap();
+    assert!(!out.status.success(), "{args:?} succeeded");
+    assert!(out.status.code().is_some_and(|c| c != 0));
+    let err = String::from_utf8_lossy(&out.stderr);
+    let lines: Vec<&str> = err.lines().filter(|l| !l.trim().is_empty()).collect();
+    assert_eq!(lines.len(), 1, "{args:?}: stderr was {err:?}");
+    assert!(lines[0].starts_with("error:"), "{}", lines[0]);
+    assert!(!err.contains("panicked"), "{err}");
+    lines[0].to_string()
+}
+
+#[test]
+fn small_sweep_writes_csv_ranges_and_plots() {
+    let dir = tmp_dir("run");
+    let out = bin()
+        .args(["--alpha-step", "2", "--speeds", "10,20", "--quiet", "--out"])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv = std::fs::read_to_string(dir.join("stability.csv")).unwrap();
+    let mut lines = csv.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let names: Vec<&str> = CSV_COLUMNS.iter().map(|c| c.0).collect();
+    assert_eq!(header, names);
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 180 * 2);
+    assert!(rows.iter().all(|r| r.len() == names.len()));
+    // The Den Hartog range of the illustrative table (≈31–45°) is galloping-unstable for the
+    // seed criterion at 20 m/s; the required damping there is positive and finite.
+    let col = |n: &str| names.iter().position(|c| *c == n).unwrap();
+    let r38 = rows
+        .iter()
+        .find(|r| r[col("alpha_deg")] == "38.0000" && r[col("U")] == "20")
+        .unwrap();
+    assert_eq!(r38[col("seed_onset")], "flutter");
+    let req: f64 = r38[col("seed_required_damping")].parse().unwrap();
+    assert!(req > 0.005 && req < 0.1, "{req}");
+    assert!(r38[col("den_hartog")].parse::<f64>().unwrap() < 0.0);
+    assert!(rows.iter().all(|r| r[col("seed_routh_agrees")] == "1"));
+    let r90 = rows
+        .iter()
+        .find(|r| r[col("alpha_deg")] == "90.0000" && r[col("U")] == "20")
+        .unwrap();
+    assert_eq!(r90[col("seed_onset")], "stable");
+    // Stable with ζ = 0.005 in every DOF, so the uniform required ratio is at most that.
+    let req90: f64 = r90[col("seed_required_damping")].parse().unwrap();
+    assert!((0.0..=0.005 + 1e-6).contains(&req90), "{req90}");
+    // Every stable row needs at most the given damping, every unstable row more.
+    for r in &rows {
+        let req: f64 = r[col("seed_required_damping")].parse().unwrap();
+        match r[col("seed_onset")] {
+            "stable" => assert!(req <= 0.005 + 1e-6, "{r:?}"),
+            _ => assert!(req >= 0.005 - 1e-6, "{r:?}"),
+        }
+    }
+
+    let ranges = std::fs::read_to_string(dir.join("ranges.txt")).unwrap();
+    assert!(ranges.contains("U = 20 m/s"));
+    assert!(ranges.contains("seed criterion"));
+    assert!(ranges.contains("extended criterion"));
+    assert!(ranges.contains("unstable: 3"), "{ranges}");
+    let png = std::fs::read(dir.join("stability_map.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    let svg = std::fs::read_to_string(dir.join("stability_map.svg")).unwrap();
+    assert!(svg.contains("<svg") && svg.contains("angle of attack"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn summary_prints_unstable_ranges() {
+    let dir = tmp_dir("summary");
+    let out = bin()
+        .args([
+            "--alpha-step",
+            "1",
+            "--speeds",
+            "20",
+            "--no-plot",
+            "--no-required",
+            "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    let line = text.lines().find(|l| l.starts_with("unstable: ")).unwrap();
+    // Two seed-criterion ranges: around the Den Hartog ranges of the table.
+    let parts: Vec<&str> = line["unstable: ".len()..].split(", ").collect();
+    assert_eq!(parts.len(), 2, "{line}");
+    let start: f64 = parts[0].split('°').next().unwrap().parse().unwrap();
+    assert!((25.0..40.0).contains(&start), "{line}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn own_table_with_reynolds_axis_and_locked_dofs() {
+    let dir = tmp_dir("own");
+    let table = dir.join("own.csv");
+    let mut s = String::from("# my table\nalpha_deg,Re,CD,CL,CM\n");
+    for re in [1e4, 5e4] {
+        for i in 0..36 {
+            let a = f64::from(10 * i).to_radians();
+            s.push_str(&format!(
+                "{},{re},{},{},{}\n",
+                10 * i,
+                1.0 + 0.2 * a.cos(),
+                -0.8 * (2.0 * a).sin(),
+                0.05 * a.sin()
+            ));
+        }
+    }
+    std::fs::write(&table, s).unwrap();
+    let out = bin()
+        .arg("--table")
+        .arg(&table)
+        .args([
+            "--alpha-step",
+            "10",
+            "--speed-range",
+            "5:15:3",
+            "--lock",
+            "x,theta",
+        ])
+        .args(["--no-plot", "--quiet", "--out"])
+        .arg(dir.join("o"))
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let csv = std::fs::read_to_string(dir.join("o/stability.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 36 * 3);
+    // x and θ locked: their per-DOF required damping is not defined.
+    let row: Vec<&str> = csv.lines().nth(1).unwrap().split(',').collect();
+    let names: Vec<&str> = CSV_COLUMNS.iter().map(|c| c.0).collect();
+    assert_eq!(
+        row[names.iter().position(|c| *c == "seed_required_x").unwrap()],
+        "nan"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn bad_input_gives_one_error_line_and_a_nonzero_exit() {
+    let dir = tmp_dir("bad");
+    let bad = dir.join("bad.csv");
+    std::fs::write(&bad, "alpha_deg,CD,CL,CM\n0,1.0,zero,0\n").unwrap();
+    let bad_s = bad.to_str().unwrap();
+    let out_s = dir.join("o");
+    let out_s = out_s.to_str().unwrap();
+
+    let e = one_error_line(&["--table", bad_s, "--out", out_s]);
+    assert!(
+        e.contains("bad.csv:2") && e.contains("'zero' is not a number"),
+        "{e}"
+    );
+    let e = one_error_line(&["--table", "/nonexistent/table.csv", "--out", out_s]);
+    assert!(e.contains("cannot read"), "{e}");
+    let e = one_error_line(&["--speed-range", "5:10:0", "--out", out_s]);
+    assert!(e.contains("no points"), "{e}");
+    let e = one_error_line(&["--speed-range", "10:5:4", "--out", out_s]);
+    assert!(e.contains("empty"), "{e}");
+    let e = one_error_line(&["--speed-range", "a:5:4", "--out", out_s]);
+    assert!(e.contains("not a number"), "{e}");
+    let e = one_error_line(&["--zeta", "-0.01", "--out", out_s]);
+    assert!(e.contains("zeta_x") && e.contains(">= 0"), "{e}");
+    let e = one_error_line(&["--zeta-theta", "-1", "--out", out_s]);
+    assert!(e.contains("zeta_theta"), "{e}");
+    let e = one_error_line(&["--bogus-option", "--out", out_s]);
+    assert!(e.contains("--bogus-option"), "{e}");
+    let e = one_error_line(&["--speeds", "5,-3", "--out", out_s]);
+    assert!(e.contains("-3"), "{e}");
+    let e = one_error_line(&["--alpha-step", "0", "--out", out_s]);
+    assert!(e.contains("alpha-step"), "{e}");
+    let e = one_error_line(&["--m", "0", "--out", out_s]);
+    assert!(e.contains("m = 0"), "{e}");
+    let e = one_error_line(&["--lock", "x,y,theta", "--out", out_s]);
+    assert!(e.contains("locked"), "{e}");
+    let e = one_error_line(&["--lock", "z", "--out", out_s]);
+    assert!(e.contains("'z'"), "{e}");
+    let e = one_error_line(&["--phi", "0", "--out", out_s]);
+    assert!(e.contains("phi"), "{e}");
+    // Nothing was written for the failed runs.
+    assert!(!Path::new(out_s).join("stability.csv").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn help_is_not_an_error() {
+    let out = bin().arg("--help").output().unwrap();
+    assert!(out.status.success());
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("--speed-range") && text.contains("--table"));
+}
