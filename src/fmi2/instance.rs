@@ -194,18 +194,12 @@ impl<M: Model> Instance<M> {
         };
         let name = escape_message(&self.name);
         let cat = escape_message(category);
-        let text = escape_message(msg);
-        let fmt = c"%s";
-        // SAFETY: all strings are NUL-terminated and outlive the call; "%s" consumes one string.
+        // The message is the format string itself ('%' doubled), so loggers that print the format
+        // without expanding varargs (e.g. some Python masters) still show the right text.
+        let text = escape_message(&msg.replace('%', "%%"));
+        // SAFETY: all strings are NUL-terminated and outlive the call; no conversion specifiers.
         unsafe {
-            logger(
-                env,
-                name.as_ptr(),
-                status.raw(),
-                cat.as_ptr(),
-                fmt.as_ptr(),
-                text.as_ptr(),
-            );
+            logger(env, name.as_ptr(), status.raw(), cat.as_ptr(), text.as_ptr());
         }
     }
 

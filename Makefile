@@ -1,0 +1,38 @@
+# Two commands on a fresh machine (see README.md):
+#   make run    build the section FMU and simulate the default case (CSV + plot in out/)
+#   make test   every test: lint, Rust unit/integration tests, fmpy tests
+SHELL := /bin/bash
+CARGO ?= cargo
+PY := .venv/bin/python
+FMU := out/IcedSection.fmu
+
+.PHONY: setup fmu run test test-rust test-python lint bench clean
+
+setup:
+	@scripts/setup.sh
+
+fmu: setup
+	$(CARGO) build --release -p icedsection-fmu
+	$(CARGO) run --release --quiet --bin fmu-pack -- package section \
+	    --lib target/release/libicedsection_fmu.so --out $(FMU)
+
+run: fmu
+	$(PY) scripts/simulate_default.py $(FMU) out
+
+lint: setup
+	$(CARGO) fmt --all -- --check
+	$(CARGO) clippy --workspace --all-targets --release -- -D warnings
+
+test-rust: fmu
+	ICEDSECTION_FMU=$(abspath $(FMU)) $(CARGO) test --workspace --release
+
+test-python: fmu
+	ICEDSECTION_FMU=$(abspath $(FMU)) $(PY) -m pytest -q tests/python
+
+test: lint test-rust test-python
+
+bench: setup
+	$(CARGO) bench --bench doStep
+
+clean:
+	rm -rf out
