@@ -1,6 +1,8 @@
 //! Exact linearisation (seed Eq. 15) against finite differences of the very functions the FMU
 //! integrates, and the closed forms of Den Hartog, Davenport and Macdonald & Larose (2006).
 
+#![allow(clippy::needless_range_loop)] // index-heavy matrix comparisons read better with indices
+
 use std::f64::consts::FRAC_PI_2;
 use std::path::Path;
 

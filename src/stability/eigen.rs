@@ -42,9 +42,22 @@ pub fn eigenvalues(a: &DMatrix<f64>) -> Result<Vec<Complex<f64>>, StabilityError
             "state matrix has non-finite entries".into(),
         ));
     }
-    let schur = nalgebra::linalg::Schur::try_new(a.clone(), f64::EPSILON, 10_000)
-        .ok_or_else(|| StabilityError::Singular("eigenvalue iteration did not converge".into()))?;
-    Ok(schur.complex_eigenvalues().iter().copied().collect())
+    // Fixed-size fast paths (stack storage) for the 6×6, 4×4 and 2×2 state matrices.
+    macro_rules! fixed {
+        ($n:literal) => {{
+            let m = nalgebra::SMatrix::<f64, $n, $n>::from_fn(|i, j| a[(i, j)]);
+            nalgebra::linalg::Schur::try_new(m, f64::EPSILON, 10_000)
+                .map(|s| s.complex_eigenvalues().iter().copied().collect::<Vec<_>>())
+        }};
+    }
+    let eig = match a.nrows() {
+        6 => fixed!(6),
+        4 => fixed!(4),
+        2 => fixed!(2),
+        _ => nalgebra::linalg::Schur::try_new(a.clone(), f64::EPSILON, 10_000)
+            .map(|s| s.complex_eigenvalues().iter().copied().collect()),
+    };
+    eig.ok_or_else(|| StabilityError::Singular("eigenvalue iteration did not converge".into()))
 }
 
 /// Modes of the state matrix, one per eigenvalue, sorted by damping ratio (least damped first).

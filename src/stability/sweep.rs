@@ -12,6 +12,7 @@ use crate::physics::aero_table::AeroTable;
 use crate::physics::aerodynamics::Wind;
 use crate::physics::params::SectionParams;
 
+use super::eigen;
 use super::linearise::{Criterion, LinearModel, OperatingPoint};
 use super::routh::Onset;
 use super::{analyse_reduced, required_damping, StabilityError};
@@ -244,7 +245,7 @@ pub fn run_sweep(
 }
 
 /// Least damping ratio of the seed criterion only, for every (α, U): the benchmark kernel
-/// (one state matrix and one eigenvalue problem per point, no bisection).
+/// (one state matrix and one eigenvalue problem per point; no Routh–Hurwitz, no bisection).
 pub fn seed_least_damping(table: &AeroTable, cfg: &SweepConfig) -> Vec<f64> {
     let na = cfg.alpha_deg.len();
     (0..cfg.len())
@@ -252,11 +253,13 @@ pub fn seed_least_damping(table: &AeroTable, cfg: &SweepConfig) -> Vec<f64> {
         .map(|k| {
             let op = cfg.operating_point(cfg.alpha_deg[k % na], cfg.speeds[k / na]);
             LinearModel::new(&cfg.params, table, &op, Criterion::Seed)
-                .and_then(|m| {
-                    let r = m.reduced()?;
-                    analyse_reduced(m, r)
+                .and_then(|m| m.reduced())
+                .and_then(|r| eigen::eigenvalues(&r.scaled_state_matrix(r.damping_ratio)))
+                .map_or(f64::NAN, |eig| {
+                    eig.into_iter()
+                        .map(|l| eigen::Mode::from_eigenvalue(l).damping_ratio)
+                        .fold(f64::INFINITY, f64::min)
                 })
-                .map_or(f64::NAN, |a| a.least_damping)
         })
         .collect()
 }
