@@ -2,15 +2,17 @@
 //! FMI 2.0 co-simulation unit.
 //!
 //! Layout: [`physics`] (equations, no FMI types) → [`solver`] (time integration) →
+//! [`stability`] (linearised criteria of the seed's Eqs. 14–24, on the same physics) →
 //! [`section`] (the section model as an FMU model: variables, start values, doStep) →
 //! [`fmi2`] (generic FMI 2.0 glue: state machine, logging, FMU state, C exports; no physics) →
 //! [`packaging`] (modelDescription.xml and the .fmu archive).
 
 pub mod fmi2;
-pub mod physics;
-pub mod solver;
-
-pub use fmi_sys;
-pub mod section;
 pub mod packaging;
+pub mod physics;
+pub mod section;
+pub mod solver;
 pub mod stability;
+
+/// Re-exported for [`export_fmi2!`], which expands in the FMU crates.
+pub use fmi_sys;

@@ -19,3 +19,26 @@ fn committed_model_descriptions_are_up_to_date() {
         );
     }
 }
+
+#[test]
+fn readme_variable_table_is_up_to_date() {
+    use icedsection::packaging::documentation::variables_markdown;
+    let readme =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let (begin, end) = (
+        "<!-- variables:section:begin -->\n",
+        "<!-- variables:section:end -->",
+    );
+    let start = readme
+        .find(begin)
+        .expect("README.md has no variables:section:begin marker");
+    let stop = readme
+        .find(end)
+        .expect("README.md has no variables:section:end marker");
+    let block = &readme[start + begin.len()..stop];
+    let kind = &icedsection::packaging::fmu_kinds()[0];
+    assert!(
+        block == variables_markdown(kind.info),
+        "README.md variable table is stale: replace it with `cargo run --bin fmu-pack -- variables-md section`"
+    );
+}

@@ -3,6 +3,7 @@
 //! ```text
 //! fmu-pack model-description <kind> [--write]   print (or write to modelDescription/) the XML
 //! fmu-pack package <kind> --lib <path.so> --out <file.fmu>
+//! fmu-pack variables-md <kind>                 Markdown variable table (for README.md)
 //! fmu-pack list
 //! ```
 
@@ -10,10 +11,12 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use icedsection::packaging::archive::{write_fmu, FmuSpec};
+use icedsection::packaging::documentation::variables_markdown;
 use icedsection::packaging::model_description::model_description_xml;
 use icedsection::packaging::{committed_model_description, fmu_kinds, repo_root, FmuKind};
 
-const USAGE: &str = "usage: fmu-pack list | model-description <kind> [--write] | \
+const USAGE: &str =
+    "usage: fmu-pack list | model-description <kind> [--write] | variables-md <kind> | \
                      package <kind> --lib <path.so> --out <file.fmu>";
 
 fn kind(key: Option<&String>) -> Result<FmuKind, String> {
@@ -59,6 +62,10 @@ fn run(args: &[String]) -> Result<(), String> {
             } else {
                 print!("{xml}");
             }
+            Ok(())
+        }
+        Some("variables-md") => {
+            print!("{}", variables_markdown(kind(args.get(1))?.info));
             Ok(())
         }
         Some("package") => {

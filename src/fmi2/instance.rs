@@ -199,7 +199,13 @@ impl<M: Model> Instance<M> {
         let text = escape_message(&msg.replace('%', "%%"));
         // SAFETY: all strings are NUL-terminated and outlive the call; no conversion specifiers.
         unsafe {
-            logger(env, name.as_ptr(), status.raw(), cat.as_ptr(), text.as_ptr());
+            logger(
+                env,
+                name.as_ptr(),
+                status.raw(),
+                cat.as_ptr(),
+                text.as_ptr(),
+            );
         }
     }
 
@@ -281,7 +287,7 @@ impl<M: Model> Instance<M> {
             ));
         }
         if let Some(stop) = stop {
-            if !(stop >= start) {
+            if stop.is_nan() || stop < start {
                 return self.fail(&format!(
                     "fmi2SetupExperiment: stopTime = {stop} is before startTime = {start}"
                 ));

@@ -1,7 +1,7 @@
 //! `documentation/index.html`, with the variable table generated from the same source as
 //! modelDescription.xml.
 
-use crate::fmi2::model::{Causality, ModelInfo, Start};
+use crate::fmi2::model::{Causality, ModelInfo, Start, Variable};
 
 fn escape(s: &str) -> String {
     s.replace('&', "&amp;")
@@ -10,23 +10,31 @@ fn escape(s: &str) -> String {
         .replace('"', "&quot;")
 }
 
+/// Start value as shown to people ("—" for calculated outputs).
+fn start_text(v: &Variable) -> String {
+    match v.start {
+        Start::Real(x) => format!("{x}"),
+        Start::Integer(i) => i.to_string(),
+        Start::Boolean(b) => b.to_string(),
+        Start::String("") => "\"\"".into(),
+        Start::String(s) => s.to_string(),
+        Start::None => "—".into(),
+    }
+}
+
+fn causality_name(v: &Variable) -> &'static str {
+    match v.causality {
+        Causality::Parameter => "parameter",
+        Causality::Input => "input",
+        Causality::Output => "output",
+    }
+}
+
 /// Renders the documentation page; `intro` is trusted HTML placed before the variable table.
 pub fn documentation_html(info: &ModelInfo, intro: &str) -> String {
     let mut rows = String::new();
     for v in info.variables {
-        let start = match v.start {
-            Start::Real(x) => format!("{x}"),
-            Start::Integer(i) => i.to_string(),
-            Start::Boolean(b) => b.to_string(),
-            Start::String(s) if s.is_empty() => "\"\"".into(),
-            Start::String(s) => s.to_string(),
-            Start::None => "—".into(),
-        };
-        let causality = match v.causality {
-            Causality::Parameter => "parameter",
-            Causality::Input => "input",
-            Causality::Output => "output",
-        };
+        let (start, causality) = (start_text(v), causality_name(v));
         rows.push_str(&format!(
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
             escape(v.name),
@@ -48,4 +56,29 @@ pub fn documentation_html(info: &ModelInfo, intro: &str) -> String {
         version = escape(info.version),
         description = escape(info.description),
     )
+}
+
+/// Markdown table of the variables, embedded in README.md between marker comments (a test keeps
+/// the two in sync).
+pub fn variables_markdown(info: &ModelInfo) -> String {
+    let mut s = String::from(
+        "| name | vr | causality | variability | unit | start | description |\n\
+         |---|---|---|---|---|---|---|\n",
+    );
+    for v in info.variables {
+        let (start, causality) = (start_text(v), causality_name(v));
+        let variability = format!("{:?}", v.variability).to_lowercase();
+        let unit = match (v.unit, v.display_unit) {
+            (Some(u), Some(d)) => format!("{u} ({d})"),
+            (Some(u), None) => u.to_string(),
+            _ => String::new(),
+        };
+        s.push_str(&format!(
+            "| `{}` | {} | {causality} | {variability} | {unit} | {start} | {} |\n",
+            v.name,
+            v.vr,
+            v.description.replace('|', "\\|")
+        ));
+    }
+    s
 }

@@ -1,0 +1,83 @@
+//! Cost of the section model's doStep and right-hand side (release build), reported as
+//! microseconds per call and as a real-time factor. Run: `cargo bench --bench doStep`.
+//! Uses `std::time::Instant` with repeated runs and reports the median.
+
+use std::hint::black_box;
+use std::path::PathBuf;
+use std::time::Instant;
+
+use icedsection::fmi2::Model;
+use icedsection::physics::{state_derivative, AeroTable, SectionParams, Wind};
+use icedsection::section::variables::vr;
+use icedsection::section::SectionModel;
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+fn galloping_model(rel_tol: f64) -> SectionModel {
+    let res = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources");
+    let mut m = SectionModel::new(Some(res));
+    m.set_real(vr::U, 15.0).unwrap();
+    m.set_real(vr::PSI, 42f64.to_radians()).unwrap();
+    m.set_real(vr::Y0, 0.01).unwrap();
+    m.set_real(vr::L_E, 0.004).unwrap();
+    m.set_real(vr::REL_TOL, rel_tol).unwrap();
+    m.exit_initialization().unwrap();
+    m
+}
+
+fn main() {
+    let res = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources");
+    let table = AeroTable::from_file(&res.join("iced_conductor_illustrative.csv")).unwrap();
+    let p = SectionParams {
+        eccentricity: 0.004,
+        ..Default::default()
+    };
+    let wind = Wind {
+        speed: 15.0,
+        psi: 0.7,
+        phi: std::f64::consts::FRAC_PI_2,
+    };
+    let s = [0.01, 0.02, 0.05, 0.1, -0.05, 0.3];
+    let n = 1_000_000;
+    let rhs: Vec<f64> = (0..7)
+        .map(|_| {
+            let t0 = Instant::now();
+            for _ in 0..n {
+                black_box(state_derivative(&p, &table, &wind, black_box(&s)));
+            }
+            t0.elapsed().as_secs_f64() / n as f64
+        })
+        .collect();
+    println!(
+        "right-hand side (loads + 3x3 mass-matrix solve): {:.1} ns/evaluation",
+        median(rhs) * 1e9
+    );
+
+    for (rel_tol, h) in [(1e-6, 0.01), (1e-6, 0.1), (1e-8, 0.01)] {
+        let sim_time = 60.0;
+        let steps = (sim_time / h) as usize;
+        let runs: Vec<f64> = (0..5)
+            .map(|_| {
+                let mut m = galloping_model(rel_tol);
+                let t0 = Instant::now();
+                for k in 0..steps {
+                    let t = m.time();
+                    m.do_step(t, (k + 1) as f64 * h - t).unwrap();
+                }
+                black_box(m.get_real(vr::Y).unwrap());
+                t0.elapsed().as_secs_f64()
+            })
+            .collect();
+        let wall = median(runs);
+        println!(
+            "doStep (3DOF galloping, rtol {rel_tol:e}, h = {h} s): {:.2} us/doStep, \
+             {sim_time} s simulated in {:.2} ms, real-time factor {:.0}x",
+            wall / steps as f64 * 1e6,
+            wall * 1e3,
+            sim_time / wall
+        );
+    }
+}
