@@ -14,9 +14,11 @@ cargo bench --quiet --bench stability_sweep -- --export "$work/matrices.bin" ${B
 echo "== NumPy ($PYTHON benches/numpy_sweep.py) =="
 "$PYTHON" benches/numpy_sweep.py "$work/matrices.bin" | tee "$work/numpy.txt"
 rust=$(sed -n 's/^RUST_SWEEP_SECONDS=//p' "$work/rust.txt")
+rust1=$(sed -n 's/^RUST_SWEEP_SECONDS_1THREAD=//p' "$work/rust.txt")
 numpy=$(sed -n 's/^NUMPY_SWEEP_SECONDS=//p' "$work/numpy.txt")
-"$PYTHON" - "$rust" "$numpy" <<'PY'
+"$PYTHON" - "$rust" "$rust1" "$numpy" <<'PY'
 import sys
-rust, numpy = map(float, sys.argv[1:3])
-print(f"== result: Rust {rust:.4f} s, NumPy {numpy:.4f} s, NumPy/Rust = {numpy / rust:.1f}x ==")
+rust, rust1, numpy = map(float, sys.argv[1:4])
+print(f"== result: Rust {rust:.4f} s (all cores; {rust1:.4f} s on 1 thread), NumPy {numpy:.4f} s; "
+      f"NumPy/Rust = {numpy / rust:.1f}x ({numpy / rust1:.1f}x per thread) ==")
 PY

@@ -34,7 +34,7 @@ enum By {
 /// Eqs. 14–24) and extended criterion (aerodynamic stiffness about the static equilibrium),
 /// swept over angle of attack × wind speed.
 #[derive(Debug, Parser)]
-#[command(name = "gallop-stability", version, about, long_about = None)]
+#[command(name = "gallop-stability", version)]
 struct Cli {
     /// Coefficient table (CSV: alpha_deg, CD, CL, CM [, Re]); default: the bundled illustrative
     /// table.
@@ -347,6 +347,7 @@ fn run(cli: Cli) -> Result<(), String> {
             table_path.display()
         );
         let r = sweep::rows_at_speed(&rows, plot_speed);
+        println!("seed criterion at U = {plot_speed} m/s:");
         println!(
             "{}",
             sweep::format_ranges(&sweep::unstable_ranges(
