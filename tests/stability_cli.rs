@@ -104,7 +104,6 @@ fn summary_prints_unstable_ranges() {
             "1",
             "--speeds",
             "20",
-            "--no-plot",
             "--no-required",
             "--out",
         ])
@@ -119,6 +118,45 @@ fn summary_prints_unstable_ranges() {
     assert_eq!(parts.len(), 2, "{line}");
     let start: f64 = parts[0].split('°').next().unwrap().parse().unwrap();
     assert!((25.0..40.0).contains(&start), "{line}");
+    // One speed: the plot has only the α panel, but is written.
+    assert!(
+        std::fs::metadata(dir.join("stability_map.png"))
+            .unwrap()
+            .len()
+            > 1000
+    );
+    assert!(dir.join("stability_map.svg").is_file());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn section_sweep_turns_the_section_in_a_fixed_wind() {
+    let dir = tmp_dir("section");
+    let out = bin()
+        .args(["--sweep-by", "section", "--psi", "10", "--alpha-step", "10"])
+        .args([
+            "--speeds", "15", "--L-e", "0.004", "--gamma0", "30", "--quiet", "--out",
+        ])
+        .arg(&dir)
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out.stdout.is_empty(), "--quiet prints nothing");
+    let csv = std::fs::read_to_string(dir.join("stability.csv")).unwrap();
+    let names: Vec<&str> = CSV_COLUMNS.iter().map(|c| c.0).collect();
+    let col = |n: &str| names.iter().position(|c| *c == n).unwrap();
+    for line in csv.lines().skip(1) {
+        let r: Vec<&str> = line.split(',').collect();
+        let alpha: f64 = r[col("alpha_deg")].parse().unwrap();
+        let psi: f64 = r[col("psi_deg")].parse().unwrap();
+        let theta0: f64 = r[col("theta0_deg")].parse().unwrap();
+        assert_eq!(psi, 10.0);
+        assert!((theta0 - (10.0 - alpha)).abs() < 1e-9);
+    }
     let _ = std::fs::remove_dir_all(&dir);
 }
 
