@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="IcedSection" guid="{5b0d6f4e-2c1a-4d8e-9f31-3d0f1cedc001}" description="Quasi-steady 3DOF (x, y, theta) aeroelastic section model of an iced cable with inertia coupling through the mass-centre offset (galloping)" version="0.1.0" generationTool="icedsection 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="IcedSection" guid="{5b0d6f4e-2c1a-4d8e-9f31-3d0f1cedc002}" description="Quasi-steady 3DOF (x, y, theta) aeroelastic section model of an iced cable with inertia coupling through the mass-centre offset (galloping)" version="0.1.0" generationTool="icedsection 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="IcedSection" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -61,6 +61,24 @@
     <ScalarVariable name="phi" valueReference="2" description="Cable-wind angle phi (90 deg: wind normal to the cable; axial component U cos(phi))" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
     </ScalarVariable>
+    <ScalarVariable name="x_s" valueReference="3" description="Support displacement x_s: the springs and dampers attach to the support (within a step extrapolated with vx_s)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_s" valueReference="4" description="Support displacement y_s (within a step extrapolated with vy_s)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_s" valueReference="5" description="Support rotation theta_s (within a step extrapolated with omega_s)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vx_s" valueReference="6" description="Support velocity dx_s/dt" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vy_s" valueReference="7" description="Support velocity dy_s/dt" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_s" valueReference="8" description="Support angular velocity dtheta_s/dt" causality="input" variability="continuous">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
     <ScalarVariable name="x" valueReference="10" description="Displacement x of the rotation centre" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
@@ -97,8 +115,17 @@
     <ScalarVariable name="Re" valueReference="21" description="Reynolds number Re_R = U_R D / nu" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="E_mech" valueReference="22" description="Mechanical energy T + V per unit length (seed Eqs. 6-7)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="E_mech" valueReference="22" description="Mechanical energy T + V per unit length, spring energy measured from the support (seed Eqs. 6-7)" causality="output" variability="continuous" initial="calculated">
       <Real unit="J/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_x" valueReference="23" description="Reaction on the support along x: k_x (x - x_s) + c_x (vx - vx_s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_y" valueReference="24" description="Reaction on the support along y: k_y (y - y_s) + c_y (vy - vy_s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="R_theta" valueReference="25" description="Reaction moment on the support: k_theta (theta - theta_s) + c_theta (omega - omega_s)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N.m/m"/>
     </ScalarVariable>
     <ScalarVariable name="m" valueReference="100" description="Mass per unit length m_tot (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m" start="1.8"/>
@@ -184,27 +211,24 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies="1 2 3"/>
-      <Unknown index="11" dependencies="1 2 3"/>
-      <Unknown index="12" dependencies="1 2 3"/>
-      <Unknown index="13" dependencies="1 2 3"/>
-      <Unknown index="14" dependencies="1 2 3"/>
-      <Unknown index="15" dependencies="1 2 3"/>
-      <Unknown index="16" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
+      <Unknown index="12" dependencies=""/>
+      <Unknown index="13" dependencies=""/>
+      <Unknown index="14" dependencies=""/>
+      <Unknown index="15" dependencies=""/>
+      <Unknown index="16" dependencies="1 2 3"/>
+      <Unknown index="17" dependencies="1 2 3"/>
+      <Unknown index="18" dependencies="1 2 3"/>
+      <Unknown index="19" dependencies="1 2 3"/>
+      <Unknown index="20" dependencies="1 2 3"/>
+      <Unknown index="21" dependencies="1 2 3"/>
+      <Unknown index="22" dependencies="4 5 6 7 8 9"/>
+      <Unknown index="23" dependencies="4 5 6 7 8 9"/>
+      <Unknown index="24" dependencies="4 5 6 7 8 9"/>
+      <Unknown index="25" dependencies="4 5 6 7 8 9"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
-      <Unknown index="6"/>
-      <Unknown index="7"/>
-      <Unknown index="8"/>
-      <Unknown index="9"/>
       <Unknown index="10"/>
       <Unknown index="11"/>
       <Unknown index="12"/>
@@ -212,6 +236,15 @@
       <Unknown index="14"/>
       <Unknown index="15"/>
       <Unknown index="16"/>
+      <Unknown index="17"/>
+      <Unknown index="18"/>
+      <Unknown index="19"/>
+      <Unknown index="20"/>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -280,3 +280,89 @@ fn locked_dofs_stay_at_their_initial_values() {
     }
     assert!(v.iter().any(|s| (s[3] - 0.01).abs() > 1e-4), "y must move");
 }
+
+#[test]
+fn support_held_still_reproduces_the_ground_attached_model_exactly() {
+    let reals = [(vr::PSI, 0.6), (vr::Y0, 0.01), (vr::L_E, 0.004)];
+    let mut plain = model(&reals, &[], None);
+    let mut held = model(&reals, &[], None);
+    let outs = [vr::X, vr::Y, vr::THETA, vr::FX, vr::FY, vr::MZ];
+    for k in 0..100 {
+        let t = k as f64 * 0.05;
+        for r in [
+            vr::X_S,
+            vr::Y_S,
+            vr::THETA_S,
+            vr::VX_S,
+            vr::VY_S,
+            vr::OMEGA_S,
+        ] {
+            held.set_real(r, 0.0).unwrap();
+        }
+        plain.do_step(t, 0.05).unwrap();
+        held.do_step(t, 0.05).unwrap();
+        for &o in &outs {
+            assert_eq!(plain.get_real(o).unwrap(), held.get_real(o).unwrap());
+        }
+    }
+    // With the support at rest the reaction is the spring-damper force k q + c q̇.
+    let p = SectionParams::default();
+    let (k, c) = (p.stiffness(), p.structural_damping());
+    let expected = k[1] * held.get_real(vr::Y).unwrap() + c[1] * held.get_real(vr::VY).unwrap();
+    assert!((held.get_real(vr::R_Y).unwrap() - expected).abs() < 1e-12);
+}
+
+#[test]
+fn harmonic_support_motion_gives_the_base_excitation_transmissibility() {
+    // x_s = A sin Ωt driven through the coupling inputs (displacement and velocity, as a tower
+    // FMU would send them), 1DOF in a vacuum: steady amplitude ratio
+    // X/A = √(1 + (2ζr)²) / √((1 − r²)² + (2ζr)²), r = Ω/ω.
+    let table = vacuum();
+    let zeta = 0.05;
+    let mut m = model(
+        &[(vr::U, 0.0), (vr::ZETA_X, zeta), (vr::REL_TOL, TIGHT)],
+        &[(vr::LOCK_Y, true), (vr::LOCK_THETA, true)],
+        Some(&table),
+    );
+    let p = SectionParams::default();
+    let omega = p.omega()[0];
+    let (r, a) = (0.8, 0.01);
+    let big_omega = r * omega;
+    let h = 0.002;
+    let mut x_max: f64 = 0.0;
+    let (mut newton_error, mut reaction_max): (f64, f64) = (0.0, 0.0);
+    let n = (60.0 / h) as usize;
+    let mut prev_vx = 0.0;
+    let mut prev_reaction = 0.0;
+    for k in 0..n {
+        let t = k as f64 * h;
+        m.set_real(vr::X_S, a * (big_omega * t).sin()).unwrap();
+        m.set_real(vr::VX_S, a * big_omega * (big_omega * t).cos())
+            .unwrap();
+        m.do_step(t, h).unwrap();
+        let x = m.get_real(vr::X).unwrap();
+        let vx = m.get_real(vr::VX).unwrap();
+        if t > 40.0 {
+            x_max = x_max.max(x.abs());
+            // Newton: m ẍ = −R_x (no aerodynamic load in a vacuum); ẍ by a central difference
+            // of the velocity, so both sides refer to t − h/2.
+            let accel = (vx - prev_vx) / h;
+            let reaction = 0.5 * (m.get_real(vr::R_X).unwrap() + prev_reaction);
+            newton_error = newton_error.max((p.mass * accel + reaction).abs());
+            reaction_max = reaction_max.max(reaction.abs());
+        }
+        prev_reaction = m.get_real(vr::R_X).unwrap();
+        prev_vx = vx;
+    }
+    let two_zr = 2.0 * zeta * r;
+    let expected =
+        a * (1.0 + two_zr * two_zr).sqrt() / ((1.0 - r * r).powi(2) + two_zr * two_zr).sqrt();
+    assert!(
+        (x_max / expected - 1.0).abs() < 5e-3,
+        "amplitude {x_max} vs {expected}"
+    );
+    assert!(
+        newton_error < 0.05,
+        "m ẍ + R_x relative error {newton_error}"
+    );
+}

@@ -253,13 +253,14 @@ mod tests {
         assert!(pos("<LogCategories") < pos("<DefaultExperiment"));
         assert!(pos("<DefaultExperiment") < pos("<ModelVariables"));
         assert!(pos("<ModelVariables") < pos("<ModelStructure"));
-        // x (index 4) has no direct feedthrough; F_x (index 10) depends on U, psi, phi.
-        assert!(
-            xml.contains(r#"<Unknown index="4" dependencies=""/>"#),
-            "{xml}"
-        );
-        assert!(xml.contains(r#"<Unknown index="10" dependencies="1 2 3"/>"#));
-        assert_eq!(xml.matches("<Unknown ").count(), 2 * 13);
+        // x (index 10) has no direct feedthrough; F_x (index 16) depends on U, psi, phi; the
+        // support reaction R_x (index 23) on the six support inputs.
+        let unknown =
+            |i: usize, deps: &str| format!(r#"<Unknown index="{i}" dependencies="{deps}"/>"#);
+        assert!(xml.contains(&unknown(10, "")), "{xml}");
+        assert!(xml.contains(&unknown(16, "1 2 3")));
+        assert!(xml.contains(&unknown(23, "4 5 6 7 8 9")));
+        assert_eq!(xml.matches("<Unknown ").count(), 2 * 16);
         // Unique value references per type.
         let mut seen = std::collections::HashSet::new();
         for v in INFO.variables {

@@ -12,6 +12,11 @@
 //!
 //! The 3×3 mass matrix depends on θ and is factorised at every evaluation. A locked DOF keeps its
 //! initial displacement and zero velocity: its row and column are replaced by the identity.
+//!
+//! The springs and dampers attach to a support (a tower or the rest of the cable) whose motion
+//! q_s(t) may be prescribed: the structural terms are then c (q̇ − q̇_s) + k (q − q_s), and the
+//! same force is the reaction the section transmits to the support. With the support at rest this
+//! is exactly the seed's model.
 
 use nalgebra::{Matrix3, Vector3};
 
@@ -48,16 +53,49 @@ fn centripetal(p: &SectionParams, theta: f64, omega: f64) -> Vector3<f64> {
     Vector3::new(f * c, f * s, 0.0)
 }
 
-/// Accelerations q̈ for given generalised loads `load` (aerodynamic plus any external).
-/// Returns `None` when the mass matrix is not positive definite (invalid parameters).
+/// Displacement and velocity of the support the springs and dampers attach to.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Support {
+    pub displacement: [f64; 3],
+    pub velocity: [f64; 3],
+}
+
+impl Support {
+    /// The seed's case: springs attached to ground.
+    pub const AT_REST: Support = Support {
+        displacement: [0.0; 3],
+        velocity: [0.0; 3],
+    };
+}
+
+/// Structural force the section exerts on its support through the springs and dampers,
+/// k (q − q_s) + c (q̇ − q̇_s) (the reaction a tower or cable model receives).
+pub fn support_reaction(p: &SectionParams, state: &State, support: &Support) -> [f64; 3] {
+    let k = p.stiffness();
+    let c = p.structural_damping();
+    let mut r = [0.0; 3];
+    for i in 0..3 {
+        r[i] = k[i] * (state[i] - support.displacement[i])
+            + c[i] * (state[3 + i] - support.velocity[i]);
+    }
+    r
+}
+
+/// Accelerations q̈ for given generalised loads `load` (aerodynamic plus any external), with the
+/// springs attached to ground. Returns `None` when the mass matrix is not positive definite.
 pub fn accelerations(p: &SectionParams, state: &State, load: [f64; 3]) -> Option<[f64; 3]> {
-    let q = Vector3::new(state[0], state[1], state[2]);
-    let v = Vector3::new(state[3], state[4], state[5]);
-    let k = Vector3::from(p.stiffness());
-    let c = Vector3::from(p.structural_damping());
-    let mut rhs = Vector3::from(load) + centripetal(p, state[THETA], state[5])
-        - c.component_mul(&v)
-        - k.component_mul(&q);
+    accelerations_with_support(p, state, load, &Support::AT_REST)
+}
+
+/// Accelerations q̈ with the springs and dampers attached to a moving support.
+pub fn accelerations_with_support(
+    p: &SectionParams,
+    state: &State,
+    load: [f64; 3],
+    support: &Support,
+) -> Option<[f64; 3]> {
+    let reaction = Vector3::from(support_reaction(p, state, support));
+    let mut rhs = Vector3::from(load) + centripetal(p, state[THETA], state[5]) - reaction;
     let mut m = mass_matrix(p, state[THETA]);
     for i in 0..3 {
         if p.locked[i] {
@@ -88,8 +126,19 @@ pub fn evaluate(
     wind: &Wind,
     state: &State,
 ) -> Option<Evaluation> {
+    evaluate_with_support(p, table, wind, &Support::AT_REST, state)
+}
+
+/// [`evaluate`] with the springs attached to a moving support.
+pub fn evaluate_with_support(
+    p: &SectionParams,
+    table: &AeroTable,
+    wind: &Wind,
+    support: &Support,
+    state: &State,
+) -> Option<Evaluation> {
     let aero = aero_loads(p, table, wind, state[THETA], [state[3], state[4], state[5]]);
-    let acceleration = accelerations(p, state, aero.load)?;
+    let acceleration = accelerations_with_support(p, state, aero.load, support)?;
     Some(Evaluation { aero, acceleration })
 }
 
@@ -100,7 +149,18 @@ pub fn state_derivative(
     wind: &Wind,
     state: &State,
 ) -> Option<State> {
-    let e = evaluate(p, table, wind, state)?;
+    state_derivative_with_support(p, table, wind, &Support::AT_REST, state)
+}
+
+/// [`state_derivative`] with the springs attached to a moving support.
+pub fn state_derivative_with_support(
+    p: &SectionParams,
+    table: &AeroTable,
+    wind: &Wind,
+    support: &Support,
+    state: &State,
+) -> Option<State> {
+    let e = evaluate_with_support(p, table, wind, support, state)?;
     let mut ds = [0.0; STATE_LEN];
     for i in 0..3 {
         ds[i] = if p.locked[i] { 0.0 } else { state[3 + i] };
@@ -111,11 +171,17 @@ pub fn state_derivative(
 
 /// Mechanical energy T + V (Eqs. 6–7), conserved when U = 0 and ζ = 0.
 pub fn mechanical_energy(p: &SectionParams, state: &State) -> f64 {
+    mechanical_energy_with_support(p, state, &Support::AT_REST)
+}
+
+/// T + V with the spring energy measured from the support: V = ½ Σ k (q − q_s)².
+pub fn mechanical_energy_with_support(p: &SectionParams, state: &State, support: &Support) -> f64 {
     let v = Vector3::new(state[3], state[4], state[5]);
     let kinetic = 0.5 * v.dot(&(mass_matrix(p, state[THETA]) * v));
     let k = p.stiffness();
-    let potential = 0.5
-        * (k[0] * state[0] * state[0] + k[1] * state[1] * state[1] + k[2] * state[2] * state[2]);
+    let potential: f64 = (0..3)
+        .map(|i| 0.5 * k[i] * (state[i] - support.displacement[i]).powi(2))
+        .sum();
     kinetic + potential
 }
 

@@ -8,5 +8,9 @@ pub mod params;
 
 pub use aero_table::{AeroTable, CoeffSample, TableError};
 pub use aerodynamics::{aero_loads, relative_flow, AeroLoads, RelativeFlow, Wind};
-pub use dynamics::{evaluate, mechanical_energy, state_derivative, Evaluation, State, STATE_LEN};
+pub use dynamics::{
+    evaluate, evaluate_with_support, mechanical_energy, mechanical_energy_with_support,
+    state_derivative, state_derivative_with_support, support_reaction, Evaluation, State, Support,
+    STATE_LEN,
+};
 pub use params::{ParamError, SectionParams, THETA, X, Y};

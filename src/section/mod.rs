@@ -10,7 +10,8 @@ use crate::fmi2::bytes::{ByteReader, ByteWriter};
 use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
 use crate::fmi2::uri::file_uri_to_path;
 use crate::physics::{
-    evaluate, mechanical_energy, state_derivative, AeroTable, SectionParams, State, Wind,
+    evaluate_with_support, mechanical_energy_with_support, state_derivative_with_support,
+    support_reaction, AeroTable, SectionParams, State, Support, Wind,
 };
 use crate::solver::Dopri5;
 use variables::{
@@ -36,6 +37,7 @@ struct Outputs {
     u_rel: f64,
     reynolds: f64,
     energy: f64,
+    reaction: [f64; 3],
 }
 
 #[derive(Debug, Clone)]
@@ -44,6 +46,10 @@ pub struct SectionModel {
     params: SectionParams,
     initial: State,
     wind: Wind,
+    /// Support motion as last set (or extrapolated, see [`SectionModel::commit_support`]).
+    support: Support,
+    /// Time since `support` was set: the support is at q_s + q̇_s · age (first-order hold).
+    support_age: f64,
     table_param: String,
     table: Option<Arc<LoadedTable>>,
     rel_tol: f64,
@@ -156,21 +162,42 @@ impl SectionModel {
         [a * d, a * d, a, a * d * w, a * d * w, a * w]
     }
 
+    /// Support position `dt` after the support inputs were set, extrapolated with their velocity.
+    fn support_after(&self, dt: f64) -> Support {
+        let mut s = self.support;
+        for i in 0..3 {
+            s.displacement[i] += s.velocity[i] * dt;
+        }
+        s
+    }
+
+    /// Before a support input changes, fold the extrapolation into the stored displacement, so a
+    /// master that connects only the velocities still moves the support consistently.
+    fn commit_support(&mut self) {
+        if self.support_age != 0.0 {
+            self.support = self.support_after(self.support_age);
+            self.support_age = 0.0;
+        }
+    }
+
     fn compute_outputs(&mut self) -> Result<(), ModelError> {
         let table = &self
             .table
             .as_ref()
             .ok_or("coefficient table not loaded")?
             .table;
-        let e = evaluate(&self.params, table, &self.wind, &self.state).ok_or_else(|| {
-            ModelError("mass matrix is not positive definite: check m, J and L_e".into())
-        })?;
+        let support = self.support_after(self.support_age);
+        let e = evaluate_with_support(&self.params, table, &self.wind, &support, &self.state)
+            .ok_or_else(|| {
+                ModelError("mass matrix is not positive definite: check m, J and L_e".into())
+            })?;
         self.outputs = Outputs {
             load: e.aero.load,
             alpha: wrap_angle(e.aero.alpha),
             u_rel: e.aero.flow.u_rel,
             reynolds: e.aero.reynolds,
-            energy: mechanical_energy(&self.params, &self.state),
+            energy: mechanical_energy_with_support(&self.params, &self.state, &support),
+            reaction: support_reaction(&self.params, &self.state, &support),
         };
         Ok(())
     }
@@ -223,7 +250,7 @@ impl SectionModel {
     }
 
     /// Model-state format version (bump on any layout change).
-    const STATE_VERSION: u32 = 1;
+    const STATE_VERSION: u32 = 2;
 }
 
 impl Model for SectionModel {
@@ -242,6 +269,8 @@ impl Model for SectionModel {
                 psi: DEFAULT_PSI,
                 phi: DEFAULT_PHI,
             },
+            support: Support::AT_REST,
+            support_age: 0.0,
             table_param: String::new(),
             table: None,
             rel_tol: DEFAULT_REL_TOL,
@@ -263,12 +292,15 @@ impl Model for SectionModel {
             vr::U => self.wind.speed,
             vr::PSI => self.wind.psi,
             vr::PHI => self.wind.phi,
+            vr::X_S..=vr::THETA_S => self.support.displacement[(r - vr::X_S) as usize],
+            vr::VX_S..=vr::OMEGA_S => self.support.velocity[(r - vr::VX_S) as usize],
             vr::X..=vr::OMEGA => self.state[(r - vr::X) as usize],
             vr::FX | vr::FY | vr::MZ => o.load[(r - vr::FX) as usize],
             vr::ALPHA => o.alpha,
             vr::U_REL => o.u_rel,
             vr::RE => o.reynolds,
             vr::ENERGY => o.energy,
+            vr::R_X..=vr::R_THETA => o.reaction[(r - vr::R_X) as usize],
             vr::MASS => p.mass,
             vr::INERTIA => p.inertia,
             vr::DIAMETER => p.diameter,
@@ -304,6 +336,14 @@ impl Model for SectionModel {
             }
             vr::PSI => self.wind.psi = finite(name, v)?,
             vr::PHI => self.wind.phi = finite(name, v)?,
+            vr::X_S..=vr::OMEGA_S => {
+                let v = finite(name, v)?;
+                self.commit_support();
+                match r {
+                    vr::X_S..=vr::THETA_S => self.support.displacement[(r - vr::X_S) as usize] = v,
+                    _ => self.support.velocity[(r - vr::VX_S) as usize] = v,
+                }
+            }
             vr::X0..=vr::OMEGA0 => self.set_initial((r - vr::X0) as usize, finite(name, v)?),
             vr::REL_TOL => {
                 if !(v.is_finite() && (1e-14..=0.1).contains(&v)) {
@@ -457,10 +497,14 @@ impl Model for SectionModel {
         let (p, wind) = (self.params, self.wind);
         let mut solver = self.solver;
         solver.max_steps = self.max_steps as usize;
-        let t_end = t + h;
+        let (t0, t_end) = (self.time, t + h);
+        let age0 = self.support_age;
         let result = solver.integrate(
-            |_, s| state_derivative(&p, table, &wind, s),
-            self.time,
+            |ts, s| {
+                let support = self.support_after(age0 + (ts - t0));
+                state_derivative_with_support(&p, table, &wind, &support, s)
+            },
+            t0,
             self.state,
             t_end,
         );
@@ -468,6 +512,7 @@ impl Model for SectionModel {
             Ok((state, _stats)) => {
                 self.state = state;
                 self.time = t_end;
+                self.support_age = age0 + (t_end - t0);
                 self.solver = solver;
                 self.compute_outputs().map_err(|e| StepError::Discard(e.0))
             }
@@ -485,6 +530,15 @@ impl Model for SectionModel {
             w.f64(v);
         }
         w.f64(self.wind.speed).f64(self.wind.psi).f64(self.wind.phi);
+        for v in self
+            .support
+            .displacement
+            .iter()
+            .chain(&self.support.velocity)
+        {
+            w.f64(*v);
+        }
+        w.f64(self.support_age);
         w.str(&self.table_param);
         match &self.table {
             Some(t) => w
@@ -527,6 +581,13 @@ impl Model for SectionModel {
             psi: r.f64("psi")?,
             phi: r.f64("phi")?,
         };
+        for v in m.support.displacement.iter_mut() {
+            *v = r.f64("support displacement")?;
+        }
+        for v in m.support.velocity.iter_mut() {
+            *v = r.f64("support velocity")?;
+        }
+        m.support_age = r.f64("support age")?;
         m.table_param = r.str("coefficient_table")?;
         m.table = if r.bool("table present")? {
             let requested = r.str("table parameter")?;

@@ -11,6 +11,13 @@ pub mod vr {
     pub const U: u32 = 0;
     pub const PSI: u32 = 1;
     pub const PHI: u32 = 2;
+    // Support (attachment point) motion: displacements 3..=5, velocities 6..=8
+    pub const X_S: u32 = 3;
+    pub const Y_S: u32 = 4;
+    pub const THETA_S: u32 = 5;
+    pub const VX_S: u32 = 6;
+    pub const VY_S: u32 = 7;
+    pub const OMEGA_S: u32 = 8;
     // Outputs
     pub const X: u32 = 10;
     pub const Y: u32 = 11;
@@ -25,6 +32,9 @@ pub mod vr {
     pub const U_REL: u32 = 20;
     pub const RE: u32 = 21;
     pub const ENERGY: u32 = 22;
+    pub const R_X: u32 = 23;
+    pub const R_Y: u32 = 24;
+    pub const R_THETA: u32 = 25;
     // Real parameters
     pub const MASS: u32 = 100;
     pub const INERTIA: u32 = 101;
@@ -59,6 +69,14 @@ pub mod vr {
 }
 
 const WIND_INPUTS: &[u32] = &[vr::U, vr::PSI, vr::PHI];
+const SUPPORT_INPUTS: &[u32] = &[
+    vr::X_S,
+    vr::Y_S,
+    vr::THETA_S,
+    vr::VX_S,
+    vr::VY_S,
+    vr::OMEGA_S,
+];
 
 /// Default start values (also used by [`super::SectionModel::new`]).
 pub const DEFAULT_U: f64 = 10.0;
@@ -107,6 +125,23 @@ const fn with_min(mut v: Variable, min: f64) -> Variable {
 const fn depends(mut v: Variable, on: &'static [u32]) -> Variable {
     v.depends_on = on;
     v
+}
+
+const fn support_input(
+    name: &'static str,
+    vr: u32,
+    unit: &'static str,
+    description: &'static str,
+) -> Variable {
+    real(
+        name,
+        vr,
+        Input,
+        Continuous,
+        Start::Real(0.0),
+        unit,
+        description,
+    )
 }
 
 const fn output(
@@ -170,6 +205,13 @@ pub static VARIABLES: &[Variable] = &[
              "Cable-wind angle phi (90 deg: wind normal to the cable; axial component U cos(phi))"),
         "deg",
     ),
+    // --- support motion (coupling port; zero = springs attached to ground, the seed's case) ---
+    support_input("x_s", vr::X_S, "m", "Support displacement x_s: the springs and dampers attach to the support (within a step extrapolated with vx_s)"),
+    support_input("y_s", vr::Y_S, "m", "Support displacement y_s (within a step extrapolated with vy_s)"),
+    with_display(support_input("theta_s", vr::THETA_S, "rad", "Support rotation theta_s (within a step extrapolated with omega_s)"), "deg"),
+    support_input("vx_s", vr::VX_S, "m/s", "Support velocity dx_s/dt"),
+    support_input("vy_s", vr::VY_S, "m/s", "Support velocity dy_s/dt"),
+    support_input("omega_s", vr::OMEGA_S, "rad/s", "Support angular velocity dtheta_s/dt"),
     // --- outputs ---
     output("x", vr::X, "m", "Displacement x of the rotation centre"),
     output("y", vr::Y, "m", "Displacement y of the rotation centre"),
@@ -183,7 +225,10 @@ pub static VARIABLES: &[Variable] = &[
     depends(with_display(output("alpha", vr::ALPHA, "rad", "Instantaneous angle of attack alpha = psi + beta - theta, wrapped to [-180, 180) deg"), "deg"), WIND_INPUTS),
     depends(output("U_rel", vr::U_REL, "m/s", "Relative wind speed U_R at the reference point (seed Eq. 2)"), WIND_INPUTS),
     depends(output("Re", vr::RE, "1", "Reynolds number Re_R = U_R D / nu"), WIND_INPUTS),
-    output("E_mech", vr::ENERGY, "J/m", "Mechanical energy T + V per unit length (seed Eqs. 6-7)"),
+    depends(output("E_mech", vr::ENERGY, "J/m", "Mechanical energy T + V per unit length, spring energy measured from the support (seed Eqs. 6-7)"), SUPPORT_INPUTS),
+    depends(output("R_x", vr::R_X, "N/m", "Reaction on the support along x: k_x (x - x_s) + c_x (vx - vx_s)"), SUPPORT_INPUTS),
+    depends(output("R_y", vr::R_Y, "N/m", "Reaction on the support along y: k_y (y - y_s) + c_y (vy - vy_s)"), SUPPORT_INPUTS),
+    depends(output("R_theta", vr::R_THETA, "N.m/m", "Reaction moment on the support: k_theta (theta - theta_s) + c_theta (omega - omega_s)"), SUPPORT_INPUTS),
     // --- structural and aerodynamic parameters ---
     param("m", vr::MASS, 1.8, "kg/m", "Mass per unit length m_tot (> 0)"),
     param("J", vr::INERTIA, 2.0e-4, "kg.m2/m", "Rotational inertia per unit length about the mass centre (> 0)"),
@@ -352,7 +397,7 @@ pub static UNITS: &[UnitDef] = &[
 pub static INFO: ModelInfo = ModelInfo {
     model_name: "IcedSection",
     model_identifier: "IcedSection",
-    guid: "{5b0d6f4e-2c1a-4d8e-9f31-3d0f1cedc001}",
+    guid: "{5b0d6f4e-2c1a-4d8e-9f31-3d0f1cedc002}",
     description: "Quasi-steady 3DOF (x, y, theta) aeroelastic section model of an iced cable \
                   with inertia coupling through the mass-centre offset (galloping)",
     version: env!("CARGO_PKG_VERSION"),

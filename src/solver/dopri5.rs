@@ -101,12 +101,12 @@ pub struct Stats {
     pub rhs_evaluations: usize,
 }
 
-/// Integrator settings and the step size carried between calls.
+/// Integrator settings and the step size carried between calls, for `N` states.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Dopri5 {
+pub struct Dopri5<const N: usize = 6> {
     pub rtol: f64,
     /// Absolute tolerance, per state component.
-    pub atol: [f64; 6],
+    pub atol: [f64; N],
     /// Step size to try next; `0` means "choose one" (Hairer's initial-step heuristic).
     pub h_next: f64,
     /// Upper bound on the internal step (0 = none).
@@ -114,8 +114,8 @@ pub struct Dopri5 {
     pub max_steps: usize,
 }
 
-impl Dopri5 {
-    pub fn new(rtol: f64, atol: [f64; 6]) -> Self {
+impl<const N: usize> Dopri5<N> {
+    pub fn new(rtol: f64, atol: [f64; N]) -> Self {
         Self {
             rtol,
             atol,
@@ -125,23 +125,24 @@ impl Dopri5 {
         }
     }
 
-    fn error_norm(&self, y: &[f64; 6], y_new: &[f64; 6], err: &[f64; 6]) -> f64 {
+    fn error_norm(&self, y: &[f64; N], y_new: &[f64; N], err: &[f64; N]) -> f64 {
         let mut sum = 0.0;
-        for i in 0..6 {
+        for i in 0..N {
             let sc = self.atol[i] + self.rtol * y[i].abs().max(y_new[i].abs());
             sum += (err[i] / sc).powi(2);
         }
-        (sum / 6.0).sqrt()
+        (sum / N as f64).sqrt()
     }
 
     /// Hairer's starting step (Solving ODEs I, II.4), bounded by the span.
-    fn initial_step<F>(&self, f: &mut F, t: f64, y: &[f64; 6], f0: &[f64; 6], span: f64) -> f64
+    fn initial_step<F>(&self, f: &mut F, t: f64, y: &[f64; N], f0: &[f64; N], span: f64) -> f64
     where
-        F: FnMut(f64, &[f64; 6]) -> Option<[f64; 6]>,
+        F: FnMut(f64, &[f64; N]) -> Option<[f64; N]>,
     {
         let scale = |i: usize| self.atol[i] + self.rtol * y[i].abs();
-        let norm =
-            |v: &[f64; 6]| ((0..6).map(|i| (v[i] / scale(i)).powi(2)).sum::<f64>() / 6.0).sqrt();
+        let norm = |v: &[f64; N]| {
+            ((0..N).map(|i| (v[i] / scale(i)).powi(2)).sum::<f64>() / N as f64).sqrt()
+        };
         let d0 = norm(y);
         let d1 = norm(f0);
         let mut h0 = if d0 < 1e-5 || d1 < 1e-5 {
@@ -150,14 +151,14 @@ impl Dopri5 {
             0.01 * d0 / d1
         };
         h0 = h0.min(span);
-        let mut y1 = [0.0; 6];
-        for i in 0..6 {
+        let mut y1 = [0.0; N];
+        for i in 0..N {
             y1[i] = y[i] + h0 * f0[i];
         }
         let h1 = match f(t + h0, &y1) {
             Some(f1) => {
-                let mut diff = [0.0; 6];
-                for i in 0..6 {
+                let mut diff = [0.0; N];
+                for i in 0..N {
                     diff[i] = f1[i] - f0[i];
                 }
                 let d2 = norm(&diff) / h0;
@@ -179,11 +180,11 @@ impl Dopri5 {
         &mut self,
         mut f: F,
         t0: f64,
-        y0: [f64; 6],
+        y0: [f64; N],
         t1: f64,
-    ) -> Result<([f64; 6], Stats), SolverError>
+    ) -> Result<([f64; N], Stats), SolverError>
     where
-        F: FnMut(f64, &[f64; 6]) -> Option<[f64; 6]>,
+        F: FnMut(f64, &[f64; N]) -> Option<[f64; N]>,
     {
         let mut stats = Stats::default();
         let mut t = t0;
@@ -191,7 +192,7 @@ impl Dopri5 {
         if t1 <= t0 {
             return Ok((y, stats));
         }
-        let mut k: [[f64; 6]; 7] = [[0.0; 6]; 7];
+        let mut k: [[f64; N]; 7] = [[0.0; N]; 7];
         k[0] = f(t, &y).ok_or(SolverError::RhsFailed { t })?;
         stats.rhs_evaluations += 1;
         let mut h = if self.h_next > 0.0 {
@@ -220,14 +221,14 @@ impl Dopri5 {
                 return Err(SolverError::StepTooSmall { t, h: h_try });
             }
 
-            let mut y_new = [0.0; 6];
+            let mut y_new = [0.0; N];
             let mut ok = true;
             for s in 1..7 {
                 let mut ys = y;
                 for (j, kj) in k.iter().enumerate().take(s) {
                     let a = A[s][j];
                     if a != 0.0 {
-                        for i in 0..6 {
+                        for i in 0..N {
                             ys[i] += h_try * a * kj[i];
                         }
                     }
@@ -250,8 +251,8 @@ impl Dopri5 {
                 last_rejected = true;
                 continue;
             }
-            let mut err = [0.0; 6];
-            for i in 0..6 {
+            let mut err = [0.0; N];
+            for i in 0..N {
                 err[i] = h_try * (0..7).map(|s| E[s] * k[s][i]).sum::<f64>();
             }
             debug_assert!(B.iter().zip(&A[6]).all(|(b, a)| b == a));
