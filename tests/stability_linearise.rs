@@ -358,3 +358,49 @@ fn zero_wind_has_no_aerodynamic_damping_and_axial_flow_is_rejected() {
     };
     assert!(aero_derivatives(&p, &t, &axial, 0.0, [0.0; 3]).is_err());
 }
+
+#[test]
+fn static_equilibrium_is_found_where_plain_newton_fails() {
+    // Soft torsion (default section) near α = 175°: several equilibria and folds; the solver
+    // falls back to bracketing and must still return a true equilibrium of the FMU's equations.
+    let p = SectionParams::default();
+    let t = AeroTable::from_file(
+        &std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("fmu/resources/iced_conductor_illustrative.csv"),
+    )
+    .unwrap();
+    let mut long_searches = 0;
+    for speed in [15.0, 18.0, 20.0, 22.0] {
+        for i in 0..=20 {
+            let psi = f64::to_radians(150.0 + 2.5 * f64::from(i));
+            let w = Wind {
+                speed,
+                psi,
+                phi: FRAC_PI_2,
+            };
+            let op = OperatingPoint {
+                wind: w,
+                theta0: 0.0,
+            };
+            let eq = static_equilibrium(&p, &t, &op).unwrap();
+            if eq.iterations > 60 {
+                long_searches += 1;
+            }
+            let s0 = [
+                eq.position[0],
+                eq.position[1],
+                eq.position[2],
+                0.0,
+                0.0,
+                0.0,
+            ];
+            let f = state_derivative(&p, &t, &w, &s0).unwrap();
+            // θ̈ residual relative to the spring term k_θ θ* / J.
+            let k = p.stiffness();
+            let scale = k[2] * (1.0 + eq.position[2].abs()) / p.inertia;
+            assert!(f[5].abs() < 1e-9 * scale, "U {speed} ψ {psi}: {f:?}");
+            assert!(f[3].abs() < 1e-9 && f[4].abs() < 1e-9);
+        }
+    }
+    assert!(long_searches > 0, "the fallback was not exercised");
+}

@@ -168,41 +168,94 @@ pub struct Equilibrium {
     pub iterations: usize,
 }
 
-/// Solves the static equilibrium with Newton's method on the moment balance
-/// g(θ) = k_θ (θ − θ0) − M_θ(θ) = 0, g'(θ) = k_θ − ∂M_θ/∂θ (F does not depend on x, y, so
-/// x* = F_x(θ*)/k_x and y* = F_y(θ*)/k_y follow). Locked DOFs stay at their reference value.
+/// Solves the static equilibrium on the moment balance g(θ) = k_θ (θ − θ0) − M_θ(θ) = 0,
+/// g'(θ) = k_θ − ∂M_θ/∂θ (F does not depend on x, y, so x* = F_x(θ*)/k_x and y* = F_y(θ*)/k_y
+/// follow); locked DOFs stay at their reference value. Damped Newton from θ0 first; where it
+/// fails (near a fold of the equilibrium curve), the root of g closest to θ0 is bracketed by
+/// scanning θ0 ± max|M_θ|/k_θ and refined by bisection.
 pub fn static_equilibrium(
     p: &SectionParams,
     table: &AeroTable,
     op: &OperatingPoint,
 ) -> Result<Equilibrium, StabilityError> {
     let k = p.stiffness();
+    let k_theta = k[THETA];
+    let moment = |theta: f64| aero_loads(p, table, &op.wind, theta, [0.0; 3]).load[THETA];
+    let g = |theta: f64| k_theta * (theta - op.theta0) - moment(theta);
     let mut theta = op.theta0;
     let mut iterations = 0;
     if !p.locked[THETA] {
-        let mut converged = false;
-        for it in 1..=100 {
-            iterations = it;
-            let d = aero_derivatives(p, table, &op.wind, theta, [0.0; 3])?;
-            let g = k[THETA] * (theta - op.theta0) - d.loads.load[THETA];
-            let dg = k[THETA] - d.d_theta[THETA];
-            if !(g.is_finite() && dg.is_finite()) || dg == 0.0 {
-                break;
+        let newton =
+            |mut theta: f64, iterations: &mut usize| -> Result<Option<f64>, StabilityError> {
+                for _ in 0..60 {
+                    *iterations += 1;
+                    let d = aero_derivatives(p, table, &op.wind, theta, [0.0; 3])?;
+                    let m = d.loads.load[THETA];
+                    let gv = k_theta * (theta - op.theta0) - m;
+                    let scale = k_theta * (1.0 + (theta - op.theta0).abs()) + m.abs();
+                    if gv.abs() <= 1e-13 * scale {
+                        return Ok(Some(theta));
+                    }
+                    let dg = k_theta - d.d_theta[THETA];
+                    if !(gv.is_finite() && dg.is_finite()) || dg == 0.0 {
+                        return Ok(None);
+                    }
+                    let step = (gv / dg).clamp(-0.1, 0.1);
+                    theta -= step;
+                    if step.abs() <= 1e-15 * (1.0 + theta.abs()) {
+                        return Ok(Some(theta));
+                    }
+                }
+                Ok(None)
+            };
+        theta = match newton(theta, &mut iterations)? {
+            Some(t) => t,
+            None => {
+                // Bracket the root closest to θ0: |θ* − θ0| ≤ max|M_θ| / k_θ.
+                let m_max = (0..360)
+                    .map(|i| moment(op.theta0 + (i as f64).to_radians()).abs())
+                    .fold(0.0f64, f64::max);
+                let reach = (m_max / k_theta).min(1e3) + 0.01;
+                let n = ((reach / 0.005).ceil() as usize).clamp(10, 400_000);
+                let h = reach / n as f64;
+                let g0 = g(op.theta0);
+                let mut bracket = None;
+                'scan: for i in 0..n {
+                    for sign in [1.0, -1.0] {
+                        let (a, b) = (
+                            op.theta0 + sign * i as f64 * h,
+                            op.theta0 + sign * (i + 1) as f64 * h,
+                        );
+                        let (ga, gb) = (if i == 0 { g0 } else { g(a) }, g(b));
+                        if (ga <= 0.0) != (gb <= 0.0) {
+                            bracket = Some((a, b, ga));
+                            break 'scan;
+                        }
+                    }
+                }
+                let Some((mut a, mut b, mut ga)) = bracket else {
+                    return Err(StabilityError::NoEquilibrium {
+                        alpha_deg: op.alpha0().to_degrees(),
+                        speed: op.wind.speed,
+                    });
+                };
+                for _ in 0..200 {
+                    iterations += 1;
+                    let mid = 0.5 * (a + b);
+                    if mid == a || mid == b {
+                        break;
+                    }
+                    let gm = g(mid);
+                    if (gm <= 0.0) == (ga <= 0.0) {
+                        a = mid;
+                        ga = gm;
+                    } else {
+                        b = mid;
+                    }
+                }
+                0.5 * (a + b)
             }
-            // Damped Newton step, limited to 0.1 rad per iteration.
-            let step = (g / dg).clamp(-0.1, 0.1);
-            theta -= step;
-            if step.abs() <= 1e-14 * (1.0 + theta.abs()) {
-                converged = true;
-                break;
-            }
-        }
-        if !converged {
-            return Err(StabilityError::NoEquilibrium {
-                alpha_deg: op.alpha0().to_degrees(),
-                speed: op.wind.speed,
-            });
-        }
+        };
     }
     let loads = aero_loads(p, table, &op.wind, theta, [0.0; 3]).load;
     let mut position = [0.0, 0.0, theta];

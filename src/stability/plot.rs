@@ -39,7 +39,7 @@ pub struct PlotData<'a> {
 /// Writes `<stem>.png` and `<stem>.svg`.
 pub fn write_plots(data: &PlotData, png: &Path, svg: &Path) -> Result<(), String> {
     register_font();
-    let size = (1200, if data.speeds.len() > 1 { 1000 } else { 560 });
+    let size = (1200, 560 + 420 * map_count(data) as u32);
     {
         let root = BitMapBackend::new(png, size).into_drawing_area();
         draw(&root, data)?;
@@ -72,25 +72,41 @@ fn colour(z: f64, lim: f64) -> RGBColor {
     }
 }
 
+/// Number of α × U maps: none for a single speed, the extended one only when it was computed.
+fn map_count(data: &PlotData) -> usize {
+    if data.speeds.len() < 2 {
+        0
+    } else if data.rows.iter().any(|r| r.extended.is_valid()) {
+        2
+    } else {
+        1
+    }
+}
+
 fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, data: &PlotData) -> Result<(), String>
 where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE).map_err(err)?;
     let root = root.titled(&data.title, (FONT, 22)).map_err(err)?;
-    if data.speeds.len() > 1 {
-        let (top, bottom) = root.split_vertically(480);
-        draw_map(&top, data)?;
-        draw_lines(&bottom, data)?;
-    } else {
-        draw_lines(&root, data)?;
+    let maps = map_count(data);
+    let mut rest = root;
+    for criterion in [Criterion::Seed, Criterion::Extended]
+        .into_iter()
+        .take(maps)
+    {
+        let (map, below) = rest.split_vertically(420);
+        draw_map(&map, data, criterion)?;
+        rest = below;
     }
+    draw_lines(&rest, data)?;
     Ok(())
 }
 
 fn draw_map<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     data: &PlotData,
+    criterion: Criterion,
 ) -> Result<(), String>
 where
     DB::ErrorType: 'static,
@@ -108,7 +124,14 @@ where
         .y_label_area_size(60)
         .right_y_label_area_size(60)
         .caption(
-            "least modal damping ratio, seed criterion (red: unstable)",
+            match criterion {
+                Criterion::Seed => {
+                    "least modal damping ratio, seed criterion, Eqs. 14–24 (red: unstable)"
+                }
+                Criterion::Extended => {
+                    "least modal damping ratio, extended criterion with K_a (red: unstable)"
+                }
+            },
             (FONT, 18),
         )
         .build_cartesian_2d(0.0..360.0, (u_min - 0.5 * du)..(u_max + 0.5 * du))
@@ -122,6 +145,11 @@ where
         .label_style((FONT, 14))
         .draw()
         .map_err(err)?;
+    let value = |r: &SweepRow| match criterion {
+        Criterion::Seed => r.seed.least_damping,
+        Criterion::Extended => r.extended.least_damping,
+    };
+    // Colour limit from the seed criterion for both maps, so that they compare directly.
     let finite: Vec<f64> = data
         .rows
         .iter()
@@ -157,10 +185,7 @@ where
             },
         );
         let cells = rows.chunks(group).map(|c| {
-            let z = c
-                .iter()
-                .map(|r| r.seed.least_damping)
-                .fold(f64::INFINITY, f64::min);
+            let z = c.iter().map(|r| value(r)).fold(f64::INFINITY, f64::min);
             let a0 = c[0].alpha_deg - 0.5 * width;
             let a1 = c[c.len() - 1].alpha_deg + 0.5 * width;
             let col = if z.is_finite() {
