@@ -5,6 +5,7 @@ SHELL := /bin/bash
 CARGO ?= cargo
 PY := .venv/bin/python
 FMU := out/IcedSection.fmu
+TOWER_FMU := out/SupportTower.fmu
 
 .PHONY: setup fmu run test test-rust test-python lint bench clean
 
@@ -12,9 +13,11 @@ setup:
 	@scripts/setup.sh
 
 fmu: setup
-	$(CARGO) build --release -p icedsection-fmu
+	$(CARGO) build --release -p icedsection-fmu -p icedsection-tower-fmu
 	$(CARGO) run --release --quiet --bin fmu-pack -- package section \
 	    --lib target/release/libicedsection_fmu.so --out $(FMU)
+	$(CARGO) run --release --quiet --bin fmu-pack -- package tower \
+	    --lib target/release/libicedsection_tower_fmu.so --out $(TOWER_FMU)
 
 run: fmu
 	$(PY) scripts/simulate_default.py $(FMU) out

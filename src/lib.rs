@@ -13,6 +13,7 @@ pub mod physics;
 pub mod section;
 pub mod solver;
 pub mod stability;
+pub mod tower;
 
 /// Re-exported for [`export_fmi2!`], which expands in the FMU crates.
 pub use fmi_sys;

@@ -23,17 +23,32 @@ pub struct FmuKind {
 }
 
 pub const SECTION_DOC: &str = include_str!("section_doc.html");
+pub const TOWER_DOC: &str = "<p>Two uncoupled spring-mass-damper oscillators (x, y) for the point \
+    that carries a span of cable: M x'' + 2 zeta M omega x' + M omega^2 x = span_length * R_x. Wire \
+    IcedSection.R_x/R_y to R_x/R_y and x, y, vx, vy back to IcedSection.x_s, y_s, vx_s, vy_s. \
+    Inputs are held constant over a communication step; outputs are states (no direct \
+    feedthrough, so the loop has no algebraic dependency).</p>";
 
 /// Every FMU of this repository.
 pub fn fmu_kinds() -> Vec<FmuKind> {
-    vec![FmuKind {
-        key: "section",
-        info: &crate::section::variables::INFO,
-        cargo_package: "icedsection-fmu",
-        library_file: "libicedsection_fmu.so",
-        resources: &["fmu/resources/iced_conductor_illustrative.csv"],
-        documentation_intro: SECTION_DOC,
-    }]
+    vec![
+        FmuKind {
+            key: "section",
+            info: &crate::section::variables::INFO,
+            cargo_package: "icedsection-fmu",
+            library_file: "libicedsection_fmu.so",
+            resources: &["fmu/resources/iced_conductor_illustrative.csv"],
+            documentation_intro: SECTION_DOC,
+        },
+        FmuKind {
+            key: "tower",
+            info: &crate::tower::variables::INFO,
+            cargo_package: "icedsection-tower-fmu",
+            library_file: "libicedsection_tower_fmu.so",
+            resources: &[],
+            documentation_intro: TOWER_DOC,
+        },
+    ]
 }
 
 /// Repository root (where Cargo.toml of this crate is).
