@@ -404,3 +404,50 @@ fn static_equilibrium_is_found_where_plain_newton_fails() {
     }
     assert!(long_searches > 0, "the fallback was not exercised");
 }
+
+#[test]
+fn section_sweep_extended_criterion_is_the_fmu_jacobian_with_the_support_turned_by_theta0() {
+    // Turning the section in a fixed wind relaxes the torsion spring at θ0: in the FMU's
+    // equations that is a support displaced by (0, 0, θ0).
+    use icedsection::physics::{state_derivative_with_support, Support};
+    use icedsection::stability::sweep::{SweepBy, SweepConfig};
+    let p = params();
+    let t = table(&[]);
+    let mut cfg = SweepConfig::full_turn(p, 12, vec![14.0]);
+    cfg.sweep_by = SweepBy::Section;
+    cfg.psi = 0.3;
+    for &a in &cfg.alpha_deg {
+        let op = cfg.operating_point(a, 14.0);
+        assert!((op.alpha0() - a.to_radians()).abs() < 1e-12);
+        let support = Support {
+            displacement: [0.0, 0.0, op.theta0],
+            velocity: [0.0; 3],
+        };
+        let eq = static_equilibrium(&p, &t, &op).unwrap();
+        let s0 = [
+            eq.position[0],
+            eq.position[1],
+            eq.position[2],
+            0.0,
+            0.0,
+            0.0,
+        ];
+        let f = state_derivative_with_support(&p, &t, &op.wind, &support, &s0).unwrap();
+        assert!(f.iter().all(|v| v.abs() < 1e-9), "{f:?}");
+        let m = LinearModel::new(&p, &t, &op, Criterion::Extended).unwrap();
+        let a_ext = m.state_matrix().unwrap();
+        let mut j = vec![vec![0.0; 6]; 6];
+        for c in 0..6 {
+            let h = 1e-6 * (1.0 + s0[c].abs());
+            let (mut sp, mut sm) = (s0, s0);
+            sp[c] += h;
+            sm[c] -= h;
+            let fp = state_derivative_with_support(&p, &t, &op.wind, &support, &sp).unwrap();
+            let fm = state_derivative_with_support(&p, &t, &op.wind, &support, &sm).unwrap();
+            for r in 0..6 {
+                j[r][c] = (fp[r] - fm[r]) / (2.0 * h);
+            }
+        }
+        assert_close(&a_ext, &j, 1e-6);
+    }
+}
