@@ -6,6 +6,7 @@ CARGO ?= cargo
 PY := .venv/bin/python
 FMU := out/IcedSection.fmu
 TOWER_FMU := out/SupportTower.fmu
+WIND_FMU := out/WindSource.fmu
 
 .PHONY: setup fmu run test test-rust test-python lint bench clean
 
@@ -13,11 +14,13 @@ setup:
 	@scripts/setup.sh
 
 fmu: setup
-	$(CARGO) build --release -p icedsection-fmu -p icedsection-tower-fmu
+	$(CARGO) build --release -p icedsection-fmu -p icedsection-tower-fmu -p icedsection-wind-fmu
 	$(CARGO) run --release --quiet --bin fmu-pack -- package section \
 	    --lib target/release/libicedsection_fmu.so --out $(FMU)
 	$(CARGO) run --release --quiet --bin fmu-pack -- package tower \
 	    --lib target/release/libicedsection_tower_fmu.so --out $(TOWER_FMU)
+	$(CARGO) run --release --quiet --bin fmu-pack -- package wind \
+	    --lib target/release/libicedsection_wind_fmu.so --out $(WIND_FMU)
 
 run: fmu
 	$(PY) scripts/simulate_default.py $(FMU) out
@@ -30,7 +33,7 @@ test-rust: fmu
 	ICEDSECTION_FMU=$(abspath $(FMU)) $(CARGO) test --workspace --release
 
 test-python: fmu
-	ICEDSECTION_FMU=$(abspath $(FMU)) $(PY) -m pytest -q tests/python
+	ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) $(PY) -m pytest -q tests/python
 
 test: lint test-rust test-python
 

@@ -14,6 +14,7 @@ pub mod section;
 pub mod solver;
 pub mod stability;
 pub mod tower;
+pub mod wind;
 
 /// Re-exported for [`export_fmi2!`], which expands in the FMU crates.
 pub use fmi_sys;

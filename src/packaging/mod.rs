@@ -23,6 +23,7 @@ pub struct FmuKind {
 }
 
 pub const SECTION_DOC: &str = include_str!("section_doc.html");
+pub const WIND_DOC: &str = include_str!("wind_doc.html");
 pub const TOWER_DOC: &str = "<p>Two uncoupled spring-mass-damper oscillators (x, y) for the point \
     that carries a span of cable: M x'' + 2 zeta M omega x' + M omega^2 x = span_length * R_x. Wire \
     IcedSection.R_x/R_y to R_x/R_y and x, y, vx, vy back to IcedSection.x_s, y_s, vx_s, vy_s. \
@@ -47,6 +48,14 @@ pub fn fmu_kinds() -> Vec<FmuKind> {
             library_file: "libicedsection_tower_fmu.so",
             resources: &[],
             documentation_intro: TOWER_DOC,
+        },
+        FmuKind {
+            key: "wind",
+            info: &crate::wind::variables::INFO,
+            cargo_package: "icedsection-wind-fmu",
+            library_file: "libicedsection_wind_fmu.so",
+            resources: &["fmu/resources/wind/example_wind_record.csv"],
+            documentation_intro: WIND_DOC,
         },
     ]
 }
