@@ -1,6 +1,7 @@
 # Two commands on a fresh machine (see README.md):
 #   make run    build the section FMU and simulate the default case (CSV + plot in out/)
-#   make test   every test: lint, Rust unit/integration tests, fmpy tests
+#   make test   every test: lint, Rust unit/integration tests, fmpy/libcosim tests
+#   make cosim  the tower-cable SSP example in libcosim and fmpy (CSV + plot in out/)
 SHELL := /bin/bash
 CARGO ?= cargo
 PY := .venv/bin/python
@@ -8,7 +9,7 @@ FMU := out/IcedSection.fmu
 TOWER_FMU := out/SupportTower.fmu
 WIND_FMU := out/WindSource.fmu
 
-.PHONY: setup fmu run test test-rust test-python lint bench clean
+.PHONY: setup fmu run cosim test test-rust test-python lint bench clean
 
 setup:
 	@scripts/setup.sh
@@ -24,6 +25,9 @@ fmu: setup
 
 run: fmu
 	$(PY) scripts/simulate_default.py $(FMU) out
+
+cosim: fmu
+	$(PY) examples/tower_cable/cosim.py out out
 
 lint: setup
 	$(CARGO) fmt --all -- --check

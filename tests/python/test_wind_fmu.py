@@ -1,0 +1,231 @@
+"""External validation of the WindSource FMU with fmpy (an FMI master nobody here wrote)."""
+import math
+import os
+import pathlib
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+from fmpy.validation import validate_fmu
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+TURB = {"mode": "turbulence", "U_mean": 12.0, "turbulence_intensity": 0.2, "length_scale": 80.0,
+        "seed": 17, "f_max": 2.0, "period": 600.0}
+
+
+@pytest.fixture(scope="session")
+def wind_fmu():
+    path = pathlib.Path(os.environ.get("WINDSOURCE_FMU", ROOT / "out" / "WindSource.fmu"))
+    if not path.exists():
+        pytest.fail(f"{path} not found: build it with `make fmu` (or set WINDSOURCE_FMU)")
+    return str(path)
+
+
+@pytest.fixture(scope="module")
+def wind_unzipped(wind_fmu, tmp_path_factory):
+    return extract(wind_fmu, str(tmp_path_factory.mktemp("windfmu")))
+
+
+class Recorder:
+    """Collects log messages through an fmi2CallbackLogger."""
+
+    def __init__(self):
+        self.messages = []
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
+
+    def _log(self, env, name, status, category, message):
+        self.messages.append((status, category.decode(), message.decode()))
+
+
+def slave(fmu_path, unzip_dir, recorder=None):
+    md = read_model_description(fmu_path)
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzip_dir,
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="wind")
+    fmu.instantiate(callbacks=recorder.callbacks if recorder else None)
+    vrs = {v.name: v.valueReference for v in md.modelVariables}
+    return fmu, vrs
+
+
+def run(fmu_path, stop_time, output_interval, **start):
+    return simulate_fmu(fmu_path, stop_time=stop_time, output_interval=output_interval,
+                        start_values=start, output=["U", "psi", "u_fluct"])
+
+
+def test_validate_fmu_reports_no_problems(wind_fmu):
+    assert validate_fmu(wind_fmu) == []
+
+
+def test_model_description_declares_outputs_units_and_capabilities(wind_fmu):
+    md = read_model_description(wind_fmu)
+    assert md.modelName == "WindSource"
+    cs = md.coSimulation
+    assert cs.canHandleVariableCommunicationStepSize
+    assert cs.canGetAndSetFMUstate and cs.canSerializeFMUstate
+    by_name = {v.name: v for v in md.modelVariables}
+    assert [v.name for v in md.modelVariables if v.causality == "output"] == ["U", "psi", "u_fluct"]
+    assert all(v.description for v in md.modelVariables)
+    assert all(v.unit for v in md.modelVariables if v.type == "Real")
+    assert by_name["psi"].displayUnit == "deg"
+    assert by_name["mode"].type == "String" and by_name["seed"].type == "Integer"
+    # No inputs, so no output depends directly on one.
+    assert all(u.dependencies == [] for u in md.outputs)
+
+
+def test_default_experiment_is_the_constant_wind(wind_fmu):
+    md = read_model_description(wind_fmu)
+    r = simulate_fmu(wind_fmu, output=["U", "psi", "u_fluct"])
+    assert r["time"][-1] == pytest.approx(float(md.defaultExperiment.stopTime))
+    assert np.all(r["U"] == 10.0) and np.all(r["psi"] == 0.0) and np.all(r["u_fluct"] == 0.0)
+
+
+def test_turbulence_is_identical_for_different_communication_steps(wind_fmu):
+    fine = run(wind_fmu, 60.0, 0.05, **TURB)
+    coarse = run(wind_fmu, 60.0, 0.2, **TURB)
+    assert len(fine) == 4 * (len(coarse) - 1) + 1
+    common = fine[::4]
+    np.testing.assert_allclose(common["time"], coarse["time"], rtol=0, atol=1e-12)
+    # The time points themselves may differ by an ulp (t0 + n h); u(t) is smooth, so 1e-10.
+    for name in ["U", "u_fluct", "psi"]:
+        np.testing.assert_allclose(common[name], coarse[name], rtol=0, atol=1e-10)
+    assert np.std(coarse["u_fluct"]) > 0.5  # it is actually turbulent
+
+
+def test_turbulence_is_reproducible_across_runs_and_changes_with_the_seed(wind_fmu):
+    a = run(wind_fmu, 30.0, 0.1, **TURB)
+    b = run(wind_fmu, 30.0, 0.1, **TURB)
+    assert np.array_equal(a["U"], b["U"])
+    c = run(wind_fmu, 30.0, 0.1, **{**TURB, "seed": 18})
+    assert np.max(np.abs(a["U"] - c["U"])) > 1.0
+
+
+def test_turbulence_statistics_over_one_period(wind_fmu):
+    r = run(wind_fmu, 600.0, 0.2, **TURB)
+    u = r["U"][:-1]  # exactly one period
+    sigma = 0.2 * 12.0
+    assert np.mean(u) == pytest.approx(12.0, abs=1e-9)
+    assert np.allclose(r["U"] - r["u_fluct"], 12.0, atol=1e-12)
+    # Kaimal, L/U = 6.7 s, period 600 s, f_max 2 Hz: the band-limited variance is about 5 % low.
+    assert np.std(u) / sigma == pytest.approx(1.0, abs=0.05)
+    assert r["U"][-1] == pytest.approx(r["U"][0], abs=1e-9)  # periodic
+
+
+def test_table_mode_reproduces_a_user_wind_record(wind_fmu, tmp_path):
+    rng = np.random.default_rng(3)
+    t = np.arange(0.0, 20.01, 0.5)
+    speed = 8.0 + 3.0 * rng.random(t.size)
+    psi_deg = 30.0 * rng.random(t.size)
+    csv = tmp_path / "my_wind.csv"
+    lines = ["# measured (here: random) wind", "time, U, psi_deg"]
+    lines += [f"{float(a)!r},{float(b)!r},{float(c)!r}" for a, b, c in zip(t, speed, psi_deg)]
+    csv.write_text("\n".join(lines) + "\n")
+    r = run(wind_fmu, 25.0, 0.1, mode="table", wind_file=str(csv))
+    np.testing.assert_allclose(r["U"], np.interp(r["time"], t, speed), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(r["psi"], np.radians(np.interp(r["time"], t, psi_deg)),
+                               rtol=0, atol=1e-12)
+    assert np.all(r["U"][r["time"] > 20.0] == speed[-1])  # held after the last row
+    # A file URI works too.
+    r2 = run(wind_fmu, 25.0, 0.1, mode="table", wind_file=csv.as_uri())
+    assert np.array_equal(r["U"], r2["U"])
+
+
+def test_bundled_example_record_is_used_when_wind_file_is_empty(wind_fmu):
+    text = (ROOT / "fmu/resources/wind/example_wind_record.csv").read_text()
+    rows = np.array([[float(x) for x in l.split(",")] for l in text.splitlines()
+                     if l and not l.startswith("#") and not l.startswith("time")])
+    r = run(wind_fmu, 600.0, 0.5, mode="table")
+    np.testing.assert_allclose(r["U"], np.interp(r["time"], rows[:, 0], rows[:, 1]), atol=1e-12)
+
+
+def test_ramp_and_steps_modes(wind_fmu):
+    r = run(wind_fmu, 50.0, 0.5, mode="ramp", U_start=2.0, U_end=18.0, t_ramp_start=10.0,
+            t_ramp_end=30.0)
+    expect = np.clip(2.0 + 16.0 * (r["time"] - 10.0) / 20.0, 2.0, 18.0)
+    np.testing.assert_allclose(r["U"], expect, atol=1e-12)
+    r = run(wind_fmu, 30.0, 0.5, mode="steps", steps="0:5, 10:8, 20:12", psi_mean=0.5)
+    expect = np.where(r["time"] < 10.0 - 1e-9, 5.0, np.where(r["time"] < 20.0 - 1e-9, 8.0, 12.0))
+    assert np.array_equal(r["U"], expect)
+    assert np.all(r["psi"] == 0.5)
+
+
+def test_bad_mode_is_an_error_naming_the_variable_and_allowed_values(wind_fmu, wind_unzipped):
+    with pytest.raises(Exception):
+        simulate_fmu(wind_fmu, start_values={"mode": "gusty"})
+    rec = Recorder()
+    fmu, vr = slave(wind_fmu, wind_unzipped, rec)
+    fmu.setupExperiment(startTime=0.0)
+    with pytest.raises(FMICallException):
+        fmu.setString([vr["mode"]], ["gusty"])
+    assert any("mode = 'gusty' is invalid: must be one of constant, ramp, steps, table, "
+               "turbulence" in m for _, _, m in rec.messages), rec.messages
+    fmu.freeInstance()
+
+
+@pytest.mark.parametrize("name,value,text", [
+    ("U_mean", -1.0, "U_mean = -1 is invalid"),
+    ("turbulence_intensity", float("nan"), "turbulence_intensity = NaN is invalid"),
+    ("length_scale", 0.0, "length_scale = 0 is invalid"),
+    ("f_max", float("inf"), "f_max = inf is invalid"),
+    ("period", -1.0, "period = -1 is invalid"),
+])
+def test_bad_parameters_are_errors_and_the_value_is_kept(wind_fmu, wind_unzipped, name, value,
+                                                         text):
+    rec = Recorder()
+    fmu, vr = slave(wind_fmu, wind_unzipped, rec)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    before = fmu.getReal([vr[name], vr["U"]])
+    with pytest.raises(FMICallException):
+        fmu.setReal([vr[name]], [value])
+    assert any(m.startswith(f"fmi2SetReal: {text}") for _, _, m in rec.messages), rec.messages
+    # Nothing of the call was applied (getters still work in the error state).
+    assert fmu.getReal([vr[name], vr["U"]]) == before
+    fmu.freeInstance()
+
+
+def test_bad_spectrum_and_malformed_record_are_errors(wind_fmu, wind_unzipped, tmp_path):
+    rec = Recorder()
+    fmu, vr = slave(wind_fmu, wind_unzipped, rec)
+    with pytest.raises(FMICallException):
+        fmu.setString([vr["spectrum"]], ["davenport"])
+    assert any("spectrum = 'davenport' is invalid: must be one of kaimal, vonkarman" in m
+               for _, _, m in rec.messages), rec.messages
+    fmu.reset()
+    bad = tmp_path / "bad.csv"
+    bad.write_text("# my record\ntime,U\n0,5\n1,six\n")
+    fmu.setupExperiment(startTime=0.0)
+    fmu.setString([vr["mode"], vr["wind_file"]], ["table", str(bad)])
+    fmu.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        fmu.exitInitializationMode()
+    assert any(f"{bad}:4:" in m and "'six'" in m for _, _, m in rec.messages), rec.messages
+    fmu.freeInstance()
+
+
+def test_serialized_state_rollback_reproduces_the_turbulence(wind_fmu, wind_unzipped):
+    fmu, vr = slave(wind_fmu, wind_unzipped)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.setString([vr["mode"], vr["spectrum"]], ["turbulence", "vonkarman"])
+    fmu.setReal([vr["period"], vr["f_max"]], [300.0, 3.0])
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    t, h = 0.0, 0.1
+    for _ in range(10):
+        fmu.doStep(t, h)
+        t += h
+    state = fmu.serializeFMUstate(fmu.getFMUstate())
+    first = []
+    for i in range(10):
+        fmu.doStep(t + i * h, h)
+        first.append(fmu.getReal([vr["U"], vr["u_fluct"]]))
+    fmu.setFMUstate(fmu.deSerializeFMUstate(state))
+    again = []
+    for i in range(10):
+        fmu.doStep(t + i * h, h)
+        again.append(fmu.getReal([vr["U"], vr["u_fluct"]]))
+    assert first == again
+    fmu.terminate()
+    fmu.freeInstance()
