@@ -143,9 +143,14 @@ pub struct Synthesis {
     pub amplitudes: Vec<f64>,
     /// φ_k for k = 1..=K (index k − 1).
     pub phases: Vec<f64>,
-    /// c_k = A_k e^{iφ_k} as (re, im), for the Horner evaluation.
-    coefficients: Vec<(f64, f64)>,
+    /// c_k = A_k e^{iφ_k} for the Horner evaluation, in blocks of [`LANES`]: block m holds the
+    /// real and imaginary parts of c_{LANES·m + j + 1}, j = 0..LANES (zero-padded).
+    blocks_re: Vec<[f64; LANES]>,
+    blocks_im: Vec<[f64; LANES]>,
 }
+
+/// Independent Horner chains evaluated side by side (instruction-level parallelism).
+const LANES: usize = 8;
 
 impl Synthesis {
     /// Amplitudes from the target spectrum, phases from the seed. Errors name the parameters.
@@ -175,20 +180,25 @@ impl Synthesis {
         let mut rng = SplitMix64::new(p.seed ^ 0x6A09_E667_F3BC_C908);
         let mut amplitudes = Vec::with_capacity(k_max);
         let mut phases = Vec::with_capacity(k_max);
-        let mut coefficients = Vec::with_capacity(k_max);
+        let blocks = k_max.div_ceil(LANES);
+        let mut blocks_re = vec![[0.0; LANES]; blocks];
+        let mut blocks_im = vec![[0.0; LANES]; blocks];
         for k in 1..=k_max {
             let f = k as f64 * df;
             let a = (2.0 * p.psd(f) * df).sqrt();
             let phi = TAU * rng.next_f64();
             amplitudes.push(a);
             phases.push(phi);
-            coefficients.push((a * phi.cos(), a * phi.sin()));
+            let (m, j) = ((k - 1) / LANES, (k - 1) % LANES);
+            blocks_re[m][j] = a * phi.cos();
+            blocks_im[m][j] = a * phi.sin();
         }
         Ok(Synthesis {
             period: p.period,
             amplitudes,
             phases,
-            coefficients,
+            blocks_re,
+            blocks_im,
         })
     }
 
@@ -197,18 +207,28 @@ impl Synthesis {
         self.amplitudes.iter().map(|a| 0.5 * a * a).sum()
     }
 
-    /// u(t) by Horner's scheme in z = e^{iθ}, θ = 2π (t mod period) / period:
-    /// u = Re(z Σ c_k z^{k−1}). One complex multiply-add per component; a pure function of t.
+    /// u(t) by Horner's scheme in z = e^{iθ}, θ = 2π (t mod period) / period, split into
+    /// [`LANES`] interleaved chains in w = z^LANES:
+    /// u = Re Σ_j z^{j+1} Σ_m c_{LANES·m+j+1} w^m. One complex multiply-add per component; a
+    /// pure function of t.
     pub fn eval(&self, t: f64) -> f64 {
         let theta = TAU * (t.rem_euclid(self.period) / self.period);
-        let (zs, zc) = theta.sin_cos();
-        let (mut re, mut im) = (0.0_f64, 0.0_f64);
-        for &(cr, ci) in self.coefficients.iter().rev() {
-            let r = re * zc - im * zs + cr;
-            im = re * zs + im * zc + ci;
-            re = r;
+        let (ws, wc) = (LANES as f64 * theta).sin_cos();
+        let mut re = [0.0_f64; LANES];
+        let mut im = [0.0_f64; LANES];
+        for (br, bi) in self.blocks_re.iter().zip(&self.blocks_im).rev() {
+            for j in 0..LANES {
+                let r = re[j] * wc - im[j] * ws + br[j];
+                im[j] = re[j] * ws + im[j] * wc + bi[j];
+                re[j] = r;
+            }
         }
-        re * zc - im * zs
+        (0..LANES)
+            .map(|j| {
+                let (zs, zc) = ((j + 1) as f64 * theta).sin_cos();
+                re[j] * zc - im[j] * zs
+            })
+            .sum()
     }
 
     /// u(t) as the plain sum of cosines (reference for tests; same value as [`Self::eval`] to
@@ -309,6 +329,21 @@ mod tests {
         }
         // Periodic.
         assert!((s.eval(10.0) - s.eval(3610.0)).abs() < 1e-9 * sigma);
+        // A component count that is not a multiple of the Horner lanes (1203 = 8 · 150 + 3).
+        let p = TurbulenceParams {
+            f_max: 2.005,
+            period: 600.0,
+            ..params(Spectrum::VonKarman)
+        };
+        let s = Synthesis::new(&p).unwrap();
+        assert_eq!(s.amplitudes.len(), 1203);
+        for i in 0..50 {
+            let t = 12.345 * i as f64;
+            assert!(
+                (s.eval(t) - s.eval_direct(t)).abs() < 1e-11 * sigma,
+                "t = {t}"
+            );
+        }
     }
 
     #[test]
