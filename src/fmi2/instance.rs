@@ -122,6 +122,8 @@ pub struct Instance<M: Model> {
     /// Outputs must be recomputed before the next read.
     outputs_stale: bool,
     last_successful_time: f64,
+    /// Stop time from fmi2SetupExperiment: stepping past it is an error (FMI 2.0 §2.1.6).
+    stop_time: Option<f64>,
     /// Keeps strings returned by fmi2GetString alive until the next call.
     pub string_buffer: Vec<CString>,
 }
@@ -167,6 +169,7 @@ impl<M: Model> Instance<M> {
             log_enabled,
             outputs_stale: true,
             last_successful_time: 0.0,
+            stop_time: None,
             string_buffer: Vec::new(),
         }
     }
@@ -295,6 +298,7 @@ impl<M: Model> Instance<M> {
         }
         self.model.setup_experiment(tolerance, start);
         self.last_successful_time = start;
+        self.stop_time = stop;
         Status::Ok
     }
 
@@ -329,6 +333,7 @@ impl<M: Model> Instance<M> {
         self.state = MachineState::Instantiated;
         self.outputs_stale = true;
         self.last_successful_time = 0.0;
+        self.stop_time = None;
         self.log(
             Status::Ok,
             "logEvents",
@@ -421,6 +426,15 @@ impl<M: Model> Instance<M> {
             return self.fail(&format!(
                 "fmi2DoStep: communicationStepSize = {h} must be finite and > 0 (at t = {t})"
             ));
+        }
+        if let Some(stop) = self.stop_time {
+            if t + h > stop + 1e-9 * stop.abs().max(1.0) {
+                return self.fail(&format!(
+                    "fmi2DoStep: step to t = {} goes past the stopTime {stop} set in \
+                     fmi2SetupExperiment",
+                    t + h
+                ));
+            }
         }
         if let Err(s) = self.refresh() {
             return s;

@@ -256,3 +256,16 @@ def test_wrong_guid_fails_to_instantiate(fmu_path, unzipped):
                     modelIdentifier=md.coSimulation.modelIdentifier, instanceName="x")
     with pytest.raises(Exception, match="Failed to instantiate"):
         fmu.instantiate()
+
+
+def test_stepping_past_the_stop_time_is_an_error(fmu_path, unzipped):
+    rec = Recorder()
+    fmu, vr = slave(fmu_path, unzipped, rec)
+    fmu.setupExperiment(startTime=0.0, stopTime=1.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.doStep(0.0, 1.0)  # lands exactly on the stop time: fine
+    with pytest.raises(FMICallException):
+        fmu.doStep(1.0, 0.1)
+    assert any("past the stopTime 1" in m for _, _, m in rec.messages), rec.messages
+    fmu.freeInstance()
