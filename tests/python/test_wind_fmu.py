@@ -229,3 +229,40 @@ def test_serialized_state_rollback_reproduces_the_turbulence(wind_fmu, wind_unzi
     assert first == again
     fmu.terminate()
     fmu.freeInstance()
+
+
+def test_wind_source_drives_the_section_fmu(wind_fmu, fmu_path, tmp_path):
+    """The docs/wind.md coupling loop: WindSource.U/psi -> IcedSection.U/psi every step."""
+    def load(path, name):
+        md = read_model_description(path)
+        fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path, str(tmp_path / name)),
+                        modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+        fmu.instantiate()
+        return fmu, {v.name: v.valueReference for v in md.modelVariables}
+
+    wind, wv = load(wind_fmu, "wind")
+    cable, cv = load(fmu_path, "cable")
+    wind.setString([wv["mode"], wv["spectrum"]], ["turbulence", "kaimal"])
+    wind.setReal([wv["U_mean"], wv["turbulence_intensity"], wv["length_scale"]],
+                 [15.0, 0.12, 120.0])
+    wind.setInteger([wv["seed"]], [7])
+    for f in (wind, cable):
+        f.setupExperiment(startTime=0.0)
+        f.enterInitializationMode()
+        f.exitInitializationMode()
+    t, h, n = 0.0, 0.01, 1000
+    u_wind, u_cable, fx = [], [], []
+    for i in range(n):
+        w = wind.getReal([wv["U"], wv["psi"]])
+        cable.setReal([cv["U"], cv["psi"]], w)
+        wind.doStep(i * h, h)
+        cable.doStep(i * h, h)
+        u_wind.append(w[0])
+        u_cable.append(cable.getReal([cv["U"]])[0])
+        fx.append(cable.getReal([cv["F_x"]])[0])
+    assert u_wind == u_cable
+    assert np.std(u_wind) > 0.3 and np.mean(u_wind) == pytest.approx(15.0, abs=2.0)
+    assert np.all(np.isfinite(fx)) and np.std(fx) > 0.0
+    for f in (wind, cable):
+        f.terminate()
+        f.freeInstance()
