@@ -266,3 +266,34 @@ def test_wind_source_drives_the_section_fmu(wind_fmu, fmu_path, tmp_path):
     for f in (wind, cable):
         f.terminate()
         f.freeInstance()
+
+
+@pytest.mark.parametrize("spectrum", ["kaimal", "vonkarman"])
+def test_fmu_turbulence_matches_the_target_spectrum_and_length_scale(wind_fmu, spectrum):
+    """Independent check with numpy's FFT on the FMU's output over one period."""
+    U, I, L, period, f_max, dt = 10.0, 0.15, 100.0, 7200.0, 2.0, 0.2
+    r = run(wind_fmu, period, dt, mode="turbulence", spectrum=spectrum, U_mean=U,
+            turbulence_intensity=I, length_scale=L, seed=5, f_max=f_max, period=period)
+    u = np.asarray(r["u_fluct"][:-1])
+    n = u.size
+    f = np.fft.rfftfreq(n, dt)
+    p = 2.0 * np.abs(np.fft.rfft(u)) ** 2 * dt / n  # one-sided periodogram
+    nn = f * L / U
+    sigma2 = (I * U) ** 2
+    with np.errstate(divide="ignore"):
+        if spectrum == "kaimal":
+            target = sigma2 * 4 * (L / U) / (1 + 6 * nn) ** (5 / 3)
+        else:
+            target = sigma2 * 4 * (L / U) / (1 + 70.8 * nn ** 2) ** (5 / 6)
+    edges = np.geomspace(2 / period, f_max, 25)
+    for lo, hi in zip(edges[:-1], edges[1:]):
+        band = (f >= lo) & (f < hi)
+        assert np.mean(p[band]) == pytest.approx(np.mean(target[band]), rel=0.02), (lo, hi)
+    assert np.sum(p[f > f_max * 1.001]) < 1e-12 * np.var(u)
+    # Integral length scale: circular autocorrelation (FFT), integrated to its first zero.
+    rho = np.fft.irfft(np.abs(np.fft.rfft(u - u.mean())) ** 2, n)
+    rho /= rho[0]
+    first_zero = np.argmax(rho <= 0.0)
+    l_est = np.trapezoid(rho[:first_zero], dx=dt) * U
+    assert l_est == pytest.approx(L, rel=0.10)
+    assert np.var(u) == pytest.approx(sigma2, rel=0.05)
