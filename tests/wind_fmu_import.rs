@@ -1,0 +1,134 @@
+//! Loads the packaged WindSource.fmu with the rust-fmi importer (`fmi` crate), as a third-party
+//! master would, and checks that the C API returns bit-for-bit what the library model computes,
+//! for two different communication steps, and that the serialized FMU state replays. Build the
+//! FMU first (`make fmu`); the path can be overridden with WINDSOURCE_FMU.
+
+use std::ffi::CString;
+use std::path::PathBuf;
+
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common};
+use fmi::traits::FmiImport;
+use icedsection::fmi2::Model;
+use icedsection::wind::variables::vr;
+use icedsection::wind::WindModel;
+
+fn fmu_path() -> PathBuf {
+    std::env::var_os("WINDSOURCE_FMU")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("out/WindSource.fmu"))
+}
+
+fn import() -> Fmi2Import {
+    let path = fmu_path();
+    assert!(
+        path.exists(),
+        "{} not found: build it with `make fmu` (or set WINDSOURCE_FMU)",
+        path.display()
+    );
+    fmi::import::from_path::<Fmi2Import>(&path).expect("import FMU")
+}
+
+fn get(inst: &mut impl Common, vrs: &[u32]) -> Vec<f64> {
+    let mut v = vec![0.0; vrs.len()];
+    inst.get_real(vrs, &mut v).expect("get_real");
+    v
+}
+
+const SEED: i32 = 99;
+
+fn configure_library() -> WindModel {
+    let mut m = WindModel::new(None);
+    m.set_string(vr::MODE, "turbulence").unwrap();
+    m.set_string(vr::SPECTRUM, "vonkarman").unwrap();
+    m.set_integer(vr::SEED, SEED).unwrap();
+    m.set_real(vr::PERIOD, 900.0).unwrap();
+    m.exit_initialization().unwrap();
+    m
+}
+
+#[test]
+fn fmu_outputs_equal_the_library_model_for_any_step() {
+    let imp = import();
+    let md = imp.model_description();
+    let by_name = |name: &str| {
+        md.model_variables
+            .variables
+            .iter()
+            .find(|v| v.name == name)
+            .map(|v| v.value_reference)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+    };
+    assert_eq!(by_name("U"), vr::U);
+    assert_eq!(by_name("u_fluct"), vr::U_FLUCT);
+    assert_eq!(by_name("mode"), vr::MODE);
+    assert_eq!(by_name("seed"), vr::SEED);
+
+    for h in [0.125, 0.5] {
+        let mut inst = imp
+            .instantiate_cs("wind", false, true)
+            .expect("instantiate");
+        Common::setup_experiment(&mut inst, None, 0.0, None).unwrap();
+        let (mode, spectrum) = (
+            CString::new("turbulence").unwrap(),
+            CString::new("vonkarman").unwrap(),
+        );
+        inst.set_string(&[vr::MODE, vr::SPECTRUM], &[mode, spectrum])
+            .unwrap();
+        inst.set_integer(&[vr::SEED], &[SEED]).unwrap();
+        inst.set_real(&[vr::PERIOD], &[900.0]).unwrap();
+        Common::enter_initialization_mode(&mut inst).unwrap();
+        Common::exit_initialization_mode(&mut inst).unwrap();
+        let mut lib = configure_library();
+        let n = (20.0 / h) as usize;
+        for i in 0..n {
+            let t = i as f64 * h;
+            inst.do_step(t, h, true).unwrap();
+            lib.do_step(t, h).unwrap();
+            let expect = [vr::U, vr::PSI, vr::U_FLUCT].map(|r| lib.get_real(r).unwrap());
+            assert_eq!(
+                get(&mut inst, &[vr::U, vr::PSI, vr::U_FLUCT]),
+                expect,
+                "t = {}",
+                t + h
+            );
+        }
+        // Serialized state: replay from t = 20 s.
+        let state = inst.get_fmu_state().unwrap();
+        let bytes = inst.serialize_fmu_state(&state).unwrap();
+        let mut first = Vec::new();
+        for i in 0..8 {
+            inst.do_step(20.0 + i as f64 * h, h, true).unwrap();
+            first.push(get(&mut inst, &[vr::U, vr::U_FLUCT]));
+        }
+        let restored = inst.deserialize_fmu_state(&bytes).unwrap();
+        let status: Result<_, _> = inst.set_fmu_state(&restored).into();
+        status.expect("set_fmu_state");
+        for (i, expected) in first.iter().enumerate() {
+            inst.do_step(20.0 + i as f64 * h, h, true).unwrap();
+            assert_eq!(&get(&mut inst, &[vr::U, vr::U_FLUCT]), expected);
+        }
+    }
+}
+
+#[test]
+fn bad_values_are_errors() {
+    let imp = import();
+    let mut inst = imp
+        .instantiate_cs("bad", false, false)
+        .expect("instantiate");
+    assert!(inst.set_real(&[vr::LENGTH_SCALE], &[0.0]).is_err());
+    Common::reset(&mut inst).unwrap();
+    let bad = CString::new("breezy").unwrap();
+    assert!(inst.set_string(&[vr::MODE], &[bad]).is_err());
+    Common::reset(&mut inst).unwrap();
+    let (mode, file) = (
+        CString::new("table").unwrap(),
+        CString::new("/nonexistent/wind.csv").unwrap(),
+    );
+    Common::setup_experiment(&mut inst, None, 0.0, None).unwrap();
+    inst.set_string(&[vr::MODE, vr::WIND_FILE], &[mode, file])
+        .unwrap();
+    Common::enter_initialization_mode(&mut inst).unwrap();
+    assert!(Common::exit_initialization_mode(&mut inst).is_err());
+}
