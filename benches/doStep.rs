@@ -10,6 +10,8 @@ use icedsection::fmi2::Model;
 use icedsection::physics::{state_derivative, AeroTable, SectionParams, Wind};
 use icedsection::section::variables::vr;
 use icedsection::section::SectionModel;
+use icedsection::wind::variables::vr as wind_vr;
+use icedsection::wind::WindModel;
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
@@ -80,4 +82,26 @@ fn main() {
             sim_time / wall
         );
     }
+
+    // Wind source in turbulence mode with its defaults (18 000 spectral components).
+    let steps = 20_000;
+    let runs: Vec<f64> = (0..5)
+        .map(|_| {
+            let mut w = WindModel::new(Some(
+                PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources"),
+            ));
+            w.set_string(wind_vr::MODE, "turbulence").unwrap();
+            w.exit_initialization().unwrap();
+            let t0 = Instant::now();
+            for k in 0..steps {
+                w.do_step(k as f64 * 0.01, 0.01).unwrap();
+                black_box(w.get_real(wind_vr::U).unwrap());
+            }
+            t0.elapsed().as_secs_f64()
+        })
+        .collect();
+    println!(
+        "WindSource doStep (Kaimal turbulence, 18 000 components): {:.2} us/doStep",
+        median(runs) / steps as f64 * 1e6
+    );
 }

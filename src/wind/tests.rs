@@ -409,25 +409,3 @@ fn outputs_before_initialisation_reflect_the_parameters() {
     m.update_outputs().unwrap();
     assert_ne!(m.get_real(vr::U_FLUCT).unwrap(), 0.0);
 }
-
-/// Cost of a turbulence doStep with the default parameters (18 000 components); run with
-/// `cargo test --release --lib wind::tests::timing -- --ignored --nocapture`.
-#[test]
-#[ignore]
-fn timing_of_a_turbulence_do_step() {
-    let mut m = model("turbulence");
-    m.exit_initialization().unwrap();
-    let n = 20_000;
-    let start = std::time::Instant::now();
-    let mut acc = 0.0;
-    for i in 0..n {
-        m.do_step(i as f64 * 0.01, 0.01).unwrap();
-        acc += u(&m);
-    }
-    let per_step = start.elapsed().as_secs_f64() / n as f64;
-    eprintln!(
-        "{:.2} us per doStep (mean U {:.3})",
-        per_step * 1e6,
-        acc / n as f64
-    );
-}
