@@ -29,6 +29,10 @@ impl ByteWriter {
         self.bytes.extend_from_slice(v.as_bytes());
         self
     }
+    /// An optional number: presence flag, then the value (0 when absent).
+    pub fn opt_f64(&mut self, v: Option<f64>) -> &mut Self {
+        self.bool(v.is_some()).f64(v.unwrap_or(0.0))
+    }
     pub fn blob(&mut self, v: &[u8]) -> &mut Self {
         self.u64(v.len() as u64);
         self.bytes.extend_from_slice(v);
@@ -84,6 +88,24 @@ impl<'a> ByteReader<'a> {
             )),
         }
     }
+    pub fn opt_f64(&mut self, field: &str) -> Result<Option<f64>, String> {
+        let present = self.bool(field)?;
+        let value = self.f64(field)?;
+        Ok(present.then_some(value))
+    }
+
+    /// Reads a format version and fails unless it is `expected`.
+    pub fn expect_version(&mut self, field: &str, expected: u32) -> Result<(), String> {
+        let version = self.u32(field)?;
+        if version == expected {
+            Ok(())
+        } else {
+            Err(format!(
+                "serialized {field} {version} is not supported (expected {expected})"
+            ))
+        }
+    }
+
     pub fn blob(&mut self, field: &str) -> Result<&'a [u8], String> {
         let n = self.u64(field)?;
         let n = usize::try_from(n).map_err(|_| format!("serialized state: '{field}' too long"))?;

@@ -508,13 +508,7 @@ impl<M: Model> Instance<M> {
             return Err("not a serialized FMU state of this FMU (bad header)".into());
         }
         let mut r = ByteReader::new(&bytes[8..]);
-        let version = r.u32("format version")?;
-        if version != Self::FORMAT_VERSION {
-            return Err(format!(
-                "serialized state format version {version} is not supported (expected {})",
-                Self::FORMAT_VERSION
-            ));
-        }
+        r.expect_version("state format version", Self::FORMAT_VERSION)?;
         let guid = r.str("guid")?;
         if guid != M::info().guid {
             return Err(format!(

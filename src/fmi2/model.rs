@@ -55,6 +55,122 @@ pub struct Variable {
 }
 
 impl Variable {
+    const fn new(
+        name: &'static str,
+        vr: u32,
+        (ty, causality, variability): (VarType, Causality, Variability),
+        start: Start,
+        unit: Option<&'static str>,
+        description: &'static str,
+    ) -> Self {
+        Self {
+            name,
+            vr,
+            ty,
+            causality,
+            variability,
+            start,
+            unit,
+            display_unit: None,
+            min: None,
+            max: None,
+            description,
+            depends_on: &[],
+        }
+    }
+
+    /// A continuous Real input with its start value.
+    pub const fn input(
+        name: &'static str,
+        vr: u32,
+        start: f64,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        let kind = (VarType::Real, Causality::Input, Variability::Continuous);
+        Self::new(name, vr, kind, Start::Real(start), Some(unit), description)
+    }
+
+    /// A continuous Real output (initial = calculated, no start value).
+    pub const fn output(
+        name: &'static str,
+        vr: u32,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        let kind = (VarType::Real, Causality::Output, Variability::Continuous);
+        Self::new(name, vr, kind, Start::None, Some(unit), description)
+    }
+
+    /// A fixed Real parameter (see [`Variable::tunable`]).
+    pub const fn parameter(
+        name: &'static str,
+        vr: u32,
+        start: f64,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        let kind = (VarType::Real, Causality::Parameter, Variability::Fixed);
+        Self::new(name, vr, kind, Start::Real(start), Some(unit), description)
+    }
+
+    pub const fn boolean_parameter(
+        name: &'static str,
+        vr: u32,
+        start: bool,
+        description: &'static str,
+    ) -> Self {
+        let kind = (VarType::Boolean, Causality::Parameter, Variability::Fixed);
+        Self::new(name, vr, kind, Start::Boolean(start), None, description)
+    }
+
+    pub const fn integer_parameter(
+        name: &'static str,
+        vr: u32,
+        start: i32,
+        description: &'static str,
+    ) -> Self {
+        let kind = (VarType::Integer, Causality::Parameter, Variability::Fixed);
+        Self::new(name, vr, kind, Start::Integer(start), None, description)
+    }
+
+    pub const fn string_parameter(
+        name: &'static str,
+        vr: u32,
+        start: &'static str,
+        description: &'static str,
+    ) -> Self {
+        let kind = (VarType::String, Causality::Parameter, Variability::Fixed);
+        Self::new(name, vr, kind, Start::String(start), None, description)
+    }
+
+    /// A parameter the master may change between communication steps.
+    pub const fn tunable(mut self) -> Self {
+        self.variability = Variability::Tunable;
+        self
+    }
+
+    pub const fn with_display(mut self, display_unit: &'static str) -> Self {
+        self.display_unit = Some(display_unit);
+        self
+    }
+
+    pub const fn with_min(mut self, min: f64) -> Self {
+        self.min = Some(min);
+        self
+    }
+
+    pub const fn with_max(mut self, max: f64) -> Self {
+        self.max = Some(max);
+        self
+    }
+
+    /// For outputs: the inputs (value references) it depends on directly.
+    pub const fn with_dependencies(mut self, inputs: &'static [u32]) -> Self {
+        self.depends_on = inputs;
+        self
+    }
+
     /// FMI 2.0 `initial` attribute implied by causality (exact for parameters and inputs'
     /// start values, calculated for outputs).
     pub fn initial(&self) -> Option<&'static str> {
@@ -94,6 +210,43 @@ pub struct UnitDef {
     pub rad: i32,
     /// (name, factor) with value_in_display_unit = factor · value.
     pub display: &'static [(&'static str, f64)],
+}
+
+impl UnitDef {
+    pub const fn new(name: &'static str, kg: i32, m: i32, s: i32, rad: i32) -> Self {
+        Self {
+            name,
+            kg,
+            m,
+            s,
+            rad,
+            display: &[],
+        }
+    }
+}
+
+/// SI units shared by the models' unit tables.
+pub mod units {
+    use super::UnitDef;
+
+    pub const ONE: UnitDef = UnitDef::new("1", 0, 0, 0, 0);
+    pub const M: UnitDef = UnitDef::new("m", 0, 1, 0, 0);
+    pub const S: UnitDef = UnitDef::new("s", 0, 0, 1, 0);
+    pub const KG: UnitDef = UnitDef::new("kg", 1, 0, 0, 0);
+    pub const M_PER_S: UnitDef = UnitDef::new("m/s", 0, 1, -1, 0);
+    pub const RAD: UnitDef = UnitDef {
+        display: &[("deg", 57.295_779_513_082_32)],
+        ..UnitDef::new("rad", 0, 0, 0, 1)
+    };
+    pub const RAD_PER_S: UnitDef = UnitDef::new("rad/s", 0, 0, -1, 1);
+    pub const HZ: UnitDef = UnitDef::new("Hz", 0, 0, -1, 0);
+    pub const KG_PER_M: UnitDef = UnitDef::new("kg/m", 1, -1, 0, 0);
+    pub const KG_M2_PER_M: UnitDef = UnitDef::new("kg.m2/m", 1, 1, 0, 0);
+    pub const KG_PER_M3: UnitDef = UnitDef::new("kg/m3", 1, -3, 0, 0);
+    pub const M2_PER_S: UnitDef = UnitDef::new("m2/s", 0, 2, -1, 0);
+    pub const N_PER_M: UnitDef = UnitDef::new("N/m", 1, 0, -2, 0);
+    pub const N_M_PER_M: UnitDef = UnitDef::new("N.m/m", 1, 1, -2, 0);
+    pub const J_PER_M: UnitDef = UnitDef::new("J/m", 1, 1, -2, 0);
 }
 
 /// Identity and capabilities of a model, as written to `modelDescription.xml`.

@@ -1,6 +1,39 @@
 //! `file:` URIs as passed in `fmuResourceLocation` (RFC 8089) and accepted for file parameters.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+
+/// Resolves a file-valued String parameter: an absolute path, a `file:` URI, or a path relative
+/// to the FMU's resources folder; empty means `default_file` in the resources folder. Errors name
+/// the parameter.
+pub fn resolve_file_parameter(
+    name: &str,
+    value: &str,
+    resources: Option<&Path>,
+    default_file: &str,
+) -> Result<PathBuf, String> {
+    let p = value.trim();
+    let in_resources = |file: &Path| {
+        resources.map(|r| r.join(file)).ok_or_else(|| {
+            format!(
+                "{name} = '{p}': the FMU has no resources folder (fmuResourceLocation missing); \
+                 give an absolute path"
+            )
+        })
+    };
+    if p.is_empty() {
+        return in_resources(Path::new(default_file));
+    }
+    if p.starts_with("file:") {
+        return file_uri_to_path(p)
+            .ok_or_else(|| format!("{name} = '{p}' is not a valid local file URI"));
+    }
+    let path = Path::new(p);
+    if path.is_absolute() {
+        Ok(path.to_path_buf())
+    } else {
+        in_resources(path)
+    }
+}
 
 /// Converts `file:///a/b%20c`, `file://localhost/a`, `file:/a` to a path; `None` for other schemes
 /// or malformed percent escapes.
@@ -54,5 +87,26 @@ mod tests {
         assert_eq!(p("file://remote/x"), None);
         assert_eq!(p("file:///bad%zz"), None);
         assert_eq!(p("file:relative"), None);
+    }
+
+    #[test]
+    fn file_parameters_resolve_in_resources_and_name_the_parameter() {
+        let res = Path::new("/fmu/resources");
+        let r = |v| resolve_file_parameter("table", v, Some(res), "default.csv");
+        assert_eq!(r("").unwrap(), Path::new("/fmu/resources/default.csv"));
+        assert_eq!(
+            r("sub/t.csv").unwrap(),
+            Path::new("/fmu/resources/sub/t.csv")
+        );
+        assert_eq!(r("/abs/t.csv").unwrap(), Path::new("/abs/t.csv"));
+        assert_eq!(
+            r("file:///abs/t%20x.csv").unwrap(),
+            Path::new("/abs/t x.csv")
+        );
+        assert!(r("file://host/t.csv")
+            .unwrap_err()
+            .starts_with("table = 'file://host/t.csv'"));
+        let e = resolve_file_parameter("table", "t.csv", None, "d.csv").unwrap_err();
+        assert!(e.contains("no resources folder"), "{e}");
     }
 }

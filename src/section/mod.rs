@@ -3,17 +3,17 @@
 
 pub mod variables;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
 use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
-use crate::fmi2::uri::file_uri_to_path;
+use crate::fmi2::uri::resolve_file_parameter;
 use crate::physics::{
     evaluate_with_support, mechanical_energy_with_support, state_derivative_with_support,
     support_reaction, AeroTable, SectionParams, State, Support, Wind,
 };
-use crate::solver::Dopri5;
+use crate::solver::{check_rel_tol, Dopri5};
 use variables::{
     vr, DEFAULT_MAX_STEPS, DEFAULT_PHI, DEFAULT_PSI, DEFAULT_REL_TOL, DEFAULT_TABLE_FILE, DEFAULT_U,
 };
@@ -88,31 +88,13 @@ impl SectionModel {
 
     /// Resolves the `coefficient_table` parameter to a file path.
     fn table_path(&self) -> Result<PathBuf, ModelError> {
-        let p = self.table_param.trim();
-        let resources = || {
-            self.resources.clone().ok_or_else(|| {
-                ModelError(format!(
-                    "coefficient_table = '{p}': the FMU has no resources folder \
-                     (fmuResourceLocation missing); give an absolute path"
-                ))
-            })
-        };
-        if p.is_empty() {
-            return Ok(resources()?.join(DEFAULT_TABLE_FILE));
-        }
-        if p.starts_with("file:") {
-            return file_uri_to_path(p).ok_or_else(|| {
-                ModelError(format!(
-                    "coefficient_table = '{p}' is not a valid local file URI"
-                ))
-            });
-        }
-        let path = Path::new(p);
-        if path.is_absolute() {
-            Ok(path.to_path_buf())
-        } else {
-            Ok(resources()?.join(path))
-        }
+        resolve_file_parameter(
+            "coefficient_table",
+            &self.table_param,
+            self.resources.as_deref(),
+            DEFAULT_TABLE_FILE,
+        )
+        .map_err(ModelError)
     }
 
     /// Loads the table if the parameter changed since the last load.
@@ -345,12 +327,7 @@ impl Model for SectionModel {
                 }
             }
             vr::X0..=vr::OMEGA0 => self.set_initial((r - vr::X0) as usize, finite(name, v)?),
-            vr::REL_TOL => {
-                if !(v.is_finite() && (1e-14..=0.1).contains(&v)) {
-                    return Err(format!("rel_tol = {v} is invalid: must be in [1e-14, 0.1]").into());
-                }
-                self.rel_tol = v;
-            }
+            vr::REL_TOL => self.rel_tol = check_rel_tol(v)?,
             _ => {
                 let mut p = self.params;
                 let slot = match r {
@@ -549,8 +526,7 @@ impl Model for SectionModel {
             None => w.bool(false),
         };
         w.f64(self.rel_tol);
-        w.bool(self.tolerance_from_master.is_some())
-            .f64(self.tolerance_from_master.unwrap_or(0.0));
+        w.opt_f64(self.tolerance_from_master);
         w.u32(self.max_steps as u32)
             .f64(self.start_time)
             .f64(self.time);
@@ -563,14 +539,7 @@ impl Model for SectionModel {
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = ByteReader::new(bytes);
-        let version = r.u32("model state version")?;
-        if version != Self::STATE_VERSION {
-            return Err(format!(
-                "serialized model state version {version} is not supported (expected {})",
-                Self::STATE_VERSION
-            )
-            .into());
-        }
+        r.expect_version("model state version", Self::STATE_VERSION)?;
         let mut m = self.clone();
         m.params = Self::deserialize_params(&mut r)?;
         for v in m.initial.iter_mut() {
@@ -605,9 +574,7 @@ impl Model for SectionModel {
             None
         };
         m.rel_tol = r.f64("rel_tol")?;
-        let has_tol = r.bool("tolerance defined")?;
-        let tol = r.f64("tolerance")?;
-        m.tolerance_from_master = has_tol.then_some(tol);
+        m.tolerance_from_master = r.opt_f64("tolerance")?;
         m.max_steps = i32::try_from(r.u32("max_steps")?).map_err(|_| "max_steps out of range")?;
         m.start_time = r.f64("start time")?;
         m.time = r.f64("time")?;

@@ -1,9 +1,7 @@
 //! The section FMU's variable table: the single source of truth for `modelDescription.xml`,
 //! value-reference dispatch and start values.
 
-use crate::fmi2::model::{
-    Causality::*, ModelInfo, Start, UnitDef, VarType, Variability::*, Variable,
-};
+use crate::fmi2::model::{units, ModelInfo, UnitDef, Variable};
 
 /// Value references.
 pub mod vr {
@@ -87,311 +85,125 @@ pub const DEFAULT_MAX_STEPS: i32 = 100_000;
 /// File name of the bundled coefficient table inside `resources/`.
 pub const DEFAULT_TABLE_FILE: &str = "iced_conductor_illustrative.csv";
 
-const fn real(
-    name: &'static str,
-    vr: u32,
-    causality: crate::fmi2::Causality,
-    variability: crate::fmi2::Variability,
-    start: Start,
-    unit: &'static str,
-    description: &'static str,
-) -> Variable {
-    Variable {
-        name,
-        vr,
-        ty: VarType::Real,
-        causality,
-        variability,
-        start,
-        unit: Some(unit),
-        display_unit: None,
-        min: None,
-        max: None,
-        description,
-        depends_on: &[],
-    }
-}
-
-const fn with_display(mut v: Variable, display: &'static str) -> Variable {
-    v.display_unit = Some(display);
-    v
-}
-
-const fn with_min(mut v: Variable, min: f64) -> Variable {
-    v.min = Some(min);
-    v
-}
-
-const fn depends(mut v: Variable, on: &'static [u32]) -> Variable {
-    v.depends_on = on;
-    v
-}
-
-const fn support_input(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    description: &'static str,
-) -> Variable {
-    real(
-        name,
-        vr,
-        Input,
-        Continuous,
-        Start::Real(0.0),
-        unit,
-        description,
-    )
-}
-
-const fn output(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    description: &'static str,
-) -> Variable {
-    real(name, vr, Output, Continuous, Start::None, unit, description)
-}
-
-const fn param(
-    name: &'static str,
-    vr: u32,
-    start: f64,
-    unit: &'static str,
-    description: &'static str,
-) -> Variable {
-    real(
-        name,
-        vr,
-        Parameter,
-        Fixed,
-        Start::Real(start),
-        unit,
-        description,
-    )
-}
-
-const fn flag(name: &'static str, vr: u32, description: &'static str) -> Variable {
-    Variable {
-        name,
-        vr,
-        ty: VarType::Boolean,
-        causality: Parameter,
-        variability: Fixed,
-        start: Start::Boolean(false),
-        unit: None,
-        display_unit: None,
-        min: None,
-        max: None,
-        description,
-        depends_on: &[],
-    }
-}
+type V = Variable;
 
 pub static VARIABLES: &[Variable] = &[
     // --- inputs (held constant over a communication step) ---
-    with_min(
-        real("U", vr::U, Input, Continuous, Start::Real(DEFAULT_U), "m/s",
-             "Wind speed U (seed Eq. 1); its normal component U sin(phi) blows along (cos psi, sin psi)"),
-        0.0,
-    ),
-    with_display(
-        real("psi", vr::PSI, Input, Continuous, Start::Real(DEFAULT_PSI), "rad",
-             "In-plane wind angle psi, counter-clockwise from +x (mean angle of attack = psi - theta)"),
-        "deg",
-    ),
-    with_display(
-        real("phi", vr::PHI, Input, Continuous, Start::Real(DEFAULT_PHI), "rad",
-             "Cable-wind angle phi (90 deg: wind normal to the cable; axial component U cos(phi))"),
-        "deg",
-    ),
+    V::input("U", vr::U, DEFAULT_U, "m/s",
+        "Wind speed U (seed Eq. 1); its normal component U sin(phi) blows along (cos psi, sin psi)")
+        .with_min(0.0),
+    V::input("psi", vr::PSI, DEFAULT_PSI, "rad",
+        "In-plane wind angle psi, counter-clockwise from +x (mean angle of attack = psi - theta)")
+        .with_display("deg"),
+    V::input("phi", vr::PHI, DEFAULT_PHI, "rad",
+        "Cable-wind angle phi (90 deg: wind normal to the cable; axial component U cos(phi))")
+        .with_display("deg"),
     // --- support motion (coupling port; zero = springs attached to ground, the seed's case) ---
-    support_input("x_s", vr::X_S, "m", "Support displacement x_s: the springs and dampers attach to the support (within a step extrapolated with vx_s)"),
-    support_input("y_s", vr::Y_S, "m", "Support displacement y_s (within a step extrapolated with vy_s)"),
-    with_display(support_input("theta_s", vr::THETA_S, "rad", "Support rotation theta_s (within a step extrapolated with omega_s)"), "deg"),
-    support_input("vx_s", vr::VX_S, "m/s", "Support velocity dx_s/dt"),
-    support_input("vy_s", vr::VY_S, "m/s", "Support velocity dy_s/dt"),
-    support_input("omega_s", vr::OMEGA_S, "rad/s", "Support angular velocity dtheta_s/dt"),
+    V::input("x_s", vr::X_S, 0.0, "m",
+        "Support displacement x_s: the springs and dampers attach to the support (within a step extrapolated with vx_s)"),
+    V::input("y_s", vr::Y_S, 0.0, "m", "Support displacement y_s (within a step extrapolated with vy_s)"),
+    V::input("theta_s", vr::THETA_S, 0.0, "rad",
+        "Support rotation theta_s (within a step extrapolated with omega_s)")
+        .with_display("deg"),
+    V::input("vx_s", vr::VX_S, 0.0, "m/s", "Support velocity dx_s/dt"),
+    V::input("vy_s", vr::VY_S, 0.0, "m/s", "Support velocity dy_s/dt"),
+    V::input("omega_s", vr::OMEGA_S, 0.0, "rad/s", "Support angular velocity dtheta_s/dt"),
     // --- outputs ---
-    output("x", vr::X, "m", "Displacement x of the rotation centre"),
-    output("y", vr::Y, "m", "Displacement y of the rotation centre"),
-    with_display(output("theta", vr::THETA, "rad", "Rotation theta, counter-clockwise"), "deg"),
-    output("vx", vr::VX, "m/s", "Velocity dx/dt"),
-    output("vy", vr::VY, "m/s", "Velocity dy/dt"),
-    output("omega", vr::OMEGA, "rad/s", "Angular velocity dtheta/dt"),
-    depends(output("F_x", vr::FX, "N/m", "Aerodynamic force per unit length along x (seed Eq. 11)"), WIND_INPUTS),
-    depends(output("F_y", vr::FY, "N/m", "Aerodynamic force per unit length along y (seed Eq. 12)"), WIND_INPUTS),
-    depends(output("M_theta", vr::MZ, "N.m/m", "Aerodynamic moment per unit length about the rotation centre, counter-clockwise (seed Eq. 13)"), WIND_INPUTS),
-    depends(with_display(output("alpha", vr::ALPHA, "rad", "Instantaneous angle of attack alpha = psi + beta - theta, wrapped to [-180, 180) deg"), "deg"), WIND_INPUTS),
-    depends(output("U_rel", vr::U_REL, "m/s", "Relative wind speed U_R at the reference point (seed Eq. 2)"), WIND_INPUTS),
-    depends(output("Re", vr::RE, "1", "Reynolds number Re_R = U_R D / nu"), WIND_INPUTS),
-    depends(output("E_mech", vr::ENERGY, "J/m", "Mechanical energy T + V per unit length, spring energy measured from the support (seed Eqs. 6-7)"), SUPPORT_INPUTS),
-    depends(output("R_x", vr::R_X, "N/m", "Reaction on the support along x: k_x (x - x_s) + c_x (vx - vx_s)"), SUPPORT_INPUTS),
-    depends(output("R_y", vr::R_Y, "N/m", "Reaction on the support along y: k_y (y - y_s) + c_y (vy - vy_s)"), SUPPORT_INPUTS),
-    depends(output("R_theta", vr::R_THETA, "N.m/m", "Reaction moment on the support: k_theta (theta - theta_s) + c_theta (omega - omega_s)"), SUPPORT_INPUTS),
+    V::output("x", vr::X, "m", "Displacement x of the rotation centre"),
+    V::output("y", vr::Y, "m", "Displacement y of the rotation centre"),
+    V::output("theta", vr::THETA, "rad", "Rotation theta, counter-clockwise").with_display("deg"),
+    V::output("vx", vr::VX, "m/s", "Velocity dx/dt"),
+    V::output("vy", vr::VY, "m/s", "Velocity dy/dt"),
+    V::output("omega", vr::OMEGA, "rad/s", "Angular velocity dtheta/dt"),
+    V::output("F_x", vr::FX, "N/m", "Aerodynamic force per unit length along x (seed Eq. 11)")
+        .with_dependencies(WIND_INPUTS),
+    V::output("F_y", vr::FY, "N/m", "Aerodynamic force per unit length along y (seed Eq. 12)")
+        .with_dependencies(WIND_INPUTS),
+    V::output("M_theta", vr::MZ, "N.m/m",
+        "Aerodynamic moment per unit length about the rotation centre, counter-clockwise (seed Eq. 13)")
+        .with_dependencies(WIND_INPUTS),
+    V::output("alpha", vr::ALPHA, "rad",
+        "Instantaneous angle of attack alpha = psi + beta - theta, wrapped to [-180, 180) deg")
+        .with_display("deg")
+        .with_dependencies(WIND_INPUTS),
+    V::output("U_rel", vr::U_REL, "m/s", "Relative wind speed U_R at the reference point (seed Eq. 2)")
+        .with_dependencies(WIND_INPUTS),
+    V::output("Re", vr::RE, "1", "Reynolds number Re_R = U_R D / nu").with_dependencies(WIND_INPUTS),
+    V::output("E_mech", vr::ENERGY, "J/m",
+        "Mechanical energy T + V per unit length, spring energy measured from the support (seed Eqs. 6-7)")
+        .with_dependencies(SUPPORT_INPUTS),
+    V::output("R_x", vr::R_X, "N/m", "Reaction on the support along x: k_x (x - x_s) + c_x (vx - vx_s)")
+        .with_dependencies(SUPPORT_INPUTS),
+    V::output("R_y", vr::R_Y, "N/m", "Reaction on the support along y: k_y (y - y_s) + c_y (vy - vy_s)")
+        .with_dependencies(SUPPORT_INPUTS),
+    V::output("R_theta", vr::R_THETA, "N.m/m",
+        "Reaction moment on the support: k_theta (theta - theta_s) + c_theta (omega - omega_s)")
+        .with_dependencies(SUPPORT_INPUTS),
     // --- structural and aerodynamic parameters ---
-    param("m", vr::MASS, 1.8, "kg/m", "Mass per unit length m_tot (> 0)"),
-    param("J", vr::INERTIA, 2.0e-4, "kg.m2/m", "Rotational inertia per unit length about the mass centre (> 0)"),
-    param("D", vr::DIAMETER, 0.0286, "m", "Reference dimension D of the coefficients (bare cable diameter, > 0)"),
-    param("rho", vr::RHO, 1.25, "kg/m3", "Air density (> 0)"),
-    param("nu", vr::NU, 1.5e-5, "m2/s", "Kinematic viscosity of air (> 0)"),
-    param("L_e", vr::L_E, 0.0, "m", "Mass-centre offset L_e from the rotation centre (seed Eqs. 4-5, >= 0)"),
-    with_display(param("gamma0", vr::GAMMA0, 0.0, "rad", "Angle of the mass centre at theta = 0, counter-clockwise from +x"), "deg"),
-    param("R_delta", vr::R_DELTA, 0.0143, "m", "Distance R_delta of the aerodynamic reference point (seed Eq. 2, >= 0)"),
-    with_display(param("delta", vr::DELTA, 0.0, "rad", "Angle delta of the reference point, counter-clockwise from the upstream direction"), "deg"),
-    param("f_x", vr::F_X, 1.0, "Hz", "Natural frequency in x (k_x = m omega_x^2)"),
-    param("f_y", vr::F_Y, 1.0, "Hz", "Natural frequency in y (k_y = m omega_y^2)"),
-    param("f_theta", vr::F_THETA, 1.3, "Hz", "Natural frequency in theta (k_theta = J omega_theta^2)"),
-    real("zeta_x", vr::ZETA_X, Parameter, Tunable, Start::Real(0.005), "1", "Structural damping ratio in x (c_x = 2 zeta_x m omega_x)"),
-    real("zeta_y", vr::ZETA_Y, Parameter, Tunable, Start::Real(0.005), "1", "Structural damping ratio in y (c_y = 2 zeta_y m omega_y)"),
-    real("zeta_theta", vr::ZETA_THETA, Parameter, Tunable, Start::Real(0.005), "1", "Structural damping ratio in theta (c_theta = 2 zeta_theta J omega_theta)"),
-    flag("lock_x", vr::LOCK_X, "Lock x at x0 (1DOF/2DOF variants)"),
-    flag("lock_y", vr::LOCK_Y, "Lock y at y0 (1DOF/2DOF variants)"),
-    flag("lock_theta", vr::LOCK_THETA, "Lock theta at theta0 (2DOF Macdonald-Larose variant)"),
+    V::parameter("m", vr::MASS, 1.8, "kg/m", "Mass per unit length m_tot (> 0)"),
+    V::parameter("J", vr::INERTIA, 2.0e-4, "kg.m2/m",
+        "Rotational inertia per unit length about the mass centre (> 0)"),
+    V::parameter("D", vr::DIAMETER, 0.0286, "m",
+        "Reference dimension D of the coefficients (bare cable diameter, > 0)"),
+    V::parameter("rho", vr::RHO, 1.25, "kg/m3", "Air density (> 0)"),
+    V::parameter("nu", vr::NU, 1.5e-5, "m2/s", "Kinematic viscosity of air (> 0)"),
+    V::parameter("L_e", vr::L_E, 0.0, "m",
+        "Mass-centre offset L_e from the rotation centre (seed Eqs. 4-5, >= 0)"),
+    V::parameter("gamma0", vr::GAMMA0, 0.0, "rad",
+        "Angle of the mass centre at theta = 0, counter-clockwise from +x")
+        .with_display("deg"),
+    V::parameter("R_delta", vr::R_DELTA, 0.0143, "m",
+        "Distance R_delta of the aerodynamic reference point (seed Eq. 2, >= 0)"),
+    V::parameter("delta", vr::DELTA, 0.0, "rad",
+        "Angle delta of the reference point, counter-clockwise from the upstream direction")
+        .with_display("deg"),
+    V::parameter("f_x", vr::F_X, 1.0, "Hz", "Natural frequency in x (k_x = m omega_x^2)"),
+    V::parameter("f_y", vr::F_Y, 1.0, "Hz", "Natural frequency in y (k_y = m omega_y^2)"),
+    V::parameter("f_theta", vr::F_THETA, 1.3, "Hz", "Natural frequency in theta (k_theta = J omega_theta^2)"),
+    V::parameter("zeta_x", vr::ZETA_X, 0.005, "1",
+        "Structural damping ratio in x (c_x = 2 zeta_x m omega_x)")
+        .tunable(),
+    V::parameter("zeta_y", vr::ZETA_Y, 0.005, "1",
+        "Structural damping ratio in y (c_y = 2 zeta_y m omega_y)")
+        .tunable(),
+    V::parameter("zeta_theta", vr::ZETA_THETA, 0.005, "1",
+        "Structural damping ratio in theta (c_theta = 2 zeta_theta J omega_theta)")
+        .tunable(),
+    V::boolean_parameter("lock_x", vr::LOCK_X, false, "Lock x at x0 (1DOF/2DOF variants)"),
+    V::boolean_parameter("lock_y", vr::LOCK_Y, false, "Lock y at y0 (1DOF/2DOF variants)"),
+    V::boolean_parameter("lock_theta", vr::LOCK_THETA, false,
+        "Lock theta at theta0 (2DOF Macdonald-Larose variant)"),
     // --- initial state ---
-    param("x0", vr::X0, 0.0, "m", "Initial x"),
-    param("y0", vr::Y0, 0.0, "m", "Initial y"),
-    with_display(param("theta0", vr::THETA0, 0.0, "rad", "Initial theta"), "deg"),
-    param("vx0", vr::VX0, 0.0, "m/s", "Initial dx/dt"),
-    param("vy0", vr::VY0, 0.0, "m/s", "Initial dy/dt"),
-    param("omega0", vr::OMEGA0, 0.0, "rad/s", "Initial dtheta/dt"),
+    V::parameter("x0", vr::X0, 0.0, "m", "Initial x"),
+    V::parameter("y0", vr::Y0, 0.0, "m", "Initial y"),
+    V::parameter("theta0", vr::THETA0, 0.0, "rad", "Initial theta").with_display("deg"),
+    V::parameter("vx0", vr::VX0, 0.0, "m/s", "Initial dx/dt"),
+    V::parameter("vy0", vr::VY0, 0.0, "m/s", "Initial dy/dt"),
+    V::parameter("omega0", vr::OMEGA0, 0.0, "rad/s", "Initial dtheta/dt"),
     // --- data and numerics ---
-    Variable {
-        name: "coefficient_table",
-        vr: vr::TABLE,
-        ty: VarType::String,
-        causality: Parameter,
-        variability: Fixed,
-        start: Start::String(""),
-        unit: None,
-        display_unit: None,
-        min: None,
-        max: None,
-        description: "Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re]): absolute path or file URI; a relative path is resolved in the FMU's resources folder; empty = bundled illustrative table",
-        depends_on: &[],
-    },
-    param("rel_tol", vr::REL_TOL, DEFAULT_REL_TOL, "1", "Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one"),
-    Variable {
-        name: "max_steps",
-        vr: vr::MAX_STEPS,
-        ty: VarType::Integer,
-        causality: Parameter,
-        variability: Fixed,
-        start: Start::Integer(DEFAULT_MAX_STEPS),
-        unit: None,
-        display_unit: None,
-        min: Some(1.0),
-        max: None,
-        description: "Maximum internal integrator steps per communication step (fmi2Discard beyond)",
-        depends_on: &[],
-    },
+    V::string_parameter("coefficient_table", vr::TABLE, "",
+        "Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re]): absolute path or file URI; a relative path is resolved in the FMU's resources folder; empty = bundled illustrative table"),
+    V::parameter("rel_tol", vr::REL_TOL, DEFAULT_REL_TOL, "1",
+        "Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one"),
+    V::integer_parameter("max_steps", vr::MAX_STEPS, DEFAULT_MAX_STEPS,
+        "Maximum internal integrator steps per communication step (fmi2Discard beyond)")
+        .with_min(1.0),
 ];
 
 pub static UNITS: &[UnitDef] = &[
-    UnitDef {
-        name: "1",
-        kg: 0,
-        m: 0,
-        s: 0,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "m",
-        kg: 0,
-        m: 1,
-        s: 0,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "m/s",
-        kg: 0,
-        m: 1,
-        s: -1,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "rad",
-        kg: 0,
-        m: 0,
-        s: 0,
-        rad: 1,
-        display: &[("deg", 57.295_779_513_082_32)],
-    },
-    UnitDef {
-        name: "rad/s",
-        kg: 0,
-        m: 0,
-        s: -1,
-        rad: 1,
-        display: &[],
-    },
-    UnitDef {
-        name: "Hz",
-        kg: 0,
-        m: 0,
-        s: -1,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "kg/m",
-        kg: 1,
-        m: -1,
-        s: 0,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "kg.m2/m",
-        kg: 1,
-        m: 1,
-        s: 0,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "kg/m3",
-        kg: 1,
-        m: -3,
-        s: 0,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "m2/s",
-        kg: 0,
-        m: 2,
-        s: -1,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "N/m",
-        kg: 1,
-        m: 0,
-        s: -2,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "N.m/m",
-        kg: 1,
-        m: 1,
-        s: -2,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "J/m",
-        kg: 1,
-        m: 1,
-        s: -2,
-        rad: 0,
-        display: &[],
-    },
+    units::ONE,
+    units::M,
+    units::M_PER_S,
+    units::RAD,
+    units::RAD_PER_S,
+    units::HZ,
+    units::KG_PER_M,
+    units::KG_M2_PER_M,
+    units::KG_PER_M3,
+    units::M2_PER_S,
+    units::N_PER_M,
+    units::N_M_PER_M,
+    units::J_PER_M,
 ];
 
 pub static INFO: ModelInfo = ModelInfo {

@@ -10,7 +10,7 @@ use std::path::PathBuf;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
 use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
-use crate::solver::Dopri5;
+use crate::solver::{check_rel_tol, Dopri5};
 use variables::vr;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -148,12 +148,7 @@ impl Model for TowerModel {
                     self.state[i] = self.initial[i];
                 }
             }
-            vr::REL_TOL => {
-                if !(v.is_finite() && (1e-14..=0.1).contains(&v)) {
-                    return Err(format!("rel_tol = {v} is invalid: must be in [1e-14, 0.1]").into());
-                }
-                self.rel_tol = v;
-            }
+            vr::REL_TOL => self.rel_tol = check_rel_tol(v)?,
             _ => {
                 let mut p = self.params;
                 let slot = match r {
@@ -260,8 +255,7 @@ impl Model for TowerModel {
             w.f64(*v);
         }
         w.f64(self.rel_tol)
-            .bool(self.tolerance_from_master.is_some())
-            .f64(self.tolerance_from_master.unwrap_or(0.0))
+            .opt_f64(self.tolerance_from_master)
             .f64(self.start_time)
             .f64(self.time)
             .f64(self.solver.h_next)
@@ -271,14 +265,7 @@ impl Model for TowerModel {
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = ByteReader::new(bytes);
-        let version = r.u32("model state version")?;
-        if version != Self::STATE_VERSION {
-            return Err(format!(
-                "serialized model state version {version} is not supported (expected {})",
-                Self::STATE_VERSION
-            )
-            .into());
-        }
+        r.expect_version("model state version", Self::STATE_VERSION)?;
         let mut m = self.clone();
         m.params.mass = r.f64("M")?;
         for i in 0..2 {
@@ -291,9 +278,7 @@ impl Model for TowerModel {
             *v = r.f64("state")?;
         }
         m.rel_tol = r.f64("rel_tol")?;
-        let has_tol = r.bool("tolerance defined")?;
-        let tol = r.f64("tolerance")?;
-        m.tolerance_from_master = has_tol.then_some(tol);
+        m.tolerance_from_master = r.opt_f64("tolerance")?;
         m.start_time = r.f64("start time")?;
         m.time = r.f64("time")?;
         let h_next = r.f64("solver step")?;

@@ -1,8 +1,6 @@
 //! Variable table of the support-tower FMU.
 
-use crate::fmi2::model::{
-    Causality::*, ModelInfo, Start, UnitDef, VarType, Variability::*, Variable,
-};
+use crate::fmi2::model::{units, ModelInfo, UnitDef, Variable};
 
 pub mod vr {
     pub const R_X: u32 = 0;
@@ -24,129 +22,39 @@ pub mod vr {
     pub const REL_TOL: u32 = 120;
 }
 
-const fn real(
-    name: &'static str,
-    vr: u32,
-    causality: crate::fmi2::Causality,
-    variability: crate::fmi2::Variability,
-    start: Start,
-    unit: &'static str,
-    description: &'static str,
-) -> Variable {
-    Variable {
-        name,
-        vr,
-        ty: VarType::Real,
-        causality,
-        variability,
-        start,
-        unit: Some(unit),
-        display_unit: None,
-        min: None,
-        max: None,
-        description,
-        depends_on: &[],
-    }
-}
-
-const fn param(
-    name: &'static str,
-    vr: u32,
-    start: f64,
-    unit: &'static str,
-    description: &'static str,
-) -> Variable {
-    real(
-        name,
-        vr,
-        Parameter,
-        Fixed,
-        Start::Real(start),
-        unit,
-        description,
-    )
-}
-
-const fn output(
-    name: &'static str,
-    vr: u32,
-    unit: &'static str,
-    description: &'static str,
-) -> Variable {
-    real(name, vr, Output, Continuous, Start::None, unit, description)
-}
+type V = Variable;
 
 pub static VARIABLES: &[Variable] = &[
-    real("R_x", vr::R_X, Input, Continuous, Start::Real(0.0), "N/m",
-         "Reaction per unit cable length received from the section along x (connect IcedSection.R_x)"),
-    real("R_y", vr::R_Y, Input, Continuous, Start::Real(0.0), "N/m",
-         "Reaction per unit cable length received from the section along y (connect IcedSection.R_y)"),
-    output("x", vr::X, "m", "Displacement of the support point along x (connect to IcedSection.x_s)"),
-    output("y", vr::Y, "m", "Displacement of the support point along y (connect to IcedSection.y_s)"),
-    output("vx", vr::VX, "m/s", "Velocity of the support point along x (connect to IcedSection.vx_s)"),
-    output("vy", vr::VY, "m/s", "Velocity of the support point along y (connect to IcedSection.vy_s)"),
-    param("M", vr::MASS, 500.0, "kg", "Modal mass of the support (tower top) (> 0)"),
-    param("f_x", vr::F_X, 2.0, "Hz", "Natural frequency of the support along x (> 0)"),
-    param("f_y", vr::F_Y, 2.0, "Hz", "Natural frequency of the support along y (> 0)"),
-    real("zeta_x", vr::ZETA_X, Parameter, Tunable, Start::Real(0.02), "1", "Damping ratio of the support along x (>= 0)"),
-    real("zeta_y", vr::ZETA_Y, Parameter, Tunable, Start::Real(0.02), "1", "Damping ratio of the support along y (>= 0)"),
-    param("span_length", vr::SPAN, 100.0, "m", "Cable length whose reaction the support carries: force = span_length * R (> 0)"),
-    param("x0", vr::X0, 0.0, "m", "Initial x"),
-    param("y0", vr::Y0, 0.0, "m", "Initial y"),
-    param("vx0", vr::VX0, 0.0, "m/s", "Initial dx/dt"),
-    param("vy0", vr::VY0, 0.0, "m/s", "Initial dy/dt"),
-    param("rel_tol", vr::REL_TOL, 1e-8, "1", "Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one"),
+    V::input("R_x", vr::R_X, 0.0, "N/m",
+        "Reaction per unit cable length received from the section along x (connect IcedSection.R_x)"),
+    V::input("R_y", vr::R_Y, 0.0, "N/m",
+        "Reaction per unit cable length received from the section along y (connect IcedSection.R_y)"),
+    V::output("x", vr::X, "m", "Displacement of the support point along x (connect to IcedSection.x_s)"),
+    V::output("y", vr::Y, "m", "Displacement of the support point along y (connect to IcedSection.y_s)"),
+    V::output("vx", vr::VX, "m/s", "Velocity of the support point along x (connect to IcedSection.vx_s)"),
+    V::output("vy", vr::VY, "m/s", "Velocity of the support point along y (connect to IcedSection.vy_s)"),
+    V::parameter("M", vr::MASS, 500.0, "kg", "Modal mass of the support (tower top) (> 0)"),
+    V::parameter("f_x", vr::F_X, 2.0, "Hz", "Natural frequency of the support along x (> 0)"),
+    V::parameter("f_y", vr::F_Y, 2.0, "Hz", "Natural frequency of the support along y (> 0)"),
+    V::parameter("zeta_x", vr::ZETA_X, 0.02, "1", "Damping ratio of the support along x (>= 0)").tunable(),
+    V::parameter("zeta_y", vr::ZETA_Y, 0.02, "1", "Damping ratio of the support along y (>= 0)").tunable(),
+    V::parameter("span_length", vr::SPAN, 100.0, "m",
+        "Cable length whose reaction the support carries: force = span_length * R (> 0)"),
+    V::parameter("x0", vr::X0, 0.0, "m", "Initial x"),
+    V::parameter("y0", vr::Y0, 0.0, "m", "Initial y"),
+    V::parameter("vx0", vr::VX0, 0.0, "m/s", "Initial dx/dt"),
+    V::parameter("vy0", vr::VY0, 0.0, "m/s", "Initial dy/dt"),
+    V::parameter("rel_tol", vr::REL_TOL, 1e-8, "1",
+        "Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one"),
 ];
 
 pub static UNITS: &[UnitDef] = &[
-    UnitDef {
-        name: "1",
-        kg: 0,
-        m: 0,
-        s: 0,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "m",
-        kg: 0,
-        m: 1,
-        s: 0,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "m/s",
-        kg: 0,
-        m: 1,
-        s: -1,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "kg",
-        kg: 1,
-        m: 0,
-        s: 0,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "Hz",
-        kg: 0,
-        m: 0,
-        s: -1,
-        rad: 0,
-        display: &[],
-    },
-    UnitDef {
-        name: "N/m",
-        kg: 1,
-        m: 0,
-        s: -2,
-        rad: 0,
-        display: &[],
-    },
+    units::ONE,
+    units::M,
+    units::M_PER_S,
+    units::KG,
+    units::HZ,
+    units::N_PER_M,
 ];
 
 pub static INFO: ModelInfo = ModelInfo {

@@ -6,12 +6,12 @@ pub mod series;
 pub mod spectrum;
 pub mod variables;
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
 use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
-use crate::fmi2::uri::file_uri_to_path;
+use crate::fmi2::uri::resolve_file_parameter;
 use series::{parse_steps, step_value, WindSeries};
 use spectrum::{Spectrum, Synthesis, TurbulenceParams};
 use variables::*;
@@ -171,29 +171,13 @@ impl WindModel {
 
     /// Resolves the `wind_file` parameter to a file path.
     fn wind_file_path(&self) -> Result<PathBuf, ModelError> {
-        let p = self.params.wind_file.trim();
-        let resources = || {
-            self.resources.clone().ok_or_else(|| {
-                ModelError(format!(
-                    "wind_file = '{p}': the FMU has no resources folder \
-                     (fmuResourceLocation missing); give an absolute path"
-                ))
-            })
-        };
-        if p.is_empty() {
-            return Ok(resources()?.join(DEFAULT_WIND_FILE));
-        }
-        if p.starts_with("file:") {
-            return file_uri_to_path(p).ok_or_else(|| {
-                ModelError(format!("wind_file = '{p}' is not a valid local file URI"))
-            });
-        }
-        let path = Path::new(p);
-        if path.is_absolute() {
-            Ok(path.to_path_buf())
-        } else {
-            Ok(resources()?.join(path))
-        }
+        resolve_file_parameter(
+            "wind_file",
+            &self.params.wind_file,
+            self.resources.as_deref(),
+            DEFAULT_WIND_FILE,
+        )
+        .map_err(ModelError)
     }
 
     fn load_series(&self) -> Result<LoadedSeries, ModelError> {
@@ -555,14 +539,7 @@ impl Model for WindModel {
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = ByteReader::new(bytes);
-        let version = r.u32("model state version")?;
-        if version != Self::STATE_VERSION {
-            return Err(format!(
-                "serialized model state version {version} is not supported (expected {})",
-                Self::STATE_VERSION
-            )
-            .into());
-        }
+        r.expect_version("model state version", Self::STATE_VERSION)?;
         let mut m = self.clone();
         m.params = Self::deserialize_params(&mut r)?;
         let prepared = if r.bool("source prepared")? {
