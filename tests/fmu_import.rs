@@ -4,8 +4,10 @@
 //! ICEDSECTION_FMU.
 
 use std::ffi::CString;
-use std::path::PathBuf;
 
+mod common;
+
+use common::fmu::get;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
@@ -21,26 +23,8 @@ const MASS: u32 = 100;
 const Y0: u32 = 131;
 const TABLE: u32 = 140;
 
-fn fmu_path() -> PathBuf {
-    std::env::var_os("ICEDSECTION_FMU")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("out/IcedSection.fmu"))
-}
-
 fn import() -> Fmi2Import {
-    let path = fmu_path();
-    assert!(
-        path.exists(),
-        "{} not found: build it with `make fmu` (or set ICEDSECTION_FMU)",
-        path.display()
-    );
-    fmi::import::from_path::<Fmi2Import>(&path).expect("import FMU")
-}
-
-fn get(inst: &mut impl Common, vrs: &[u32]) -> Vec<f64> {
-    let mut v = vec![0.0; vrs.len()];
-    inst.get_real(vrs, &mut v).expect("get_real");
-    v
+    common::fmu::import("ICEDSECTION_FMU", "IcedSection.fmu")
 }
 
 #[test]

@@ -4,8 +4,10 @@
 //! FMU first (`make fmu`); the path can be overridden with WINDSOURCE_FMU.
 
 use std::ffi::CString;
-use std::path::PathBuf;
 
+mod common;
+
+use common::fmu::get;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiImport;
@@ -13,26 +15,8 @@ use icedsection::fmi2::Model;
 use icedsection::wind::variables::vr;
 use icedsection::wind::WindModel;
 
-fn fmu_path() -> PathBuf {
-    std::env::var_os("WINDSOURCE_FMU")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("out/WindSource.fmu"))
-}
-
 fn import() -> Fmi2Import {
-    let path = fmu_path();
-    assert!(
-        path.exists(),
-        "{} not found: build it with `make fmu` (or set WINDSOURCE_FMU)",
-        path.display()
-    );
-    fmi::import::from_path::<Fmi2Import>(&path).expect("import FMU")
-}
-
-fn get(inst: &mut impl Common, vrs: &[u32]) -> Vec<f64> {
-    let mut v = vec![0.0; vrs.len()];
-    inst.get_real(vrs, &mut v).expect("get_real");
-    v
+    common::fmu::import("WINDSOURCE_FMU", "WindSource.fmu")
 }
 
 const SEED: i32 = 99;

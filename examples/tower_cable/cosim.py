@@ -14,7 +14,6 @@ agree.
 """
 from __future__ import annotations
 
-import math
 import pathlib
 import shutil
 import sys

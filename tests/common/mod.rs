@@ -2,6 +2,8 @@
 //! that steps the section model exactly as an FMI master would, and envelope-rate estimation.
 #![allow(dead_code)]
 
+pub mod fmu;
+
 use std::path::PathBuf;
 
 use icedsection::fmi2::Model;

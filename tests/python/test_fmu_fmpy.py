@@ -3,19 +3,21 @@ import math
 
 import numpy as np
 import pytest
-from fmpy import read_model_description, simulate_fmu
+from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import (
     FMU2Slave,
-    fmi2CallbackFunctions,
-    fmi2CallbackLoggerTYPE,
     fmi2LastSuccessfulTime,
     fmi2Terminated,
 )
-from fmpy import extract
 from fmpy.validation import validate_fmu
 
-from conftest import write_table
+from conftest import Recorder, slave, write_table
+
+
+def slave_section(fmu_path, unzip_dir, recorder=None, logging=False):
+    return slave(fmu_path, unzip_dir, recorder, logging, instance_name="section")
+
 
 RHO, D, M, F_Y, ZETA = 1.25, 0.0286, 1.8, 1.0, 0.005  # FMU start values
 
@@ -106,35 +108,13 @@ def test_results_are_independent_of_the_communication_step(fmu_path):
         assert np.max(np.abs(interp - coarse[name])) < 1e-5 * max(scale, 1.0), name
 
 
-class Recorder:
-    """Collects log messages through an fmi2CallbackLogger."""
-
-    def __init__(self):
-        self.messages = []
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
-        # allocateMemory/freeMemory stay NULL: canNotUseMemoryManagementFunctions="true".
-
-    def _log(self, env, name, status, category, message):
-        self.messages.append((status, category.decode(), message.decode()))
-
-
-def slave(fmu_path, unzip_dir, recorder=None, logging=False):
-    md = read_model_description(fmu_path)
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzip_dir,
-                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="section")
-    fmu.instantiate(callbacks=recorder.callbacks if recorder else None, loggingOn=logging)
-    vrs = {v.name: v.valueReference for v in md.modelVariables}
-    return fmu, vrs
-
-
 @pytest.fixture(scope="module")
 def unzipped(fmu_path, tmp_path_factory):
     return extract(fmu_path, str(tmp_path_factory.mktemp("fmu")))
 
 
 def test_get_set_fmu_state_rollback_reproduces_the_trajectory(fmu_path, unzipped):
-    fmu, vr = slave(fmu_path, unzipped)
+    fmu, vr = slave_section(fmu_path, unzipped)
     fmu.setupExperiment(startTime=0.0)
     fmu.setReal([vr["U"], vr["psi"], vr["y0"]], [15.0, math.radians(42.0), 0.01])
     fmu.enterInitializationMode()
@@ -170,7 +150,7 @@ def test_get_set_fmu_state_rollback_reproduces_the_trajectory(fmu_path, unzipped
 
 def test_bad_input_is_rejected_with_a_message_naming_the_variable(fmu_path, unzipped):
     rec = Recorder()
-    fmu, vr = slave(fmu_path, unzipped, rec)
+    fmu, vr = slave_section(fmu_path, unzipped, rec)
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
@@ -199,7 +179,7 @@ def test_malformed_table_is_rejected_at_initialisation_naming_file_and_line(fmu_
     bad = tmp_path / "bad.csv"
     bad.write_text("alpha_deg,CD,CL,CM\n0,1,0,0\n90,1,0,0\n180,1,zero,0\n270,1,0,0\n")
     rec = Recorder()
-    fmu, vr = slave(fmu_path, unzipped, rec)
+    fmu, vr = slave_section(fmu_path, unzipped, rec)
     fmu.setupExperiment(startTime=0.0)
     fmu.setString([vr["coefficient_table"]], [bad.as_uri()])
     fmu.enterInitializationMode()
@@ -211,7 +191,7 @@ def test_malformed_table_is_rejected_at_initialisation_naming_file_and_line(fmu_
 
 def test_illegal_call_sequence_is_an_error(fmu_path, unzipped):
     rec = Recorder()
-    fmu, vr = slave(fmu_path, unzipped, rec)
+    fmu, vr = slave_section(fmu_path, unzipped, rec)
     with pytest.raises(FMICallException):
         fmu.doStep(0.0, 0.1)
     assert any("illegal call sequence" in m for _, _, m in rec.messages)
@@ -220,7 +200,7 @@ def test_illegal_call_sequence_is_an_error(fmu_path, unzipped):
 
 def test_discarded_step_reports_last_successful_time_and_terminated(fmu_path, unzipped):
     rec = Recorder()
-    fmu, vr = slave(fmu_path, unzipped, rec)
+    fmu, vr = slave_section(fmu_path, unzipped, rec)
     fmu.setupExperiment(startTime=0.0)
     fmu.setInteger([vr["max_steps"]], [20])
     fmu.enterInitializationMode()
@@ -239,7 +219,7 @@ def test_discarded_step_reports_last_successful_time_and_terminated(fmu_path, un
 
 def test_debug_logging_categories(fmu_path, unzipped):
     rec = Recorder()
-    fmu, vr = slave(fmu_path, unzipped, rec, logging=False)
+    fmu, vr = slave_section(fmu_path, unzipped, rec, logging=False)
     fmu.setupExperiment(startTime=0.0)
     assert not any(c == "logCalls" for _, c, _ in rec.messages)
     fmu.setDebugLogging(True, ["logCalls"])
@@ -260,7 +240,7 @@ def test_wrong_guid_fails_to_instantiate(fmu_path, unzipped):
 
 def test_stepping_past_the_stop_time_is_an_error(fmu_path, unzipped):
     rec = Recorder()
-    fmu, vr = slave(fmu_path, unzipped, rec)
+    fmu, vr = slave_section(fmu_path, unzipped, rec)
     fmu.setupExperiment(startTime=0.0, stopTime=1.0)
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()

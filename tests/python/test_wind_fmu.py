@@ -1,5 +1,4 @@
 """External validation of the WindSource FMU with fmpy (an FMI master nobody here wrote)."""
-import math
 import os
 import pathlib
 
@@ -7,8 +6,15 @@ import numpy as np
 import pytest
 from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
-from fmpy.fmi2 import FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE
+from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
+
+from conftest import Recorder, slave
+
+
+def slave_wind(fmu_path, unzip_dir, recorder=None, logging=False):
+    return slave(fmu_path, unzip_dir, recorder, logging, instance_name="wind")
+
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -27,27 +33,6 @@ def wind_fmu():
 @pytest.fixture(scope="module")
 def wind_unzipped(wind_fmu, tmp_path_factory):
     return extract(wind_fmu, str(tmp_path_factory.mktemp("windfmu")))
-
-
-class Recorder:
-    """Collects log messages through an fmi2CallbackLogger."""
-
-    def __init__(self):
-        self.messages = []
-        self.callbacks = fmi2CallbackFunctions()
-        self.callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
-
-    def _log(self, env, name, status, category, message):
-        self.messages.append((status, category.decode(), message.decode()))
-
-
-def slave(fmu_path, unzip_dir, recorder=None):
-    md = read_model_description(fmu_path)
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzip_dir,
-                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="wind")
-    fmu.instantiate(callbacks=recorder.callbacks if recorder else None)
-    vrs = {v.name: v.valueReference for v in md.modelVariables}
-    return fmu, vrs
 
 
 def run(fmu_path, stop_time, output_interval, **start):
@@ -155,7 +140,7 @@ def test_bad_mode_is_an_error_naming_the_variable_and_allowed_values(wind_fmu, w
     with pytest.raises(Exception):
         simulate_fmu(wind_fmu, start_values={"mode": "gusty"})
     rec = Recorder()
-    fmu, vr = slave(wind_fmu, wind_unzipped, rec)
+    fmu, vr = slave_wind(wind_fmu, wind_unzipped, rec)
     fmu.setupExperiment(startTime=0.0)
     with pytest.raises(FMICallException):
         fmu.setString([vr["mode"]], ["gusty"])
@@ -174,7 +159,7 @@ def test_bad_mode_is_an_error_naming_the_variable_and_allowed_values(wind_fmu, w
 def test_bad_parameters_are_errors_and_the_value_is_kept(wind_fmu, wind_unzipped, name, value,
                                                          text):
     rec = Recorder()
-    fmu, vr = slave(wind_fmu, wind_unzipped, rec)
+    fmu, vr = slave_wind(wind_fmu, wind_unzipped, rec)
     fmu.setupExperiment(startTime=0.0)
     fmu.enterInitializationMode()
     before = fmu.getReal([vr[name], vr["U"]])
@@ -188,7 +173,7 @@ def test_bad_parameters_are_errors_and_the_value_is_kept(wind_fmu, wind_unzipped
 
 def test_bad_spectrum_and_malformed_record_are_errors(wind_fmu, wind_unzipped, tmp_path):
     rec = Recorder()
-    fmu, vr = slave(wind_fmu, wind_unzipped, rec)
+    fmu, vr = slave_wind(wind_fmu, wind_unzipped, rec)
     with pytest.raises(FMICallException):
         fmu.setString([vr["spectrum"]], ["davenport"])
     assert any("spectrum = 'davenport' is invalid: must be one of kaimal, vonkarman" in m
@@ -206,7 +191,7 @@ def test_bad_spectrum_and_malformed_record_are_errors(wind_fmu, wind_unzipped, t
 
 
 def test_serialized_state_rollback_reproduces_the_turbulence(wind_fmu, wind_unzipped):
-    fmu, vr = slave(wind_fmu, wind_unzipped)
+    fmu, vr = slave_wind(wind_fmu, wind_unzipped)
     fmu.setupExperiment(startTime=0.0)
     fmu.setString([vr["mode"], vr["spectrum"]], ["turbulence", "vonkarman"])
     fmu.setReal([vr["period"], vr["f_max"]], [300.0, 3.0])
@@ -250,7 +235,7 @@ def test_wind_source_drives_the_section_fmu(wind_fmu, fmu_path, tmp_path):
         f.setupExperiment(startTime=0.0)
         f.enterInitializationMode()
         f.exitInitializationMode()
-    t, h, n = 0.0, 0.01, 1000
+    h, n = 0.01, 1000
     u_wind, u_cable, fx = [], [], []
     for i in range(n):
         w = wind.getReal([wv["U"], wv["psi"]])
