@@ -427,6 +427,12 @@ impl<M: Model> Instance<M> {
                 "fmi2DoStep: communicationStepSize = {h} must be finite and > 0 (at t = {t})"
             ));
         }
+        let now = self.model.time();
+        if (t - now).abs() > 1e-9 * now.abs().max(1.0) {
+            return self.fail(&format!(
+                "fmi2DoStep: currentCommunicationPoint = {t} does not match the FMU time {now}"
+            ));
+        }
         if let Some(stop) = self.stop_time {
             if t + h > stop + 1e-9 * stop.abs().max(1.0) {
                 return self.fail(&format!(

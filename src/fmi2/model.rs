@@ -336,7 +336,8 @@ pub trait Model: Clone + Send + 'static {
     /// Current model time.
     fn time(&self) -> f64;
 
-    /// Advances from `t` to `t + h`. On error the model must be unchanged.
+    /// Advances from `t` to `t + h` (the glue has checked that `t` is the model time and `h` > 0).
+    /// On error the model must be unchanged.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError>;
 
     /// Explicit, versioned byte encoding of the complete model state.

@@ -459,13 +459,6 @@ impl Model for SectionModel {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
-        let slack = 1e-9 * self.time.abs().max(1.0);
-        if (t - self.time).abs() > slack {
-            return Err(StepError::Error(format!(
-                "currentCommunicationPoint = {t} does not match the FMU time {}",
-                self.time
-            )));
-        }
         let table = &self
             .table
             .as_ref()
@@ -667,12 +660,5 @@ mod tests {
             .unwrap();
         let e = m.exit_initialization().unwrap_err();
         assert!(e.0.contains(&format!("{}:3:", bad.display())), "{e}");
-    }
-
-    #[test]
-    fn communication_point_must_match() {
-        let mut m = initialised();
-        assert!(matches!(m.do_step(0.5, 0.1), Err(StepError::Error(_))));
-        assert_eq!(m.time(), 0.0);
     }
 }

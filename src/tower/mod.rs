@@ -214,12 +214,6 @@ impl Model for TowerModel {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
-        if (t - self.time).abs() > 1e-9 * self.time.abs().max(1.0) {
-            return Err(StepError::Error(format!(
-                "currentCommunicationPoint = {t} does not match the FMU time {}",
-                self.time
-            )));
-        }
         let (p, r) = (self.params, self.reaction);
         let mut solver = self.solver;
         match solver.integrate(

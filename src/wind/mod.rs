@@ -497,13 +497,6 @@ impl Model for WindModel {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
-        let slack = 1e-9 * self.time.abs().max(1.0);
-        if (t - self.time).abs() > slack {
-            return Err(StepError::Error(format!(
-                "currentCommunicationPoint = {t} does not match the FMU time {}",
-                self.time
-            )));
-        }
         // The outputs are a function of the time only: no state to integrate.
         self.time = t + h;
         self.outputs = self.evaluate(self.time);

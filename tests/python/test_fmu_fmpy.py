@@ -249,3 +249,16 @@ def test_stepping_past_the_stop_time_is_an_error(fmu_path, unzipped):
         fmu.doStep(1.0, 0.1)
     assert any("past the stopTime 1" in m for _, _, m in rec.messages), rec.messages
     fmu.freeInstance()
+
+
+def test_communication_point_must_match_the_fmu_time(fmu_path, unzipped):
+    rec = Recorder()
+    fmu, vr = slave_section(fmu_path, unzipped, rec)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    fmu.doStep(0.0, 0.1)
+    with pytest.raises(FMICallException):
+        fmu.doStep(0.5, 0.1)  # the FMU is at t = 0.1
+    assert any("does not match the FMU time 0.1" in m for _, _, m in rec.messages), rec.messages
+    fmu.freeInstance()
