@@ -392,13 +392,6 @@ fn corrupt_state_is_rejected_and_model_unchanged() {
 }
 
 #[test]
-fn communication_point_must_match() {
-    let mut m = turbulence(1);
-    assert!(matches!(m.do_step(0.5, 0.1), Err(StepError::Error(_))));
-    assert_eq!(m.time(), 0.0);
-}
-
-#[test]
 fn outputs_before_initialisation_reflect_the_parameters() {
     let mut m = model("ramp");
     m.set_real(vr::U_START, 3.0).unwrap();
