@@ -43,6 +43,7 @@ test: lint test-rust test-python
 
 bench: setup
 	$(CARGO) bench --bench doStep
+	scripts/bench_stability.sh
 
 clean:
 	rm -rf out
