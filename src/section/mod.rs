@@ -577,6 +577,9 @@ impl Model for SectionModel {
         let h_next = r.f64("solver step")?;
         m.initialized = r.bool("initialized")?;
         r.finish()?;
+        if m.initialized && m.table.is_none() {
+            return Err("serialized state of an initialised model has no coefficient table".into());
+        }
         if m.state.iter().chain(&m.initial).any(|v| !v.is_finite()) {
             return Err("serialized state contains non-finite values".into());
         }
