@@ -366,3 +366,26 @@ fn harmonic_support_motion_gives_the_base_excitation_transmissibility() {
         "m ẍ + R_x relative error {newton_error}"
     );
 }
+
+#[test]
+fn reynolds_number_axis_is_interpolated_in_the_running_model() {
+    // Two full-turn blocks: C_D = 1.2 at Re = 1e4, 0.6 at Re = 1e5 (a drag crisis, illustrative).
+    let dir = std::env::temp_dir().join(format!("icedsection-re-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("re.csv");
+    let mut text = String::from("alpha_deg,Re,CD,CL,CM\n");
+    for (re, cd) in [(1e4, 1.2), (1e5, 0.6)] {
+        for i in 0..36 {
+            text.push_str(&format!("{},{re},{cd},0,0\n", 10 * i));
+        }
+    }
+    std::fs::write(&path, text).unwrap();
+    let p = SectionParams::default();
+    // U such that Re = U D / ν = 10^4.5, halfway in ln Re.
+    let u = 10f64.powf(4.5) * p.kinematic_viscosity / p.diameter;
+    let m = model(&[(vr::U, u)], &[], Some(&path));
+    assert!((m.get_real(vr::RE).unwrap() / 10f64.powf(4.5) - 1.0).abs() < 1e-12);
+    let q = 0.5 * p.air_density * u * u * p.diameter;
+    let cd = m.get_real(vr::FX).unwrap() / q;
+    assert!((cd - 0.9).abs() < 1e-9, "C_D at Re = 10^4.5: {cd}");
+}
