@@ -1,5 +1,6 @@
 """External validation of the section FMU with fmpy (an FMI master nobody here wrote)."""
 import math
+import sys
 
 import numpy as np
 import pytest
@@ -262,3 +263,23 @@ def test_communication_point_must_match_the_fmu_time(fmu_path, unzipped):
         fmu.doStep(0.5, 0.1)  # the FMU is at t = 0.1
     assert any("does not match the FMU time 0.1" in m for _, _, m in rec.messages), rec.messages
     fmu.freeInstance()
+
+
+def test_fmpy_command_line_validates_and_simulates(fmu_path, tmp_path):
+    import csv
+    import subprocess
+
+    fmpy_cli = [sys.executable, "-m", "fmpy"]
+    out = subprocess.run(fmpy_cli + ["validate", fmu_path], capture_output=True, text=True)
+    assert out.returncode == 0 and "No problems found" in out.stdout, out.stdout + out.stderr
+    csv_path = tmp_path / "cli.csv"
+    out = subprocess.run(fmpy_cli + ["simulate", fmu_path, "--stop-time", "2",
+                                     "--start-values", "psi", "0.733", "y0", "0.01",
+                                     "--output-variables", "y", "theta",
+                                     "--output-file", str(csv_path)],
+                         capture_output=True, text=True)
+    assert out.returncode == 0, out.stdout + out.stderr
+    rows = list(csv.DictReader(csv_path.open()))
+    assert float(rows[0]["y"]) == pytest.approx(0.01)
+    assert float(rows[-1]["time"]) == pytest.approx(2.0)
+    assert abs(float(rows[-1]["y"]) - 0.01) > 1e-4
