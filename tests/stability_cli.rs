@@ -10,6 +10,17 @@ fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_gallop-stability"))
 }
 
+/// Runs the command and asserts that it succeeded (stderr in the failure message).
+fn run_ok(cmd: &mut Command) -> Output {
+    let out = cmd.output().unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
 fn tmp_dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!(
         "gallop-stability-test-{}-{name}",
@@ -36,15 +47,10 @@ fn one_error_line(args: &[&str]) -> String {
 #[test]
 fn small_sweep_writes_csv_ranges_and_plots() {
     let dir = tmp_dir("run");
-    let out = bin()
-        .args(["--alpha-step", "2", "--speeds", "10,20", "--quiet", "--out"])
-        .arg(&dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    run_ok(
+        bin()
+            .args(["--alpha-step", "2", "--speeds", "10,20", "--quiet", "--out"])
+            .arg(&dir),
     );
     let csv = std::fs::read_to_string(dir.join("stability.csv")).unwrap();
     let mut lines = csv.lines();
@@ -132,18 +138,13 @@ fn summary_prints_unstable_ranges() {
 #[test]
 fn section_sweep_turns_the_section_in_a_fixed_wind() {
     let dir = tmp_dir("section");
-    let out = bin()
-        .args(["--sweep-by", "section", "--psi", "10", "--alpha-step", "10"])
-        .args([
-            "--speeds", "15", "--L-e", "0.004", "--gamma0", "30", "--quiet", "--out",
-        ])
-        .arg(&dir)
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    let out = run_ok(
+        bin()
+            .args(["--sweep-by", "section", "--psi", "10", "--alpha-step", "10"])
+            .args([
+                "--speeds", "15", "--L-e", "0.004", "--gamma0", "30", "--quiet", "--out",
+            ])
+            .arg(&dir),
     );
     assert!(out.stdout.is_empty(), "--quiet prints nothing");
     let csv = std::fs::read_to_string(dir.join("stability.csv")).unwrap();
@@ -178,25 +179,20 @@ fn own_table_with_reynolds_axis_and_locked_dofs() {
         }
     }
     std::fs::write(&table, s).unwrap();
-    let out = bin()
-        .arg("--table")
-        .arg(&table)
-        .args([
-            "--alpha-step",
-            "10",
-            "--speed-range",
-            "5:15:3",
-            "--lock",
-            "x,theta",
-        ])
-        .args(["--no-plot", "--quiet", "--out"])
-        .arg(dir.join("o"))
-        .output()
-        .unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
+    run_ok(
+        bin()
+            .arg("--table")
+            .arg(&table)
+            .args([
+                "--alpha-step",
+                "10",
+                "--speed-range",
+                "5:15:3",
+                "--lock",
+                "x,theta",
+            ])
+            .args(["--no-plot", "--quiet", "--out"])
+            .arg(dir.join("o")),
     );
     let csv = std::fs::read_to_string(dir.join("o/stability.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + 36 * 3);
