@@ -4,6 +4,7 @@
 
 pub mod api;
 pub mod bytes;
+pub mod data_file;
 pub mod instance;
 pub mod model;
 pub mod uri;

@@ -7,8 +7,8 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
+use crate::fmi2::data_file::DataFile;
 use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
-use crate::fmi2::uri::resolve_file_parameter;
 use crate::physics::{
     evaluate_with_support, mechanical_energy_with_support, state_derivative_with_support,
     support_reaction, AeroTable, SectionParams, State, Support, Wind,
@@ -17,17 +17,6 @@ use crate::solver::{check_rel_tol, Dopri5};
 use variables::{
     vr, DEFAULT_MAX_STEPS, DEFAULT_PHI, DEFAULT_PSI, DEFAULT_REL_TOL, DEFAULT_TABLE_FILE, DEFAULT_U,
 };
-
-/// A coefficient table with the text it was parsed from (kept so that a serialized FMU state is
-/// self-contained and does not depend on the file still being there).
-#[derive(Debug, PartialEq)]
-struct LoadedTable {
-    /// The `coefficient_table` parameter value it was loaded for.
-    requested: String,
-    path: PathBuf,
-    text: String,
-    table: AeroTable,
-}
 
 /// Outputs computed from the current state and inputs.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -51,7 +40,7 @@ pub struct SectionModel {
     /// Time since `support` was set: the support is at q_s + q̇_s · age (first-order hold).
     support_age: f64,
     table_param: String,
-    table: Option<Arc<LoadedTable>>,
+    table: Option<Arc<DataFile<AeroTable>>>,
     rel_tol: f64,
     tolerance_from_master: Option<f64>,
     max_steps: i32,
@@ -86,48 +75,28 @@ impl SectionModel {
             .map_or("?", |v| v.name)
     }
 
-    /// Resolves the `coefficient_table` parameter to a file path.
-    fn table_path(&self) -> Result<PathBuf, ModelError> {
-        resolve_file_parameter(
+    /// Loads the table if the parameter changed since the last load.
+    fn ensure_table(&mut self) -> Result<Option<String>, ModelError> {
+        if matches!(&self.table, Some(t) if t.requested == self.table_param) {
+            return Ok(None);
+        }
+        let loaded = DataFile::load(
             "coefficient_table",
             &self.table_param,
             self.resources.as_deref(),
             DEFAULT_TABLE_FILE,
-        )
-        .map_err(ModelError)
-    }
-
-    /// Loads the table if the parameter changed since the last load.
-    fn ensure_table(&mut self) -> Result<Option<String>, ModelError> {
-        if let Some(t) = &self.table {
-            if t.requested == self.table_param {
-                return Ok(None);
-            }
-        }
-        let path = self.table_path()?;
-        let text = std::fs::read_to_string(&path).map_err(|e| {
-            ModelError(format!(
-                "coefficient_table: cannot read '{}': {e}",
-                path.display()
-            ))
-        })?;
-        let table = AeroTable::parse(&text, &path)
-            .map_err(|e| ModelError(format!("coefficient_table: {e}")))?;
+            AeroTable::parse,
+        )?;
         let msg = format!(
             "coefficient table loaded from '{}'{}",
-            path.display(),
-            if table.has_reynolds_axis() {
+            loaded.path.display(),
+            if loaded.data.has_reynolds_axis() {
                 " (with Reynolds-number axis)"
             } else {
                 ""
             }
         );
-        self.table = Some(Arc::new(LoadedTable {
-            requested: self.table_param.clone(),
-            path,
-            text,
-            table,
-        }));
+        self.table = Some(Arc::new(loaded));
         Ok(Some(msg))
     }
 
@@ -167,7 +136,7 @@ impl SectionModel {
             .table
             .as_ref()
             .ok_or("coefficient table not loaded")?
-            .table;
+            .data;
         let support = self.support_after(self.support_age);
         let e = evaluate_with_support(&self.params, table, &self.wind, &support, &self.state)
             .ok_or_else(|| {
@@ -463,7 +432,7 @@ impl Model for SectionModel {
             .table
             .as_ref()
             .expect("initialised models have a table")
-            .table;
+            .data;
         let (p, wind) = (self.params, self.wind);
         let mut solver = self.solver;
         solver.max_steps = self.max_steps as usize;
@@ -510,14 +479,10 @@ impl Model for SectionModel {
         }
         w.f64(self.support_age);
         w.str(&self.table_param);
-        match &self.table {
-            Some(t) => w
-                .bool(true)
-                .str(&t.requested)
-                .str(&t.path.to_string_lossy())
-                .str(&t.text),
-            None => w.bool(false),
-        };
+        w.bool(self.table.is_some());
+        if let Some(t) = &self.table {
+            t.write(&mut w);
+        }
         w.f64(self.rel_tol);
         w.opt_f64(self.tolerance_from_master);
         w.u32(self.max_steps as u32)
@@ -552,17 +517,7 @@ impl Model for SectionModel {
         m.support_age = r.f64("support age")?;
         m.table_param = r.str("coefficient_table")?;
         m.table = if r.bool("table present")? {
-            let requested = r.str("table parameter")?;
-            let path = PathBuf::from(r.str("table path")?);
-            let text = r.str("table text")?;
-            let table = AeroTable::parse(&text, &path)
-                .map_err(|e| ModelError(format!("serialized state: {e}")))?;
-            Some(Arc::new(LoadedTable {
-                requested,
-                path,
-                text,
-                table,
-            }))
+            Some(Arc::new(DataFile::read(&mut r, AeroTable::parse)?))
         } else {
             None
         };

@@ -10,8 +10,8 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
+use crate::fmi2::data_file::DataFile;
 use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
-use crate::fmi2::uri::resolve_file_parameter;
 use series::{parse_steps, step_value, WindSeries};
 use spectrum::{Spectrum, Synthesis, TurbulenceParams};
 use variables::*;
@@ -105,24 +105,13 @@ impl Params {
     }
 }
 
-/// A wind record with the text it was parsed from (kept so that a serialized FMU state is
-/// self-contained and does not depend on the file still being there).
-#[derive(Debug, PartialEq)]
-struct LoadedSeries {
-    /// The `wind_file` parameter value it was loaded for.
-    requested: String,
-    path: PathBuf,
-    text: String,
-    series: WindSeries,
-}
-
 /// What exitInitializationMode derived from the parameters.
 #[derive(Debug, Clone, PartialEq)]
 enum Source {
     Constant,
     Ramp,
     Steps,
-    Table(Arc<LoadedSeries>),
+    Table(Arc<DataFile<WindSeries>>),
     Turbulence(Arc<Synthesis>),
 }
 
@@ -169,29 +158,15 @@ impl WindModel {
     /// Model-state format version (bump on any layout change).
     const STATE_VERSION: u32 = 1;
 
-    /// Resolves the `wind_file` parameter to a file path.
-    fn wind_file_path(&self) -> Result<PathBuf, ModelError> {
-        resolve_file_parameter(
+    fn load_series(&self) -> Result<DataFile<WindSeries>, ModelError> {
+        let p = &self.params;
+        Ok(DataFile::load(
             "wind_file",
-            &self.params.wind_file,
+            &p.wind_file,
             self.resources.as_deref(),
             DEFAULT_WIND_FILE,
-        )
-        .map_err(ModelError)
-    }
-
-    fn load_series(&self) -> Result<LoadedSeries, ModelError> {
-        let path = self.wind_file_path()?;
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| ModelError(format!("wind_file: cannot read '{}': {e}", path.display())))?;
-        let series =
-            WindSeries::parse(&text, &path).map_err(|e| ModelError(format!("wind_file: {e}")))?;
-        Ok(LoadedSeries {
-            requested: self.params.wind_file.clone(),
-            path,
-            text,
-            series,
-        })
+            WindSeries::parse,
+        )?)
     }
 
     /// Checks the cross-parameter rules of the selected mode and derives its source (loads the
@@ -235,10 +210,10 @@ impl WindModel {
                 let event = format!(
                     "wind record loaded from '{}': {} rows, t = {} .. {} s{}",
                     loaded.path.display(),
-                    loaded.series.time.len(),
-                    loaded.series.time[0],
-                    loaded.series.time[loaded.series.time.len() - 1],
-                    if loaded.series.psi.is_some() {
+                    loaded.data.time.len(),
+                    loaded.data.time[0],
+                    loaded.data.time[loaded.data.time.len() - 1],
+                    if loaded.data.psi.is_some() {
                         ", with psi_deg"
                     } else {
                         ""
@@ -293,7 +268,7 @@ impl WindModel {
             }
             Source::Steps => [step_value(&p.steps, t), p.psi_mean, 0.0],
             Source::Table(s) => {
-                let (u, psi) = s.series.at(t);
+                let (u, psi) = s.data.at(t);
                 [u, psi.unwrap_or(p.psi_mean), 0.0]
             }
             Source::Turbulence(s) => {
@@ -517,12 +492,10 @@ impl Model for WindModel {
                 w.bool(true);
                 Self::serialize_params(&mut w, p);
                 match source {
-                    Source::Table(t) => w
-                        .bool(true)
-                        .str(&t.requested)
-                        .str(&t.path.to_string_lossy())
-                        .str(&t.text),
-                    _ => w.bool(false),
+                    Source::Table(t) => t.write(w.bool(true)),
+                    _ => {
+                        w.bool(false);
+                    }
                 };
             }
         }
@@ -538,17 +511,7 @@ impl Model for WindModel {
         let prepared = if r.bool("source prepared")? {
             let p = Self::deserialize_params(&mut r)?;
             let table = if r.bool("table present")? {
-                let requested = r.str("wind_file (loaded)")?;
-                let path = PathBuf::from(r.str("wind file path")?);
-                let text = r.str("wind file text")?;
-                let series = WindSeries::parse(&text, &path)
-                    .map_err(|e| ModelError(format!("serialized state: {e}")))?;
-                Some(Arc::new(LoadedSeries {
-                    requested,
-                    path,
-                    text,
-                    series,
-                }))
+                Some(Arc::new(DataFile::read(&mut r, WindSeries::parse)?))
             } else {
                 None
             };
