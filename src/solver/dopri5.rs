@@ -101,12 +101,18 @@ pub struct Stats {
     pub rhs_evaluations: usize,
 }
 
-/// Integrator settings and the step size carried between calls, for `N` states.
+/// A state vector the integrator can work on: a fixed-size array (the section, the tower) or a
+/// `Vec<f64>` whose length is fixed at initialisation (the span's mode count).
+pub trait OdeState: Clone + AsRef<[f64]> + AsMut<[f64]> {}
+impl<const N: usize> OdeState for [f64; N] {}
+impl OdeState for Vec<f64> {}
+
+/// Integrator settings and the step size carried between calls, for states of type `S`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Dopri5<const N: usize = 6> {
+pub struct Dopri5<S = [f64; 6]> {
     pub rtol: f64,
-    /// Absolute tolerance, per state component.
-    pub atol: [f64; N],
+    /// Absolute tolerance, per state component (same length as the state).
+    pub atol: S,
     /// Step size to try next; `0` means "choose one" (Hairer's initial-step heuristic).
     pub h_next: f64,
     /// Upper bound on the internal step (0 = none).
@@ -114,8 +120,15 @@ pub struct Dopri5<const N: usize = 6> {
     pub max_steps: usize,
 }
 
-impl<const N: usize> Dopri5<N> {
-    pub fn new(rtol: f64, atol: [f64; N]) -> Self {
+/// `a + h·b`, componentwise, into `out`.
+fn axpy(out: &mut [f64], a: &[f64], h: f64, b: &[f64]) {
+    for ((o, a), b) in out.iter_mut().zip(a).zip(b) {
+        *o = a + h * b;
+    }
+}
+
+impl<S: OdeState> Dopri5<S> {
+    pub fn new(rtol: f64, atol: S) -> Self {
         Self {
             rtol,
             atol,
@@ -125,42 +138,48 @@ impl<const N: usize> Dopri5<N> {
         }
     }
 
-    fn error_norm(&self, y: &[f64; N], y_new: &[f64; N], err: &[f64; N]) -> f64 {
+    fn error_norm(&self, y: &[f64], y_new: &[f64], err: &[f64]) -> f64 {
+        let atol = self.atol.as_ref();
         let mut sum = 0.0;
-        for i in 0..N {
-            let sc = self.atol[i] + self.rtol * y[i].abs().max(y_new[i].abs());
+        for i in 0..y.len() {
+            let sc = atol[i] + self.rtol * y[i].abs().max(y_new[i].abs());
             sum += (err[i] / sc).powi(2);
         }
-        (sum / N as f64).sqrt()
+        (sum / y.len() as f64).sqrt()
     }
 
     /// Hairer's starting step (Solving ODEs I, II.4), bounded by the span.
-    fn initial_step<F>(&self, f: &mut F, t: f64, y: &[f64; N], f0: &[f64; N], span: f64) -> f64
+    fn initial_step<F>(&self, f: &mut F, t: f64, y: &S, f0: &S, span: f64) -> f64
     where
-        F: FnMut(f64, &[f64; N]) -> Option<[f64; N]>,
+        F: FnMut(f64, &S) -> Option<S>,
     {
-        let scale = |i: usize| self.atol[i] + self.rtol * y[i].abs();
-        let norm = |v: &[f64; N]| {
-            ((0..N).map(|i| (v[i] / scale(i)).powi(2)).sum::<f64>() / N as f64).sqrt()
+        let (atol, yv) = (self.atol.as_ref(), y.as_ref());
+        let n = yv.len();
+        let norm = |v: &[f64]| {
+            ((0..n)
+                .map(|i| (v[i] / (atol[i] + self.rtol * yv[i].abs())).powi(2))
+                .sum::<f64>()
+                / n as f64)
+                .sqrt()
         };
-        let d0 = norm(y);
-        let d1 = norm(f0);
+        let d0 = norm(yv);
+        let d1 = norm(f0.as_ref());
         let mut h0 = if d0 < 1e-5 || d1 < 1e-5 {
             1e-6
         } else {
             0.01 * d0 / d1
         };
         h0 = h0.min(span);
-        let mut y1 = [0.0; N];
-        for i in 0..N {
-            y1[i] = y[i] + h0 * f0[i];
-        }
+        let mut y1 = y.clone();
+        axpy(y1.as_mut(), yv, h0, f0.as_ref());
         let h1 = match f(t + h0, &y1) {
             Some(f1) => {
-                let mut diff = [0.0; N];
-                for i in 0..N {
-                    diff[i] = f1[i] - f0[i];
-                }
+                let diff: Vec<f64> = f1
+                    .as_ref()
+                    .iter()
+                    .zip(f0.as_ref())
+                    .map(|(a, b)| a - b)
+                    .collect();
                 let d2 = norm(&diff) / h0;
                 let dmax = d1.max(d2);
                 if dmax <= 1e-15 {
@@ -180,11 +199,11 @@ impl<const N: usize> Dopri5<N> {
         &mut self,
         mut f: F,
         t0: f64,
-        y0: [f64; N],
+        y0: S,
         t1: f64,
-    ) -> Result<([f64; N], Stats), SolverError>
+    ) -> Result<(S, Stats), SolverError>
     where
-        F: FnMut(f64, &[f64; N]) -> Option<[f64; N]>,
+        F: FnMut(f64, &S) -> Option<S>,
     {
         let mut stats = Stats::default();
         let mut t = t0;
@@ -192,9 +211,10 @@ impl<const N: usize> Dopri5<N> {
         if t1 <= t0 {
             return Ok((y, stats));
         }
-        let mut k: [[f64; N]; 7] = [[0.0; N]; 7];
-        k[0] = f(t, &y).ok_or(SolverError::RhsFailed { t })?;
+        let n = y.as_ref().len();
+        let k0 = f(t, &y).ok_or(SolverError::RhsFailed { t })?;
         stats.rhs_evaluations += 1;
+        let mut k: [S; 7] = std::array::from_fn(|_| k0.clone());
         let mut h = if self.h_next > 0.0 {
             self.h_next
         } else {
@@ -206,6 +226,8 @@ impl<const N: usize> Dopri5<N> {
             h = h.min(self.h_max);
         }
         let mut last_rejected = false;
+        let mut y_new = y.clone();
+        let mut err = y.clone();
         loop {
             if stats.accepted + stats.rejected >= self.max_steps {
                 return Err(SolverError::TooManySteps {
@@ -221,29 +243,27 @@ impl<const N: usize> Dopri5<N> {
                 return Err(SolverError::StepTooSmall { t, h: h_try });
             }
 
-            let mut y_new = [0.0; N];
             let mut ok = true;
             for s in 1..7 {
-                let mut ys = y;
+                let ys = y_new.as_mut();
+                ys.copy_from_slice(y.as_ref());
                 for (j, kj) in k.iter().enumerate().take(s) {
                     let a = A[s][j];
                     if a != 0.0 {
-                        for i in 0..N {
-                            ys[i] += h_try * a * kj[i];
+                        for (yi, ki) in ys.iter_mut().zip(kj.as_ref()) {
+                            *yi += h_try * a * ki;
                         }
                     }
                 }
                 stats.rhs_evaluations += 1;
-                match f(t + C[s] * h_try, &ys) {
-                    Some(ks) if ks.iter().all(|v| v.is_finite()) => k[s] = ks,
+                match f(t + C[s] * h_try, &y_new) {
+                    Some(ks) if ks.as_ref().iter().all(|v| v.is_finite()) => k[s] = ks,
                     _ => {
                         ok = false;
                         break;
                     }
                 }
-                if s == 6 {
-                    y_new = ys; // A[6] == B: the last stage point is the 5th-order solution
-                }
+                // After s == 6, y_new holds the 5th-order solution (A[6] == B: FSAL).
             }
             if !ok {
                 stats.rejected += 1;
@@ -251,17 +271,16 @@ impl<const N: usize> Dopri5<N> {
                 last_rejected = true;
                 continue;
             }
-            let mut err = [0.0; N];
-            for i in 0..N {
-                err[i] = h_try * (0..7).map(|s| E[s] * k[s][i]).sum::<f64>();
+            for i in 0..n {
+                err.as_mut()[i] = h_try * (0..7).map(|s| E[s] * k[s].as_ref()[i]).sum::<f64>();
             }
             debug_assert!(B.iter().zip(&A[6]).all(|(b, a)| b == a));
-            let en = self.error_norm(&y, &y_new, &err);
+            let en = self.error_norm(y.as_ref(), y_new.as_ref(), err.as_ref());
             if en <= 1.0 {
                 stats.accepted += 1;
                 t = if landing { t1 } else { t + h_try };
-                y = y_new;
-                k[0] = k[6];
+                std::mem::swap(&mut y, &mut y_new);
+                k.swap(0, 6);
                 let mut factor = if en == 0.0 { 5.0 } else { 0.9 * en.powf(-0.2) };
                 factor = factor.clamp(0.2, 5.0);
                 if last_rejected {
@@ -358,6 +377,26 @@ mod tests {
         for i in 0..6 {
             assert!((ya[i] - y[i]).abs() < 1e-7, "component {i}");
         }
+    }
+
+    #[test]
+    fn vec_state_gives_bit_identical_results_to_the_array_state() {
+        let w = 2.5;
+        let y0 = [0.3, -0.2, 0.1, 0.0, 0.7, -0.4];
+        let mut a = Dopri5::new(1e-9, [1e-12; 6]);
+        let (ya, sa) = a.integrate(oscillator(w), 0.0, y0, 2.0).unwrap();
+        let mut b = Dopri5::new(1e-9, vec![1e-12; 6]);
+        let mut rhs = oscillator(w);
+        let (yb, sb) = b
+            .integrate(
+                |t, y: &Vec<f64>| rhs(t, y.as_slice().try_into().unwrap()).map(Vec::from),
+                0.0,
+                y0.to_vec(),
+                2.0,
+            )
+            .unwrap();
+        assert_eq!(ya.to_vec(), yb);
+        assert_eq!((sa, a.h_next), (sb, b.h_next));
     }
 
     #[test]

@@ -2,7 +2,7 @@
 
 pub mod dopri5;
 
-pub use dopri5::{Dopri5, SolverError, Stats};
+pub use dopri5::{Dopri5, OdeState, SolverError, Stats};
 
 /// Relative tolerances the FMUs accept for their integrator (parameter `rel_tol`).
 pub fn check_rel_tol(v: f64) -> Result<f64, String> {

@@ -67,7 +67,7 @@ pub struct TowerModel {
     tolerance_from_master: Option<f64>,
     start_time: f64,
     time: f64,
-    solver: Dopri5<4>,
+    solver: Dopri5<[f64; 4]>,
     initialized: bool,
 }
 
@@ -78,7 +78,7 @@ impl TowerModel {
         self.tolerance_from_master.unwrap_or(self.rel_tol)
     }
 
-    fn new_solver(&self) -> Dopri5<4> {
+    fn new_solver(&self) -> Dopri5<[f64; 4]> {
         let rtol = self.rtol();
         let w = TAU * self.params.frequency[0].max(self.params.frequency[1]);
         let a = 1e-6 * rtol;
