@@ -1,10 +1,13 @@
-//! Physics core of the quasi-steady 3DOF iced-section model (seed paper, Eqs. 1–13).
+//! Physics core: the quasi-steady 3DOF iced-section model (seed 000, Eqs. 1–13) and the iced
+//! cable span built on it (seed 002, [`span`]).
 //! Free of FMI types: the FMU, the stability analysis and the tests all call these functions.
 
 pub mod aero_table;
 pub mod aerodynamics;
 pub mod dynamics;
 pub mod params;
+pub mod quadrature;
+pub mod span;
 
 pub use aero_table::{AeroTable, CoeffSample, TableError};
 pub use aerodynamics::{aero_loads, relative_flow, AeroLoads, RelativeFlow, Wind};

@@ -1,0 +1,451 @@
+//! The cable span (physics::span) against closed forms: Irvine's linear frequencies and cable
+//! equation, statics of the end reactions, Den Hartog onset per mode, the Mathieu tongue of
+//! chord-wise support motion, energy conservation, and the one-mode span = section mapping.
+
+mod common;
+
+use std::f64::consts::{PI, TAU};
+
+use common::{envelope_rate, peaks, write_table};
+use icedsection::physics::span::{
+    EndMotion, SpanParams, SpanSystem, IN_PLANE, OUT_OF_PLANE, TWIST,
+};
+use icedsection::physics::{state_derivative, AeroTable, SectionParams, Wind};
+use icedsection::solver::Dopri5;
+use icedsection::stability::eigen::eigenvalues;
+use nalgebra::DMatrix;
+
+fn span(modes: [usize; 3], f: impl FnOnce(&mut SpanParams)) -> SpanSystem {
+    let mut p = SpanParams {
+        modes,
+        ..SpanParams::default()
+    };
+    f(&mut p);
+    SpanSystem::new(p).unwrap()
+}
+
+/// Roots of Irvine's symmetric in-plane equation tan(ω̄/2) = ω̄/2 − (4/λ²)(ω̄/2)³, ascending,
+/// by bisection on each branch of the tangent (Irvine & Caughey 1974, eq. 21).
+fn irvine_symmetric(lambda2: f64, count: usize) -> Vec<f64> {
+    let f = |w: f64| (0.5 * w).tan() - 0.5 * w + 4.0 / lambda2 * (0.5 * w).powi(3);
+    let mut roots = Vec::new();
+    let mut j = 0;
+    while roots.len() < count {
+        // ω̄/2 in ((j − ½)π, (j + ½)π): tan runs from −∞ to +∞ and f is increasing there.
+        let (mut lo, mut hi) = (
+            2.0 * ((j as f64 - 0.5) * PI + 1e-12).max(1e-9),
+            2.0 * ((j as f64 + 0.5) * PI - 1e-12),
+        );
+        if f(lo) < 0.0 && f(hi) > 0.0 {
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                if f(mid) > 0.0 {
+                    hi = mid
+                } else {
+                    lo = mid
+                }
+            }
+            roots.push(0.5 * (lo + hi));
+        }
+        j += 1;
+    }
+    roots
+}
+
+/// Non-dimensional frequencies ω̄ = ω L / √(T/m) of the span's in-plane modes, ascending.
+fn in_plane_frequencies(s: &SpanSystem) -> Vec<f64> {
+    let c = (s.tension / s.params.section.mass).sqrt();
+    let mut w: Vec<f64> = s
+        .frequencies
+        .iter()
+        .zip(&s.mode_families)
+        .filter(|(_, &f)| f == IN_PLANE)
+        .map(|(w, _)| w * s.params.length / c)
+        .collect();
+    w.sort_by(f64::total_cmp);
+    w
+}
+
+#[test]
+fn linear_frequencies_match_irvine_below_and_above_the_crossover() {
+    // λ² = 4π² is the crossover where the first symmetric mode meets the first antisymmetric one.
+    for tension in [25_000.0, 6_000.0] {
+        let s = span([10, 10, 0], |p| p.tension = tension);
+        let lambda2 = s.lambda2;
+        let sym = irvine_symmetric(lambda2, 3);
+        let w = in_plane_frequencies(&s);
+        let mut expected: Vec<f64> = sym.clone();
+        expected.extend((1..=3).map(|n| 2.0 * n as f64 * PI)); // antisymmetric: ω̄ = 2nπ
+        expected.sort_by(f64::total_cmp);
+        for (i, e) in expected.iter().take(5).enumerate() {
+            let err = (w[i] - e).abs() / e;
+            assert!(
+                err < 5e-3,
+                "λ² = {lambda2:.1}: mode {i}: {} vs Irvine {e} ({err:e})",
+                w[i]
+            );
+        }
+        // Out-of-plane: ω̄ = nπ exactly (the sines are its modes).
+        let c = (s.tension / s.params.section.mass).sqrt();
+        let mut out: Vec<f64> = s
+            .frequencies
+            .iter()
+            .zip(&s.mode_families)
+            .filter(|(_, &f)| f == OUT_OF_PLANE)
+            .map(|(w, _)| w * s.params.length / c)
+            .collect();
+        out.sort_by(f64::total_cmp);
+        for (n, w) in out.iter().enumerate() {
+            let e = (n + 1) as f64 * PI;
+            assert!((w - e).abs() < 1e-10 * e, "out-of-plane {n}: {w} vs {e}");
+        }
+        if tension == 25_000.0 {
+            assert!(
+                lambda2 < 4.0 * PI * PI && sym[0] < 2.0 * PI,
+                "λ² = {lambda2}"
+            );
+        } else {
+            assert!(
+                lambda2 > 4.0 * PI * PI && sym[0] > 2.0 * PI,
+                "λ² = {lambda2}"
+            );
+        }
+    }
+}
+
+#[test]
+fn end_reactions_balance_the_weight_and_share_the_horizontal_tension() {
+    for chord_deg in [0.0f64, 15.0, -25.0] {
+        let s = span([3, 2, 1], |p| p.chord_angle = chord_deg.to_radians());
+        let state = vec![0.0; s.state_len()];
+        let st = s.evaluate(&EndMotion::default(), &state);
+        let [a, b] = st.end_force;
+        let weight = s.params.section.mass * s.params.gravity * s.params.length;
+        // Forces on the towers add up to the cable's weight, straight down.
+        assert!(
+            (a[0] + b[0]).abs() < 1e-9 * weight,
+            "{chord_deg}: X {} {}",
+            a[0],
+            b[0]
+        );
+        assert!((a[1] + b[1]).abs() < 1e-9 * weight);
+        assert!(
+            (a[2] + b[2] + weight).abs() < 1e-9 * weight,
+            "{chord_deg}: Z"
+        );
+        // Horizontal tension H: equal and opposite at the two ends, ≈ T cos θ_c.
+        let h = a[0];
+        assert!((h - s.tension * chord_deg.to_radians().cos()).abs() < 0.01 * s.tension);
+        assert_eq!(st.tension_increment, 0.0);
+    }
+}
+
+#[test]
+fn tension_increment_under_a_uniform_load_solves_irvines_cable_equation() {
+    // h* = h/T, p* = p/q: h*³ + (2 + λ²/24) h*² + (1 + λ²/12) h* − (λ²/12) p* (1 + p*/2) = 0
+    // (Irvine 1981, eq. 2.47 with H → T for the shallow chord).
+    let s = span([10, 0, 0], |_| {});
+    let (q, t, l2) = (s.normal_load, s.tension, s.lambda2);
+    for p_star in [0.1, 0.5, 1.0, 2.0] {
+        let qs = s.static_equilibrium([0.0, -p_star * q, 0.0]).unwrap();
+        let h = s.static_tension_increment(&qs) / t;
+        let residual = h.powi(3) + (2.0 + l2 / 24.0) * h * h + (1.0 + l2 / 12.0) * h
+            - l2 / 12.0 * p_star * (1.0 + 0.5 * p_star);
+        // Solve the cubic by Newton for the comparison.
+        let mut hc = 0.0;
+        for _ in 0..60 {
+            let f = hc * hc * hc + (2.0 + l2 / 24.0) * hc * hc + (1.0 + l2 / 12.0) * hc
+                - l2 / 12.0 * p_star * (1.0 + 0.5 * p_star);
+            let d = 3.0 * hc * hc + 2.0 * (2.0 + l2 / 24.0) * hc + 1.0 + l2 / 12.0;
+            hc -= f / d;
+        }
+        assert!(
+            (h - hc).abs() < 2e-4 * hc,
+            "p* = {p_star}: h/T = {h} vs Irvine {hc} (residual {residual:e})"
+        );
+    }
+}
+
+/// Dense Jacobian of the right-hand side by central differences (test-side linearisation).
+fn jacobian(s: &SpanSystem, table: &AeroTable, wind: &Wind) -> DMatrix<f64> {
+    let n = s.state_len();
+    let ends = EndMotion::default();
+    let x0 = vec![0.0; n];
+    let f0 = s.derivative(table, wind, &ends, &x0).unwrap();
+    let _ = f0;
+    DMatrix::from_fn(n, n, |i, j| {
+        let h = 1e-7;
+        let (mut xp, mut xm) = (x0.clone(), x0.clone());
+        xp[j] += h;
+        xm[j] -= h;
+        let fp = s.derivative(table, wind, &ends, &xp).unwrap();
+        let fm = s.derivative(table, wind, &ends, &xm).unwrap();
+        (fp[i] - fm[i]) / (2.0 * h)
+    })
+}
+
+/// C_D constant, C_L = dcl·sin α, C_M = 0: at α = 0 the in-plane Den Hartog coefficient is
+/// C_D + dcl, and C_L = C_D' = 0 decouple x from y.
+fn den_hartog_table(cd: f64, dcl: f64) -> AeroTable {
+    let path = write_table(&format!("span_dh_{cd}_{dcl}.csv"), |a| {
+        [cd, dcl * a.sin(), 0.0]
+    });
+    AeroTable::from_file(&path).unwrap()
+}
+
+#[test]
+fn galloping_onset_of_each_mode_is_den_hartogs_with_modal_mass_and_wind_integrals() {
+    let (cd, dcl) = (1.0, -3.0);
+    let table = den_hartog_table(cd, dcl);
+    let s = span([5, 0, 0], |p| p.damping_ratio = [0.01; 3]);
+    let sec = &s.params.section;
+    let n = s.n;
+    for mode in 0..3 {
+        let w = s.frequencies[mode];
+        // ½ρUD(−(C_D + C_L')) ∫φ² = 2ζω m ∫φ² for uniform wind.
+        let closed = 4.0 * sec.mass * 0.01 * w / (sec.air_density * sec.diameter * -(cd + dcl));
+        // Onset from the eigenvalues of the linearised span: the branch at ω_mode crosses zero.
+        let growth = |u: f64| {
+            let wind = Wind {
+                speed: u,
+                psi: 0.0,
+                phi: PI / 2.0,
+            };
+            let ev = eigenvalues(&jacobian(&s, &table, &wind)).unwrap();
+            ev.iter()
+                .filter(|e| e.im > 0.0)
+                .min_by(|a, b| (a.im - w).abs().total_cmp(&(b.im - w).abs()))
+                .unwrap()
+                .re
+        };
+        let (mut lo, mut hi) = (0.2 * closed, 3.0 * closed);
+        assert!(growth(lo) < 0.0 && growth(hi) > 0.0);
+        for _ in 0..40 {
+            let mid = 0.5 * (lo + hi);
+            if growth(mid) > 0.0 {
+                hi = mid
+            } else {
+                lo = mid
+            }
+        }
+        let onset = 0.5 * (lo + hi);
+        assert!(
+            (onset - closed).abs() < 0.01 * closed,
+            "mode {mode}: {onset} vs {closed}"
+        );
+        assert_eq!(s.state_len(), 2 * n);
+    }
+}
+
+#[test]
+fn onset_with_a_wind_profile_weights_the_load_by_the_mode_shape() {
+    let (cd, dcl) = (1.0, -3.0);
+    let table = den_hartog_table(cd, dcl);
+    // Inclined chord, power-law profile: U(s) = U (z(s)/z_ref)^0.16.
+    let s = span([1, 0, 0], |p| {
+        p.chord_angle = 0.2;
+        p.profile.exponent = 0.16;
+        p.profile.height_a = 15.0;
+        p.profile.reference_height = 10.0;
+    });
+    let sec = &s.params.section;
+    let (l, t, q) = (s.params.length, s.tension, s.normal_load);
+    // ∫ φ² f(s) ds / ∫ φ² ds by an independent fine midpoint rule.
+    let k = 20_000;
+    let mut num = 0.0;
+    for i in 0..k {
+        let x = (i as f64 + 0.5) / k as f64 * l;
+        let z = 15.0 + x * 0.2f64.sin() - q / (2.0 * t) * x * (l - x) * 0.2f64.cos();
+        num += (PI * x / l).sin().powi(2) * (z / 10.0).powf(0.16) * l / k as f64;
+    }
+    let weight = num / (l / 2.0);
+    let w = s.frequencies[0];
+    let closed =
+        4.0 * sec.mass * 0.005 * w / (sec.air_density * sec.diameter * -(cd + dcl) * weight);
+    let growth = |u: f64| {
+        let wind = Wind {
+            speed: u,
+            psi: 0.0,
+            phi: PI / 2.0,
+        };
+        let ev = eigenvalues(&jacobian(&s, &table, &wind)).unwrap();
+        ev.iter().map(|e| e.re).fold(f64::MIN, f64::max)
+    };
+    assert!(
+        growth(0.99 * closed) < 0.0 && growth(1.01 * closed) > 0.0,
+        "onset {closed}"
+    );
+    assert!(
+        weight > 1.05,
+        "the profile must matter here: weight {weight}"
+    );
+}
+
+/// Integrates the span with analytic end motion to `t_end`, sampling `out` every `dt`.
+fn simulate(
+    s: &SpanSystem,
+    aero: Option<(&AeroTable, &Wind)>,
+    ends: impl Fn(f64) -> EndMotion,
+    x0: Vec<f64>,
+    (t_end, dt): (f64, f64),
+    rtol: f64,
+    out: impl Fn(&[f64], f64) -> f64,
+) -> (Vec<f64>, Vec<f64>) {
+    let mut solver = Dopri5::new(rtol, vec![1e-9 * rtol.sqrt(); x0.len()]);
+    let mut x = x0;
+    let (mut ts, mut ys) = (vec![0.0], vec![out(&x, 0.0)]);
+    let steps = (t_end / dt).round() as usize;
+    for k in 0..steps {
+        let (t0, t1) = (k as f64 * dt, (k + 1) as f64 * dt);
+        x = solver
+            .integrate(
+                |t, y: &Vec<f64>| s.derivative_with(aero, [0.0; 3], &ends(t), y),
+                t0,
+                x,
+                t1,
+            )
+            .unwrap()
+            .0;
+        ts.push(t1);
+        ys.push(out(&x, t1));
+    }
+    (ts, ys)
+}
+
+#[test]
+fn energy_is_conserved_without_wind_and_damping_over_100_periods() {
+    let s = span([3, 3, 2], |p| {
+        p.damping_ratio = [0.0; 3];
+        p.section.eccentricity = 0.01;
+        p.section.gamma0 = -1.2;
+        p.chord_angle = 0.3;
+    });
+    let n = s.n;
+    let mut q0 = vec![0.0; n];
+    let o = s.offsets();
+    q0[o[IN_PLANE]] = 0.5;
+    q0[o[IN_PLANE] + 1] = -0.2;
+    q0[o[OUT_OF_PLANE]] = 0.8;
+    q0[o[TWIST]] = 0.3;
+    let x0 = s.state_from(&EndMotion::default(), &q0, &vec![0.0; n]);
+    let rest = EndMotion::default();
+    let e0 = s.evaluate(&rest, &x0).energy;
+    let period = TAU / s.frequencies[0];
+    let (_, e) = simulate(
+        &s,
+        None,
+        |_| rest,
+        x0,
+        (100.0 * period, period / 4.0),
+        1e-10,
+        |x, _| s.evaluate(&rest, x).energy,
+    );
+    let drift = e.iter().map(|v| (v - e0).abs() / e0).fold(0.0, f64::max);
+    assert!(drift < 1e-6, "energy drift {drift:e} of {e0}");
+    assert!(e0 > 100.0, "the motion must be large: E = {e0}");
+}
+
+#[test]
+fn chord_wise_support_motion_at_twice_the_frequency_opens_the_mathieu_tongue() {
+    // ẍ + 2ζω ẋ + ω² (1 + ε cos Ωt) x = 0 at Ω = 2ω is unstable for ε > 4ζ, with
+    // ε = h_0 / T and h_0 = A (EA/L_e)/(1 + λ²/12) the quasi-static tension of a chord-wise
+    // end displacement A (Irvine). Growth rate ≈ ω (ε/4 − ζ).
+    let zeta = 0.02;
+    let s = span([0, 1, 0], |p| p.damping_ratio = [zeta; 3]);
+    let w = s.frequencies[0];
+    let kappa = s.stretch_stiffness / (1.0 + s.lambda2 / 12.0);
+    let a_crit = 4.0 * zeta * s.tension / kappa;
+    let e1 = s.chord_frame()[0];
+    let rate = |a: f64| {
+        let ends = move |t: f64| {
+            let (u, v) = ((2.0 * w * t).sin() * a, 2.0 * w * (2.0 * w * t).cos() * a);
+            EndMotion {
+                displacement: [[0.0; 3], [u * e1[0], u * e1[1], u * e1[2]]],
+                velocity: [[0.0; 3], [v * e1[0], v * e1[1], v * e1[2]]],
+            }
+        };
+        // Small amplitude, so that after 40 periods of growth the stretching nonlinearity is still
+        // negligible; the decaying Floquet solution has died out after the first 10 periods,
+        // which the fit skips.
+        let x0 = s.state_from(&ends(0.0), &[1e-6], &[0.0]);
+        let period = TAU / w;
+        let (t, x) = simulate(
+            &s,
+            None,
+            ends,
+            x0,
+            (40.0 * period, period / 40.0),
+            1e-9,
+            |x, _| x[0],
+        );
+        let late: Vec<_> = peaks(&t, &x)
+            .into_iter()
+            .filter(|p| p.0 > 10.0 * period)
+            .collect();
+        envelope_rate(&late)
+    };
+    let below = rate(0.5 * a_crit);
+    let above = rate(2.0 * a_crit);
+    assert!(below < 0.0, "0.5 A_c: {below}");
+    assert!(above > 0.0, "2 A_c: {above}");
+    let eps = 2.0 * a_crit * kappa / s.tension;
+    let expected = w * (eps / 4.0 - zeta);
+    assert!(
+        (above - expected).abs() < 0.1 * expected,
+        "{above} vs {expected}"
+    );
+}
+
+#[test]
+fn one_in_plane_mode_in_uniform_wind_is_the_section_with_the_modal_frequency() {
+    // Mapping: span (1 in-plane mode, uniform wind) ↔ section with f_y = ω_1/2π, ζ_y = ζ_in,
+    // the same m, D, table, x and θ locked; modal amplitude a ↔ section y. Linear motion is
+    // identical (the modal mass and the modal aerodynamic damping both carry ∫φ²).
+    let table = den_hartog_table(1.0, -3.0);
+    let s = span([1, 0, 0], |p| p.damping_ratio = [0.003; 3]);
+    let wind = Wind {
+        speed: 8.0,
+        psi: 0.0,
+        phi: PI / 2.0,
+    };
+    let a0 = 1e-6;
+    let period = TAU / s.frequencies[0];
+    let x0 = s.state_from(&EndMotion::default(), &[a0], &[0.0]);
+    let (_, span_y) = simulate(
+        &s,
+        Some((&table, &wind)),
+        |_| EndMotion::default(),
+        x0,
+        (20.0 * period, period / 8.0),
+        1e-10,
+        |x, _| x[0],
+    );
+    let section = SectionParams {
+        frequency: [1.0, s.frequencies[0] / TAU, 1.0],
+        damping_ratio: [0.0, 0.003, 0.0],
+        locked: [true, false, true],
+        ..s.params.section
+    };
+    let mut solver = Dopri5::new(1e-10, [1e-14; 6]);
+    let mut y = [0.0, a0, 0.0, 0.0, 0.0, 0.0];
+    let mut worst: f64 = 0.0;
+    for (k, sy) in span_y.iter().enumerate().skip(1) {
+        let (t0, t1) = ((k - 1) as f64 * period / 8.0, k as f64 * period / 8.0);
+        y = solver
+            .integrate(
+                |_, st| state_derivative(&section, &table, &wind, st),
+                t0,
+                y,
+                t1,
+            )
+            .unwrap()
+            .0;
+        worst = worst.max((sy - y[1]).abs());
+    }
+    let scale = span_y.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    assert!(
+        worst < 1e-5 * scale,
+        "span vs section: {worst:e} of {scale:e}"
+    );
+    assert!(scale > 1.5 * a0, "galloping must grow here: {scale:e}");
+}
