@@ -5,6 +5,7 @@
 pub mod api;
 pub mod bytes;
 pub mod data_file;
+pub mod hold;
 pub mod instance;
 pub mod model;
 pub mod uri;

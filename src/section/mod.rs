@@ -8,6 +8,7 @@ use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
 use crate::fmi2::data_file::DataFile;
+use crate::fmi2::hold::FirstOrderHold;
 use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
 use crate::physics::{
     evaluate_with_support, mechanical_energy_with_support, state_derivative_with_support,
@@ -35,10 +36,8 @@ pub struct SectionModel {
     params: SectionParams,
     initial: State,
     wind: Wind,
-    /// Support motion as last set (or extrapolated, see [`SectionModel::commit_support`]).
-    support: Support,
-    /// Time since `support` was set: the support is at q_s + q̇_s · age (first-order hold).
-    support_age: f64,
+    /// Support displacement q_s held to first order with its velocity q̇_s over a step.
+    support: FirstOrderHold<3>,
     table_param: String,
     table: Option<Arc<DataFile<AeroTable>>>,
     rel_tol: f64,
@@ -113,21 +112,11 @@ impl SectionModel {
         [a * d, a * d, a, a * d * w, a * d * w, a * w]
     }
 
-    /// Support position `dt` after the support inputs were set, extrapolated with their velocity.
+    /// Support motion `dt` after the current time.
     fn support_after(&self, dt: f64) -> Support {
-        let mut s = self.support;
-        for i in 0..3 {
-            s.displacement[i] += s.velocity[i] * dt;
-        }
-        s
-    }
-
-    /// Before a support input changes, fold the extrapolation into the stored displacement, so a
-    /// master that connects only the velocities still moves the support consistently.
-    fn commit_support(&mut self) {
-        if self.support_age != 0.0 {
-            self.support = self.support_after(self.support_age);
-            self.support_age = 0.0;
+        Support {
+            displacement: self.support.at(dt),
+            velocity: self.support.rate,
         }
     }
 
@@ -137,7 +126,7 @@ impl SectionModel {
             .as_ref()
             .ok_or("coefficient table not loaded")?
             .data;
-        let support = self.support_after(self.support_age);
+        let support = self.support_after(0.0);
         let e = evaluate_with_support(&self.params, table, &self.wind, &support, &self.state)
             .ok_or_else(|| {
                 ModelError("mass matrix is not positive definite: check m, J and L_e".into())
@@ -220,8 +209,7 @@ impl Model for SectionModel {
                 psi: DEFAULT_PSI,
                 phi: DEFAULT_PHI,
             },
-            support: Support::AT_REST,
-            support_age: 0.0,
+            support: FirstOrderHold::default(),
             table_param: String::new(),
             table: None,
             rel_tol: DEFAULT_REL_TOL,
@@ -243,8 +231,8 @@ impl Model for SectionModel {
             vr::U => self.wind.speed,
             vr::PSI => self.wind.psi,
             vr::PHI => self.wind.phi,
-            vr::X_S..=vr::THETA_S => self.support.displacement[(r - vr::X_S) as usize],
-            vr::VX_S..=vr::OMEGA_S => self.support.velocity[(r - vr::VX_S) as usize],
+            vr::X_S..=vr::THETA_S => self.support.value[(r - vr::X_S) as usize],
+            vr::VX_S..=vr::OMEGA_S => self.support.rate[(r - vr::VX_S) as usize],
             vr::X..=vr::OMEGA => self.state[(r - vr::X) as usize],
             vr::FX | vr::FY | vr::MZ => o.load[(r - vr::FX) as usize],
             vr::ALPHA => o.alpha,
@@ -289,10 +277,9 @@ impl Model for SectionModel {
             vr::PHI => self.wind.phi = finite(name, v)?,
             vr::X_S..=vr::OMEGA_S => {
                 let v = finite(name, v)?;
-                self.commit_support();
                 match r {
-                    vr::X_S..=vr::THETA_S => self.support.displacement[(r - vr::X_S) as usize] = v,
-                    _ => self.support.velocity[(r - vr::VX_S) as usize] = v,
+                    vr::X_S..=vr::THETA_S => self.support.set_value((r - vr::X_S) as usize, v),
+                    _ => self.support.set_rate((r - vr::VX_S) as usize, v),
                 }
             }
             vr::X0..=vr::OMEGA0 => self.set_initial((r - vr::X0) as usize, finite(name, v)?),
@@ -437,10 +424,9 @@ impl Model for SectionModel {
         let mut solver = self.solver;
         solver.max_steps = self.max_steps as usize;
         let (t0, t_end) = (self.time, t + h);
-        let age0 = self.support_age;
         let result = solver.integrate(
             |ts, s| {
-                let support = self.support_after(age0 + (ts - t0));
+                let support = self.support_after(ts - t0);
                 state_derivative_with_support(&p, table, &wind, &support, s)
             },
             t0,
@@ -451,7 +437,7 @@ impl Model for SectionModel {
             Ok((state, _stats)) => {
                 self.state = state;
                 self.time = t_end;
-                self.support_age = age0 + (t_end - t0);
+                self.support.advance(t_end - t0);
                 self.solver = solver;
                 self.compute_outputs().map_err(|e| StepError::Discard(e.0))
             }
@@ -469,15 +455,7 @@ impl Model for SectionModel {
             w.f64(v);
         }
         w.f64(self.wind.speed).f64(self.wind.psi).f64(self.wind.phi);
-        for v in self
-            .support
-            .displacement
-            .iter()
-            .chain(&self.support.velocity)
-        {
-            w.f64(*v);
-        }
-        w.f64(self.support_age);
+        self.support.write(&mut w);
         w.str(&self.table_param);
         w.bool(self.table.is_some());
         if let Some(t) = &self.table {
@@ -508,13 +486,7 @@ impl Model for SectionModel {
             psi: r.f64("psi")?,
             phi: r.f64("phi")?,
         };
-        for v in m.support.displacement.iter_mut() {
-            *v = r.f64("support displacement")?;
-        }
-        for v in m.support.velocity.iter_mut() {
-            *v = r.f64("support velocity")?;
-        }
-        m.support_age = r.f64("support age")?;
+        m.support = FirstOrderHold::read(&mut r, "support motion")?;
         m.table_param = r.str("coefficient_table")?;
         m.table = if r.bool("table present")? {
             Some(Arc::new(DataFile::read(&mut r, AeroTable::parse)?))
