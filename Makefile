@@ -8,6 +8,7 @@ PY := .venv/bin/python
 FMU := out/IcedSection.fmu
 TOWER_FMU := out/SupportTower.fmu
 WIND_FMU := out/WindSource.fmu
+SPAN_FMU := out/CableSpan.fmu
 
 .PHONY: setup fmu run cosim test test-rust test-python lint bench clean
 
@@ -15,9 +16,12 @@ setup:
 	@scripts/setup.sh
 
 fmu: setup
-	$(CARGO) build --release -p icedsection-fmu -p icedsection-tower-fmu -p icedsection-wind-fmu
+	$(CARGO) build --release -p icedsection-fmu -p icedsection-span-fmu -p icedsection-tower-fmu \
+	    -p icedsection-wind-fmu
 	$(CARGO) run --release --quiet --bin fmu-pack -- package section \
 	    --lib target/release/libicedsection_fmu.so --out $(FMU)
+	$(CARGO) run --release --quiet --bin fmu-pack -- package span \
+	    --lib target/release/libicedsection_span_fmu.so --out $(SPAN_FMU)
 	$(CARGO) run --release --quiet --bin fmu-pack -- package tower \
 	    --lib target/release/libicedsection_tower_fmu.so --out $(TOWER_FMU)
 	$(CARGO) run --release --quiet --bin fmu-pack -- package wind \
@@ -34,10 +38,12 @@ lint: setup
 	$(CARGO) clippy --workspace --all-targets --release -- -D warnings
 
 test-rust: fmu
-	ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) $(CARGO) test --workspace --release
+	ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) \
+	    CABLESPAN_FMU=$(abspath $(SPAN_FMU)) $(CARGO) test --workspace --release
 
 test-python: fmu
-	ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) $(PY) -m pytest -q tests/python
+	ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) \
+	    CABLESPAN_FMU=$(abspath $(SPAN_FMU)) $(PY) -m pytest -q tests/python
 
 test: lint test-rust test-python
 

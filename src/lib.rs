@@ -12,6 +12,7 @@ pub mod packaging;
 pub mod physics;
 pub mod section;
 pub mod solver;
+pub mod span;
 pub mod stability;
 pub mod tower;
 pub mod wind;

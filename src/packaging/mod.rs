@@ -30,6 +30,14 @@ pub const TOWER_DOC: &str = "<p>Two uncoupled spring-mass-damper oscillators (x,
     Inputs are held constant over a communication step; outputs are states (no direct \
     feedthrough, so the loop has no algebraic dependency).</p>";
 
+pub const SPAN_DOC: &str = "<p>An inclined, shallow, elastic iced cable span between two \
+    supports A and B (seed 002 rebuilt from Irvine & Caughey 1974 and Luongo, Zulli & Piccardo \
+    2007-2009): sine modes in-plane, out-of-plane and in twist on top of the quasi-static shape \
+    that carries the support motion, quasi-static stretching (dynamic tension h), ice \
+    eccentricity, and the IcedSection quasi-steady loads at Gauss points along the span. Connect \
+    a tower's displacement and velocity to X_A..vZ_A (X_B..vZ_B) and F_A_* (F_B_*) to the tower's \
+    force input. End inputs are held to first order over a communication step.</p>";
+
 /// Every FMU of this repository.
 pub fn fmu_kinds() -> Vec<FmuKind> {
     vec![
@@ -40,6 +48,14 @@ pub fn fmu_kinds() -> Vec<FmuKind> {
             library_file: "libicedsection_fmu.so",
             resources: &["fmu/resources/iced_conductor_illustrative.csv"],
             documentation_intro: SECTION_DOC,
+        },
+        FmuKind {
+            key: "span",
+            info: &crate::span::variables::INFO,
+            cargo_package: "icedsection-span-fmu",
+            library_file: "libicedsection_span_fmu.so",
+            resources: &["fmu/resources/iced_conductor_illustrative.csv"],
+            documentation_intro: SPAN_DOC,
         },
         FmuKind {
             key: "tower",

@@ -3,7 +3,7 @@
 
 pub mod variables;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
@@ -51,6 +51,37 @@ pub struct SectionModel {
     outputs: Outputs,
 }
 
+/// (Re)loads the coefficient table named by the `coefficient_table` parameter into `table` if the
+/// parameter changed since the last load; returns the event message of a load. Shared by every
+/// model with quasi-steady loads (section, span).
+pub(crate) fn ensure_table(
+    table: &mut Option<Arc<DataFile<AeroTable>>>,
+    param: &str,
+    resources: Option<&Path>,
+) -> Result<Option<String>, ModelError> {
+    if matches!(table, Some(t) if t.requested == param) {
+        return Ok(None);
+    }
+    let loaded = DataFile::load(
+        "coefficient_table",
+        param,
+        resources,
+        DEFAULT_TABLE_FILE,
+        AeroTable::parse,
+    )?;
+    let msg = format!(
+        "coefficient table loaded from '{}'{}",
+        loaded.path.display(),
+        if loaded.data.has_reynolds_axis() {
+            " (with Reynolds-number axis)"
+        } else {
+            ""
+        }
+    );
+    *table = Some(Arc::new(loaded));
+    Ok(Some(msg))
+}
+
 /// Wraps an angle to [−π, π).
 fn wrap_angle(a: f64) -> f64 {
     (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
@@ -76,27 +107,11 @@ impl SectionModel {
 
     /// Loads the table if the parameter changed since the last load.
     fn ensure_table(&mut self) -> Result<Option<String>, ModelError> {
-        if matches!(&self.table, Some(t) if t.requested == self.table_param) {
-            return Ok(None);
-        }
-        let loaded = DataFile::load(
-            "coefficient_table",
+        ensure_table(
+            &mut self.table,
             &self.table_param,
             self.resources.as_deref(),
-            DEFAULT_TABLE_FILE,
-            AeroTable::parse,
-        )?;
-        let msg = format!(
-            "coefficient table loaded from '{}'{}",
-            loaded.path.display(),
-            if loaded.data.has_reynolds_axis() {
-                " (with Reynolds-number axis)"
-            } else {
-                ""
-            }
-        );
-        self.table = Some(Arc::new(loaded));
-        Ok(Some(msg))
+        )
     }
 
     fn effective_rtol(&self) -> f64 {
@@ -150,7 +165,7 @@ impl SectionModel {
         }
     }
 
-    fn serialize_params(w: &mut ByteWriter, p: &SectionParams) {
+    pub(crate) fn serialize_params(w: &mut ByteWriter, p: &SectionParams) {
         w.f64(p.mass)
             .f64(p.inertia)
             .f64(p.diameter)
@@ -167,7 +182,7 @@ impl SectionModel {
         }
     }
 
-    fn deserialize_params(r: &mut ByteReader) -> Result<SectionParams, String> {
+    pub(crate) fn deserialize_params(r: &mut ByteReader) -> Result<SectionParams, String> {
         let mut p = SectionParams {
             mass: r.f64("m")?,
             inertia: r.f64("J")?,

@@ -1,0 +1,681 @@
+//! The cable span as an FMI model: parameters, wind and end-motion inputs, outputs and `doStep` on
+//! top of [`crate::physics::span`] and the Dormand–Prince solver. No C types here.
+
+pub mod variables;
+
+use std::path::PathBuf;
+use std::sync::Arc;
+
+use crate::fmi2::bytes::{ByteReader, ByteWriter};
+use crate::fmi2::data_file::DataFile;
+use crate::fmi2::hold::FirstOrderHold;
+use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
+use crate::physics::span::{
+    EndMotion, SpanParams, SpanSystem, IN_PLANE, MAX_MODES, OUT_OF_PLANE, TWIST,
+};
+use crate::physics::{AeroTable, Wind};
+use crate::section::{ensure_table, SectionModel};
+use crate::solver::{check_rel_tol, Dopri5};
+use variables::{vr, DEFAULT_MAX_STEPS, DEFAULT_REL_TOL, DEFAULT_STATIONS};
+
+/// Outputs computed from the current state and inputs.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+struct Outputs {
+    stations: [[f64; 3]; 3],
+    tension_increment: f64,
+    energy: f64,
+    end_force: [[f64; 3]; 2],
+}
+
+#[derive(Debug, Clone)]
+pub struct SpanModel {
+    resources: Option<PathBuf>,
+    params: SpanParams,
+    /// Output stations as fractions of the chord.
+    stations: [f64; 3],
+    /// Initial amplitude of the first mode of each family.
+    initial: [f64; 3],
+    wind: Wind,
+    /// End displacements (X, Y, Z of A, then of B) held with their velocities over a step.
+    ends: FirstOrderHold<6>,
+    table_param: String,
+    table: Option<Arc<DataFile<AeroTable>>>,
+    /// The precomputed equations for `params` (rebuilt when they change before initialisation).
+    system: Option<Arc<SpanSystem>>,
+    rel_tol: f64,
+    tolerance_from_master: Option<f64>,
+    max_steps: i32,
+    start_time: f64,
+    time: f64,
+    /// (q, p): modal amplitudes and generalised momenta.
+    state: Vec<f64>,
+    solver: Dopri5<Vec<f64>>,
+    initialized: bool,
+    outputs: Outputs,
+}
+
+fn finite(name: &str, v: f64) -> Result<f64, ModelError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("{name} = {v} is invalid: must be finite").into())
+    }
+}
+
+fn positive(name: &str, v: f64) -> Result<f64, ModelError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("{name} = {v} is invalid: must be finite and > 0").into())
+    }
+}
+
+fn non_negative(name: &str, v: f64) -> Result<f64, ModelError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("{name} = {v} is invalid: must be finite and >= 0").into())
+    }
+}
+
+impl SpanModel {
+    /// Model-state format version (bump on any layout change).
+    const STATE_VERSION: u32 = 1;
+
+    fn var_name(r: u32) -> &'static str {
+        variables::VARIABLES
+            .iter()
+            .find(|v| v.vr == r)
+            .map_or("?", |v| v.name)
+    }
+
+    fn end_motion(&self, dt: f64) -> EndMotion {
+        let d = self.ends.at(dt);
+        let v = self.ends.rate;
+        EndMotion {
+            displacement: [[d[0], d[1], d[2]], [d[3], d[4], d[5]]],
+            velocity: [[v[0], v[1], v[2]], [v[3], v[4], v[5]]],
+        }
+    }
+
+    fn effective_rtol(&self) -> f64 {
+        self.tolerance_from_master.unwrap_or(self.rel_tol)
+    }
+
+    /// Absolute tolerances: 1e-3 rtol D for the translations, 1e-3 rtol rad for the twist, and
+    /// those times the modal mass and the highest frequency for the momenta.
+    fn atol(&self, system: &SpanSystem) -> Vec<f64> {
+        let a = 1e-3 * self.effective_rtol();
+        let d = self.params.section.diameter;
+        let w_max = system.frequencies.iter().fold(0.0f64, |m, w| m.max(*w));
+        let twist0 = system.offsets()[TWIST];
+        let q: Vec<f64> = (0..system.n)
+            .map(|k| if k < twist0 { a * d } else { a })
+            .collect();
+        let p = (0..system.n).map(|k| q[k] * system.mass()[(k, k)] * w_max);
+        q.iter().copied().chain(p).collect()
+    }
+
+    /// Builds the equations if the parameters changed (validating them).
+    fn ensure_system(&mut self) -> Result<Arc<SpanSystem>, ModelError> {
+        if let Some(s) = &self.system {
+            if s.params == self.params {
+                return Ok(s.clone());
+            }
+        }
+        let s = Arc::new(SpanSystem::new(self.params).map_err(|e| ModelError(e.0))?);
+        self.system = Some(s.clone());
+        Ok(s)
+    }
+
+    /// The state at rest in the reference configuration with the initial amplitudes.
+    fn initial_state(&self, system: &SpanSystem) -> (Vec<f64>, Vec<String>) {
+        let mut q = vec![0.0; system.n];
+        let mut events = Vec::new();
+        let offsets = system.offsets();
+        for family in [IN_PLANE, OUT_OF_PLANE, TWIST] {
+            let v = self.initial[family];
+            if self.params.modes[family] > 0 {
+                q[offsets[family]] = v;
+            } else if v != 0.0 {
+                let name = ["q_in1_0", "q_out1_0", "q_tw1_0"][family];
+                events.push(format!("{name} = {v} ignored: that family has no mode"));
+            }
+        }
+        let state = system.state_from(&self.end_motion(0.0), &q, &vec![0.0; system.n]);
+        (state, events)
+    }
+
+    fn compute_outputs(&mut self) -> Result<(), ModelError> {
+        let system = self.system.as_ref().ok_or("span equations not built")?;
+        let ends = self.end_motion(0.0);
+        let st = system.evaluate(&ends, &self.state);
+        let mut stations = [[0.0; 3]; 3];
+        for (out, &xi) in stations.iter_mut().zip(&self.stations) {
+            *out = system.displacement_at(&ends, &self.state, xi);
+        }
+        self.outputs = Outputs {
+            stations,
+            tension_increment: st.tension_increment,
+            energy: st.energy,
+            end_force: st.end_force,
+        };
+        Ok(())
+    }
+
+    /// Modal amplitude k of a family (0 when that mode is not modelled).
+    fn amplitude(&self, family: usize, k: usize) -> f64 {
+        match &self.system {
+            Some(s) if k < self.params.modes[family] && self.state.len() == s.state_len() => {
+                self.state[s.offsets()[family] + k]
+            }
+            _ => 0.0,
+        }
+    }
+
+    fn serialize_params(w: &mut ByteWriter, p: &SpanParams) {
+        w.f64(p.length)
+            .f64(p.chord_angle)
+            .f64(p.tension)
+            .f64(p.sag)
+            .f64(p.axial_stiffness)
+            .f64(p.torsional_stiffness)
+            .f64(p.gravity)
+            .f64(p.reference_rotation);
+        SectionModel::serialize_params(w, &p.section);
+        for i in 0..3 {
+            w.f64(p.damping_ratio[i]).u32(p.modes[i] as u32);
+        }
+        w.f64(p.profile.height_a)
+            .f64(p.profile.reference_height)
+            .f64(p.profile.exponent)
+            .u32(p.gauss_points as u32);
+    }
+
+    fn deserialize_params(r: &mut ByteReader) -> Result<SpanParams, String> {
+        let mut p = SpanParams {
+            length: r.f64("L")?,
+            chord_angle: r.f64("chord_angle")?,
+            tension: r.f64("T")?,
+            sag: r.f64("sag")?,
+            axial_stiffness: r.f64("EA")?,
+            torsional_stiffness: r.f64("GJ")?,
+            gravity: r.f64("g")?,
+            reference_rotation: r.f64("theta_ref")?,
+            section: SectionModel::deserialize_params(r)?,
+            ..SpanParams::default()
+        };
+        for i in 0..3 {
+            p.damping_ratio[i] = r.f64("damping ratio")?;
+            p.modes[i] = r.u32("mode count")? as usize;
+        }
+        p.profile.height_a = r.f64("z_A")?;
+        p.profile.reference_height = r.f64("z_ref")?;
+        p.profile.exponent = r.f64("alpha_profile")?;
+        p.gauss_points = r.u32("n_gauss")? as usize;
+        p.validate().map_err(|e| format!("serialized state: {e}"))?;
+        Ok(p)
+    }
+}
+
+impl Model for SpanModel {
+    fn info() -> &'static ModelInfo {
+        &variables::INFO
+    }
+
+    fn new(resources: Option<PathBuf>) -> Self {
+        Self {
+            resources,
+            params: SpanParams::default(),
+            stations: DEFAULT_STATIONS,
+            initial: [0.0; 3],
+            wind: Wind {
+                speed: 10.0,
+                psi: 0.0,
+                phi: std::f64::consts::FRAC_PI_2,
+            },
+            ends: FirstOrderHold::default(),
+            table_param: String::new(),
+            table: None,
+            system: None,
+            rel_tol: DEFAULT_REL_TOL,
+            tolerance_from_master: None,
+            max_steps: DEFAULT_MAX_STEPS,
+            start_time: 0.0,
+            time: 0.0,
+            state: Vec::new(),
+            solver: Dopri5::new(DEFAULT_REL_TOL, Vec::new()),
+            initialized: false,
+            outputs: Outputs::default(),
+        }
+    }
+
+    fn get_real(&self, r: u32) -> Result<f64, ModelError> {
+        let p = &self.params;
+        let s = &p.section;
+        let o = &self.outputs;
+        Ok(match r {
+            vr::U => self.wind.speed,
+            vr::PSI => self.wind.psi,
+            vr::PHI => self.wind.phi,
+            vr::X_A..=vr::Z_A => self.ends.value[(r - vr::X_A) as usize],
+            vr::VX_A..=vr::VZ_A => self.ends.rate[(r - vr::VX_A) as usize],
+            vr::X_B..=vr::Z_B => self.ends.value[3 + (r - vr::X_B) as usize],
+            vr::VX_B..=vr::VZ_B => self.ends.rate[3 + (r - vr::VX_B) as usize],
+            vr::STATION..=108 => {
+                let i = (r - vr::STATION) as usize;
+                o.stations[i / 3][i % 3]
+            }
+            vr::TENSION_INCREMENT => o.tension_increment,
+            vr::TENSION => p.static_tension() + o.tension_increment,
+            vr::ENERGY => o.energy,
+            vr::F_A..=125 => {
+                let i = (r - vr::F_A) as usize;
+                o.end_force[i / 3][i % 3]
+            }
+            vr::Q_IN..=159 => {
+                let i = (r - vr::Q_IN) as usize;
+                self.amplitude(i / MAX_MODES, i % MAX_MODES)
+            }
+            vr::LENGTH => p.length,
+            vr::CHORD_ANGLE => p.chord_angle,
+            vr::T0 => p.tension,
+            vr::SAG => p.sag,
+            vr::EA => p.axial_stiffness,
+            vr::GJ => p.torsional_stiffness,
+            vr::GRAVITY => p.gravity,
+            vr::MASS => s.mass,
+            vr::INERTIA => s.inertia,
+            vr::DIAMETER => s.diameter,
+            vr::RHO => s.air_density,
+            vr::NU => s.kinematic_viscosity,
+            vr::L_E => s.eccentricity,
+            vr::GAMMA0 => s.gamma0,
+            vr::R_DELTA => s.r_delta,
+            vr::DELTA => s.delta,
+            vr::THETA_REF => p.reference_rotation,
+            vr::ZETA_IN..=vr::ZETA_TWIST => p.damping_ratio[(r - vr::ZETA_IN) as usize],
+            vr::Z_A_GROUND => p.profile.height_a,
+            vr::Z_REF => p.profile.reference_height,
+            vr::ALPHA_PROFILE => p.profile.exponent,
+            vr::S_1..=vr::S_3 => self.stations[(r - vr::S_1) as usize],
+            vr::Q_IN1_0..=vr::Q_TW1_0 => self.initial[(r - vr::Q_IN1_0) as usize],
+            vr::REL_TOL => self.rel_tol,
+            _ => return Err(format!("no Real variable with value reference {r}").into()),
+        })
+    }
+
+    fn set_real(&mut self, r: u32, v: f64) -> Result<(), ModelError> {
+        let name = Self::var_name(r);
+        let p = &mut self.params;
+        let s = &mut p.section;
+        match r {
+            vr::U => {
+                if !(v.is_finite() && v >= 0.0) {
+                    return Err(format!(
+                        "U = {v} is invalid: wind speed must be finite and >= 0 (set psi for the direction)"
+                    )
+                    .into());
+                }
+                self.wind.speed = v;
+            }
+            vr::PSI => self.wind.psi = finite(name, v)?,
+            vr::PHI => self.wind.phi = finite(name, v)?,
+            vr::X_A..=vr::Z_A => self
+                .ends
+                .set_value((r - vr::X_A) as usize, finite(name, v)?),
+            vr::VX_A..=vr::VZ_A => self
+                .ends
+                .set_rate((r - vr::VX_A) as usize, finite(name, v)?),
+            vr::X_B..=vr::Z_B => self
+                .ends
+                .set_value(3 + (r - vr::X_B) as usize, finite(name, v)?),
+            vr::VX_B..=vr::VZ_B => self
+                .ends
+                .set_rate(3 + (r - vr::VX_B) as usize, finite(name, v)?),
+            vr::LENGTH => p.length = positive(name, v)?,
+            vr::CHORD_ANGLE => p.chord_angle = finite(name, v)?,
+            vr::T0 => p.tension = positive(name, v)?,
+            vr::SAG => p.sag = non_negative(name, v)?,
+            vr::EA => p.axial_stiffness = positive(name, v)?,
+            vr::GJ => p.torsional_stiffness = positive(name, v)?,
+            vr::GRAVITY => p.gravity = positive(name, v)?,
+            vr::MASS => s.mass = positive(name, v)?,
+            vr::INERTIA => s.inertia = positive(name, v)?,
+            vr::DIAMETER => s.diameter = positive(name, v)?,
+            vr::RHO => s.air_density = positive(name, v)?,
+            vr::NU => s.kinematic_viscosity = positive(name, v)?,
+            vr::L_E => s.eccentricity = non_negative(name, v)?,
+            vr::GAMMA0 => s.gamma0 = finite(name, v)?,
+            vr::R_DELTA => s.r_delta = non_negative(name, v)?,
+            vr::DELTA => s.delta = finite(name, v)?,
+            vr::THETA_REF => p.reference_rotation = finite(name, v)?,
+            vr::ZETA_IN..=vr::ZETA_TWIST => {
+                p.damping_ratio[(r - vr::ZETA_IN) as usize] = non_negative(name, v)?
+            }
+            vr::Z_A_GROUND => p.profile.height_a = finite(name, v)?,
+            vr::Z_REF => p.profile.reference_height = positive(name, v)?,
+            vr::ALPHA_PROFILE => p.profile.exponent = finite(name, v)?,
+            vr::S_1..=vr::S_3 => {
+                if !(0.0..=1.0).contains(&v) {
+                    return Err(format!("{name} = {v} is invalid: must be in [0, 1]").into());
+                }
+                self.stations[(r - vr::S_1) as usize] = v;
+            }
+            vr::Q_IN1_0..=vr::Q_TW1_0 => {
+                self.initial[(r - vr::Q_IN1_0) as usize] = finite(name, v)?
+            }
+            vr::REL_TOL => self.rel_tol = check_rel_tol(v)?,
+            _ => return Err(format!("Real variable {r} ({name}) cannot be set").into()),
+        }
+        Ok(())
+    }
+
+    fn get_integer(&self, r: u32) -> Result<i32, ModelError> {
+        let p = &self.params;
+        match r {
+            vr::N_IN..=vr::N_TWIST => Ok(p.modes[(r - vr::N_IN) as usize] as i32),
+            vr::N_GAUSS => Ok(p.gauss_points as i32),
+            vr::MAX_STEPS => Ok(self.max_steps),
+            _ => Err(format!("no Integer variable with value reference {r}").into()),
+        }
+    }
+
+    fn set_integer(&mut self, r: u32, v: i32) -> Result<(), ModelError> {
+        let name = Self::var_name(r);
+        let in_range = |lo: i32, hi: i32| {
+            if (lo..=hi).contains(&v) {
+                Ok(v as usize)
+            } else {
+                Err(ModelError(format!(
+                    "{name} = {v} is invalid: must be in [{lo}, {hi}]"
+                )))
+            }
+        };
+        match r {
+            vr::N_IN..=vr::N_TWIST => {
+                self.params.modes[(r - vr::N_IN) as usize] = in_range(0, MAX_MODES as i32)?
+            }
+            vr::N_GAUSS => self.params.gauss_points = in_range(0, 400)?,
+            vr::MAX_STEPS => self.max_steps = in_range(1, i32::MAX)? as i32,
+            _ => return Err(format!("no Integer variable with value reference {r}").into()),
+        }
+        Ok(())
+    }
+
+    fn get_boolean(&self, r: u32) -> Result<bool, ModelError> {
+        Err(format!("no Boolean variable with value reference {r}").into())
+    }
+
+    fn set_boolean(&mut self, r: u32, _v: bool) -> Result<(), ModelError> {
+        Err(format!("no Boolean variable with value reference {r}").into())
+    }
+
+    fn get_string(&self, r: u32) -> Result<String, ModelError> {
+        match r {
+            vr::TABLE => Ok(self.table_param.clone()),
+            _ => Err(format!("no String variable with value reference {r}").into()),
+        }
+    }
+
+    fn set_string(&mut self, r: u32, v: &str) -> Result<(), ModelError> {
+        match r {
+            vr::TABLE => {
+                self.table_param = v.to_owned();
+                Ok(())
+            }
+            _ => Err(format!("no String variable with value reference {r}").into()),
+        }
+    }
+
+    fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64) {
+        self.tolerance_from_master = tolerance;
+        self.start_time = start_time;
+        self.time = start_time;
+    }
+
+    fn update_outputs(&mut self) -> Result<(), ModelError> {
+        if !self.initialized {
+            ensure_table(
+                &mut self.table,
+                &self.table_param,
+                self.resources.as_deref(),
+            )?;
+            let system = self.ensure_system()?;
+            self.state = self.initial_state(&system).0;
+        }
+        self.compute_outputs()
+    }
+
+    fn exit_initialization(&mut self) -> Result<Vec<String>, ModelError> {
+        let mut events: Vec<String> = ensure_table(
+            &mut self.table,
+            &self.table_param,
+            self.resources.as_deref(),
+        )?
+        .into_iter()
+        .collect();
+        let system = self.ensure_system()?;
+        let (state, more) = self.initial_state(&system);
+        events.extend(more);
+        self.state = state;
+        self.time = self.start_time;
+        self.solver = Dopri5::new(self.effective_rtol(), self.atol(&system));
+        self.initialized = true;
+        self.compute_outputs()?;
+        let f: Vec<String> = system
+            .frequencies
+            .iter()
+            .take(6)
+            .map(|w| format!("{:.4}", w / std::f64::consts::TAU))
+            .collect();
+        events.push(format!(
+            "initialised at t = {} with rtol = {:e}: T = {:.1} N, lambda^2 = {:.3}, {} modes, lowest frequencies [Hz] {}",
+            self.time,
+            self.effective_rtol(),
+            system.tension,
+            system.lambda2,
+            system.n,
+            f.join(", ")
+        ));
+        Ok(events)
+    }
+
+    fn time(&self) -> f64 {
+        self.time
+    }
+
+    fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
+        let table = &self
+            .table
+            .as_ref()
+            .expect("initialised models have a table")
+            .data;
+        let system = self
+            .system
+            .clone()
+            .expect("initialised models have their equations");
+        let wind = self.wind;
+        let mut solver = self.solver.clone();
+        solver.max_steps = self.max_steps as usize;
+        let (t0, t_end) = (self.time, t + h);
+        let result = solver.integrate(
+            |ts, s: &Vec<f64>| system.derivative(table, &wind, &self.end_motion(ts - t0), s),
+            t0,
+            self.state.clone(),
+            t_end,
+        );
+        match result {
+            Ok((state, _stats)) => {
+                self.state = state;
+                self.time = t_end;
+                self.ends.advance(t_end - t0);
+                self.solver = solver;
+                self.compute_outputs().map_err(|e| StepError::Discard(e.0))
+            }
+            Err(e) => Err(StepError::Discard(format!(
+                "integration from t = {t} to {t_end} failed: {e}; state kept at t = {t}"
+            ))),
+        }
+    }
+
+    fn serialize(&self) -> Vec<u8> {
+        let mut w = ByteWriter::default();
+        w.u32(Self::STATE_VERSION);
+        Self::serialize_params(&mut w, &self.params);
+        for v in self.stations.iter().chain(&self.initial) {
+            w.f64(*v);
+        }
+        w.f64(self.wind.speed).f64(self.wind.psi).f64(self.wind.phi);
+        self.ends.write(&mut w);
+        w.str(&self.table_param);
+        w.bool(self.table.is_some());
+        if let Some(t) = &self.table {
+            t.write(&mut w);
+        }
+        w.f64(self.rel_tol);
+        w.opt_f64(self.tolerance_from_master);
+        w.u32(self.max_steps as u32)
+            .f64(self.start_time)
+            .f64(self.time);
+        w.u32(self.state.len() as u32);
+        for v in &self.state {
+            w.f64(*v);
+        }
+        w.f64(self.solver.h_next).bool(self.initialized);
+        w.bytes
+    }
+
+    fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
+        let mut r = ByteReader::new(bytes);
+        r.expect_version("model state version", Self::STATE_VERSION)?;
+        let mut m = self.clone();
+        m.params = Self::deserialize_params(&mut r)?;
+        for v in m.stations.iter_mut().chain(m.initial.iter_mut()) {
+            *v = r.f64("stations and initial amplitudes")?;
+        }
+        m.wind = Wind {
+            speed: r.f64("U")?,
+            psi: r.f64("psi")?,
+            phi: r.f64("phi")?,
+        };
+        m.ends = FirstOrderHold::read(&mut r, "end motion")?;
+        m.table_param = r.str("coefficient_table")?;
+        m.table = if r.bool("table present")? {
+            Some(Arc::new(DataFile::read(&mut r, AeroTable::parse)?))
+        } else {
+            None
+        };
+        m.rel_tol = r.f64("rel_tol")?;
+        m.tolerance_from_master = r.opt_f64("tolerance")?;
+        m.max_steps = i32::try_from(r.u32("max_steps")?).map_err(|_| "max_steps out of range")?;
+        m.start_time = r.f64("start time")?;
+        m.time = r.f64("time")?;
+        let len = r.u32("state length")? as usize;
+        m.state = (0..len).map(|_| r.f64("state")).collect::<Result<_, _>>()?;
+        let h_next = r.f64("solver step")?;
+        m.initialized = r.bool("initialized")?;
+        r.finish()?;
+        if m.initialized && m.table.is_none() {
+            return Err("serialized state of an initialised model has no coefficient table".into());
+        }
+        if m.state.iter().any(|v| !v.is_finite()) {
+            return Err("serialized state contains non-finite values".into());
+        }
+        if m.initialized || !m.state.is_empty() {
+            let system = m.ensure_system()?;
+            if m.state.len() != system.state_len() {
+                return Err(format!(
+                    "serialized state has {} values, the span's parameters need {}",
+                    m.state.len(),
+                    system.state_len()
+                )
+                .into());
+            }
+            m.solver = Dopri5::new(m.effective_rtol(), m.atol(&system));
+            m.solver.h_next = h_next;
+            m.compute_outputs()?;
+        }
+        *self = m;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn resources() -> PathBuf {
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources")
+    }
+
+    fn initialised() -> SpanModel {
+        let mut m = SpanModel::new(Some(resources()));
+        m.set_real(vr::Q_IN1_0, 0.2).unwrap();
+        m.set_real(vr::PSI, 0.6).unwrap();
+        m.set_integer(vr::N_IN, 2).unwrap();
+        m.exit_initialization().unwrap();
+        m
+    }
+
+    #[test]
+    fn serialize_round_trip_restores_everything_and_continues_identically() {
+        let mut a = initialised();
+        a.set_real(vr::VZ_B, 0.01).unwrap();
+        a.do_step(0.0, 0.37).unwrap();
+        let bytes = a.serialize();
+        let mut b = SpanModel::new(None);
+        b.deserialize(&bytes).unwrap();
+        assert_eq!(b.serialize(), bytes);
+        a.do_step(0.37, 1.0).unwrap();
+        b.do_step(0.37, 1.0).unwrap();
+        assert_eq!(a.state, b.state);
+        assert_eq!(a.outputs, b.outputs);
+    }
+
+    #[test]
+    fn corrupt_state_is_rejected_and_model_unchanged() {
+        let a = initialised();
+        let mut bytes = a.serialize();
+        let mut b = initialised();
+        b.set_real(vr::U, 3.0).unwrap();
+        let before = b.serialize();
+        assert!(b.deserialize(&bytes[..bytes.len() - 3]).is_err());
+        bytes[0] = 99;
+        assert!(b.deserialize(&bytes).unwrap_err().0.contains("version 99"));
+        assert_eq!(b.serialize(), before);
+    }
+
+    #[test]
+    fn invalid_values_are_rejected_with_the_variable_name() {
+        let mut m = SpanModel::new(Some(resources()));
+        let e = m.set_real(vr::EA, -1.0).unwrap_err();
+        assert!(e.0.starts_with("EA = -1"), "{e}");
+        assert_eq!(m.get_real(vr::EA).unwrap(), 2.9e7);
+        let e = m.set_integer(vr::N_OUT, 11).unwrap_err();
+        assert!(e.0.starts_with("n_out = 11"), "{e}");
+        let e = m.set_real(vr::S_1 + 1, 1.5).unwrap_err();
+        assert!(e.0.starts_with("s_2 = 1.5"), "{e}");
+        // Cross-checks at initialisation name the variable too.
+        m.set_real(vr::SAG, 40.0).unwrap();
+        let e = m.exit_initialization().unwrap_err();
+        assert!(e.0.starts_with("sag = 40"), "{e}");
+        m.set_real(vr::SAG, 0.0).unwrap();
+        for r in [vr::N_IN, vr::N_OUT, vr::N_TWIST] {
+            m.set_integer(r, 0).unwrap();
+        }
+        let e = m.exit_initialization().unwrap_err();
+        assert!(e.0.contains("at least one mode"), "{e}");
+    }
+
+    #[test]
+    fn unmodelled_modes_read_zero_and_a_lone_initial_amplitude_is_reported() {
+        let mut m = SpanModel::new(Some(resources()));
+        m.set_integer(vr::N_OUT, 0).unwrap();
+        m.set_real(vr::Q_OUT1_0, 0.1).unwrap();
+        let events = m.exit_initialization().unwrap();
+        assert!(events.iter().any(|e| e.contains("q_out1_0 = 0.1 ignored")));
+        assert_eq!(m.get_real(vr::Q_OUT).unwrap(), 0.0);
+        assert_eq!(m.get_real(vr::Q_IN + 3).unwrap(), 0.0);
+    }
+}

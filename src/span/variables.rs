@@ -1,0 +1,267 @@
+//! The cable-span FMU's variable table: the single source of truth for `modelDescription.xml`,
+//! value-reference dispatch, start values and the docs' variable table.
+
+use crate::fmi2::model::{units, ModelInfo, UnitDef, Variable};
+use crate::physics::span::MAX_MODES;
+
+/// Value references.
+pub mod vr {
+    // Inputs: wind, then each end's displacement (X, Y, Z) and velocity (global frame)
+    pub const U: u32 = 0;
+    pub const PSI: u32 = 1;
+    pub const PHI: u32 = 2;
+    pub const X_A: u32 = 10;
+    pub const Y_A: u32 = 11;
+    pub const Z_A: u32 = 12;
+    pub const VX_A: u32 = 13;
+    pub const VY_A: u32 = 14;
+    pub const VZ_A: u32 = 15;
+    pub const X_B: u32 = 20;
+    pub const Y_B: u32 = 21;
+    pub const Z_B: u32 = 22;
+    pub const VX_B: u32 = 23;
+    pub const VY_B: u32 = 24;
+    pub const VZ_B: u32 = 25;
+    // Outputs: stations (x, y, theta) k at 100 + 3 (k - 1)
+    pub const STATION: u32 = 100;
+    pub const TENSION_INCREMENT: u32 = 110;
+    pub const TENSION: u32 = 111;
+    pub const ENERGY: u32 = 112;
+    pub const F_A: u32 = 120;
+    pub const F_B: u32 = 123;
+    pub const Q_IN: u32 = 130;
+    pub const Q_OUT: u32 = 140;
+    pub const Q_TW: u32 = 150;
+    // Real parameters
+    pub const LENGTH: u32 = 200;
+    pub const CHORD_ANGLE: u32 = 201;
+    pub const T0: u32 = 202;
+    pub const SAG: u32 = 203;
+    pub const EA: u32 = 204;
+    pub const GJ: u32 = 205;
+    pub const GRAVITY: u32 = 206;
+    pub const MASS: u32 = 210;
+    pub const INERTIA: u32 = 211;
+    pub const DIAMETER: u32 = 212;
+    pub const RHO: u32 = 213;
+    pub const NU: u32 = 214;
+    pub const L_E: u32 = 215;
+    pub const GAMMA0: u32 = 216;
+    pub const R_DELTA: u32 = 217;
+    pub const DELTA: u32 = 218;
+    pub const THETA_REF: u32 = 219;
+    pub const ZETA_IN: u32 = 220;
+    pub const ZETA_OUT: u32 = 221;
+    pub const ZETA_TWIST: u32 = 222;
+    pub const Z_A_GROUND: u32 = 240;
+    pub const Z_REF: u32 = 241;
+    pub const ALPHA_PROFILE: u32 = 242;
+    pub const S_1: u32 = 250;
+    pub const S_3: u32 = 252;
+    pub const Q_IN1_0: u32 = 260;
+    pub const Q_OUT1_0: u32 = 261;
+    pub const Q_TW1_0: u32 = 262;
+    pub const REL_TOL: u32 = 271;
+    // Integer parameters
+    pub const N_IN: u32 = 230;
+    pub const N_OUT: u32 = 231;
+    pub const N_TWIST: u32 = 232;
+    pub const N_GAUSS: u32 = 233;
+    pub const MAX_STEPS: u32 = 272;
+    // String parameter
+    pub const TABLE: u32 = 270;
+}
+
+const _: () = assert!(MAX_MODES == 10, "one q_* output per mode: update the table");
+
+const DISPLACEMENTS: &[u32] = &[vr::X_A, vr::Y_A, vr::Z_A, vr::X_B, vr::Y_B, vr::Z_B];
+const END_INPUTS: &[u32] = &[
+    vr::X_A,
+    vr::Y_A,
+    vr::Z_A,
+    vr::VX_A,
+    vr::VY_A,
+    vr::VZ_A,
+    vr::X_B,
+    vr::Y_B,
+    vr::Z_B,
+    vr::VX_B,
+    vr::VY_B,
+    vr::VZ_B,
+];
+
+pub const DEFAULT_REL_TOL: f64 = 1e-6;
+pub const DEFAULT_MAX_STEPS: i32 = 100_000;
+pub const DEFAULT_STATIONS: [f64; 3] = [0.25, 0.5, 0.75];
+
+type V = Variable;
+
+#[rustfmt::skip]
+pub static VARIABLES: &[Variable] = &[
+    // --- inputs ---
+    V::input("U", vr::U, 10.0, "m/s",
+        "Wind speed U at the reference height z_ref; its component U sin(phi) normal to the chord blows along (cos psi, sin psi) in the section plane")
+        .with_min(0.0),
+    V::input("psi", vr::PSI, 0.0, "rad",
+        "In-plane wind angle psi, counter-clockwise from +x = horizontal across the line (0: wind normal to the line's vertical plane)")
+        .with_display("deg"),
+    V::input("phi", vr::PHI, std::f64::consts::FRAC_PI_2, "rad",
+        "Cable-wind angle phi between the wind and the chord (90 deg: normal to the cable)")
+        .with_display("deg"),
+    V::input("X_A", vr::X_A, 0.0, "m", "Displacement of end A along X (horizontal, along the line towards B); within a step extrapolated with vX_A"),
+    V::input("Y_A", vr::Y_A, 0.0, "m", "Displacement of end A along Y (horizontal, across the line)"),
+    V::input("Z_A", vr::Z_A, 0.0, "m", "Displacement of end A along Z (up)"),
+    V::input("vX_A", vr::VX_A, 0.0, "m/s", "Velocity of end A along X"),
+    V::input("vY_A", vr::VY_A, 0.0, "m/s", "Velocity of end A along Y"),
+    V::input("vZ_A", vr::VZ_A, 0.0, "m/s", "Velocity of end A along Z"),
+    V::input("X_B", vr::X_B, 0.0, "m", "Displacement of end B along X; within a step extrapolated with vX_B"),
+    V::input("Y_B", vr::Y_B, 0.0, "m", "Displacement of end B along Y"),
+    V::input("Z_B", vr::Z_B, 0.0, "m", "Displacement of end B along Z"),
+    V::input("vX_B", vr::VX_B, 0.0, "m/s", "Velocity of end B along X"),
+    V::input("vY_B", vr::VY_B, 0.0, "m/s", "Velocity of end B along Y"),
+    V::input("vZ_B", vr::VZ_B, 0.0, "m/s", "Velocity of end B along Z"),
+    // --- outputs ---
+    V::output("x_1", vr::STATION, "m", "Out-of-plane displacement x at station 1 (s_1 of the span) from the static profile")
+        .with_dependencies(DISPLACEMENTS),
+    V::output("y_1", vr::STATION + 1, "m", "In-plane displacement y (normal to the chord) at station 1 from the static profile")
+        .with_dependencies(DISPLACEMENTS),
+    V::output("theta_1", vr::STATION + 2, "rad", "Twist at station 1 from the reference configuration").with_display("deg"),
+    V::output("x_2", vr::STATION + 3, "m", "Out-of-plane displacement x at station 2 (s_2)").with_dependencies(DISPLACEMENTS),
+    V::output("y_2", vr::STATION + 4, "m", "In-plane displacement y at station 2").with_dependencies(DISPLACEMENTS),
+    V::output("theta_2", vr::STATION + 5, "rad", "Twist at station 2").with_display("deg"),
+    V::output("x_3", vr::STATION + 6, "m", "Out-of-plane displacement x at station 3 (s_3)").with_dependencies(DISPLACEMENTS),
+    V::output("y_3", vr::STATION + 7, "m", "In-plane displacement y at station 3").with_dependencies(DISPLACEMENTS),
+    V::output("theta_3", vr::STATION + 8, "rad", "Twist at station 3").with_display("deg"),
+    V::output("h", vr::TENSION_INCREMENT, "N",
+        "Dynamic tension increment h = (EA/L_e) (int Y0' y' + 1/2 int (x'^2 + y'^2) + chord stretch)")
+        .with_dependencies(DISPLACEMENTS),
+    V::output("T_total", vr::TENSION, "N", "Chord tension at mid-span T + h").with_dependencies(DISPLACEMENTS),
+    V::output("E_mech", vr::ENERGY, "J",
+        "Mechanical energy of the span (kinetic + elastic + gravity of the offset mass) relative to the reference configuration")
+        .with_dependencies(END_INPUTS),
+    V::output("F_A_X", vr::F_A, "N", "Force the span puts on the support at end A along X (static + dynamic)")
+        .with_dependencies(DISPLACEMENTS),
+    V::output("F_A_Y", vr::F_A + 1, "N", "Force on the support at end A along Y").with_dependencies(DISPLACEMENTS),
+    V::output("F_A_Z", vr::F_A + 2, "N", "Force on the support at end A along Z (negative: the weight it carries)")
+        .with_dependencies(DISPLACEMENTS),
+    V::output("F_B_X", vr::F_B, "N", "Force the span puts on the support at end B along X (static + dynamic)")
+        .with_dependencies(DISPLACEMENTS),
+    V::output("F_B_Y", vr::F_B + 1, "N", "Force on the support at end B along Y").with_dependencies(DISPLACEMENTS),
+    V::output("F_B_Z", vr::F_B + 2, "N", "Force on the support at end B along Z").with_dependencies(DISPLACEMENTS),
+    V::output("q_in_1", vr::Q_IN + 0, "m", "Amplitude of in-plane sine mode 1 (0 when not modelled)"),
+    V::output("q_in_2", vr::Q_IN + 1, "m", "Amplitude of in-plane sine mode 2 (0 when not modelled)"),
+    V::output("q_in_3", vr::Q_IN + 2, "m", "Amplitude of in-plane sine mode 3 (0 when not modelled)"),
+    V::output("q_in_4", vr::Q_IN + 3, "m", "Amplitude of in-plane sine mode 4 (0 when not modelled)"),
+    V::output("q_in_5", vr::Q_IN + 4, "m", "Amplitude of in-plane sine mode 5 (0 when not modelled)"),
+    V::output("q_in_6", vr::Q_IN + 5, "m", "Amplitude of in-plane sine mode 6 (0 when not modelled)"),
+    V::output("q_in_7", vr::Q_IN + 6, "m", "Amplitude of in-plane sine mode 7 (0 when not modelled)"),
+    V::output("q_in_8", vr::Q_IN + 7, "m", "Amplitude of in-plane sine mode 8 (0 when not modelled)"),
+    V::output("q_in_9", vr::Q_IN + 8, "m", "Amplitude of in-plane sine mode 9 (0 when not modelled)"),
+    V::output("q_in_10", vr::Q_IN + 9, "m", "Amplitude of in-plane sine mode 10 (0 when not modelled)"),
+    V::output("q_out_1", vr::Q_OUT + 0, "m", "Amplitude of out-of-plane sine mode 1 (0 when not modelled)"),
+    V::output("q_out_2", vr::Q_OUT + 1, "m", "Amplitude of out-of-plane sine mode 2 (0 when not modelled)"),
+    V::output("q_out_3", vr::Q_OUT + 2, "m", "Amplitude of out-of-plane sine mode 3 (0 when not modelled)"),
+    V::output("q_out_4", vr::Q_OUT + 3, "m", "Amplitude of out-of-plane sine mode 4 (0 when not modelled)"),
+    V::output("q_out_5", vr::Q_OUT + 4, "m", "Amplitude of out-of-plane sine mode 5 (0 when not modelled)"),
+    V::output("q_out_6", vr::Q_OUT + 5, "m", "Amplitude of out-of-plane sine mode 6 (0 when not modelled)"),
+    V::output("q_out_7", vr::Q_OUT + 6, "m", "Amplitude of out-of-plane sine mode 7 (0 when not modelled)"),
+    V::output("q_out_8", vr::Q_OUT + 7, "m", "Amplitude of out-of-plane sine mode 8 (0 when not modelled)"),
+    V::output("q_out_9", vr::Q_OUT + 8, "m", "Amplitude of out-of-plane sine mode 9 (0 when not modelled)"),
+    V::output("q_out_10", vr::Q_OUT + 9, "m", "Amplitude of out-of-plane sine mode 10 (0 when not modelled)"),
+    V::output("q_tw_1", vr::Q_TW + 0, "rad", "Amplitude of twist sine mode 1 (0 when not modelled)").with_display("deg"),
+    V::output("q_tw_2", vr::Q_TW + 1, "rad", "Amplitude of twist sine mode 2 (0 when not modelled)").with_display("deg"),
+    V::output("q_tw_3", vr::Q_TW + 2, "rad", "Amplitude of twist sine mode 3 (0 when not modelled)").with_display("deg"),
+    V::output("q_tw_4", vr::Q_TW + 3, "rad", "Amplitude of twist sine mode 4 (0 when not modelled)").with_display("deg"),
+    V::output("q_tw_5", vr::Q_TW + 4, "rad", "Amplitude of twist sine mode 5 (0 when not modelled)").with_display("deg"),
+    V::output("q_tw_6", vr::Q_TW + 5, "rad", "Amplitude of twist sine mode 6 (0 when not modelled)").with_display("deg"),
+    V::output("q_tw_7", vr::Q_TW + 6, "rad", "Amplitude of twist sine mode 7 (0 when not modelled)").with_display("deg"),
+    V::output("q_tw_8", vr::Q_TW + 7, "rad", "Amplitude of twist sine mode 8 (0 when not modelled)").with_display("deg"),
+    V::output("q_tw_9", vr::Q_TW + 8, "rad", "Amplitude of twist sine mode 9 (0 when not modelled)").with_display("deg"),
+    V::output("q_tw_10", vr::Q_TW + 9, "rad", "Amplitude of twist sine mode 10 (0 when not modelled)").with_display("deg"),
+    // --- cable ---
+    V::parameter("L", vr::LENGTH, 200.0, "m", "Chord length between the supports (> 0)"),
+    V::parameter("chord_angle", vr::CHORD_ANGLE, 0.0, "rad",
+        "Chord angle above the horizontal, end B higher when positive (|angle| < 1.2 rad)")
+        .with_display("deg"),
+    V::parameter("T", vr::T0, 25_000.0, "N", "Static chord tension at mid-span (> 0; used when sag = 0)"),
+    V::parameter("sag", vr::SAG, 0.0, "m", "Mid-span sag normal to the chord; > 0 sets T = q L^2/(8 sag), q = m g cos(chord_angle)"),
+    V::parameter("EA", vr::EA, 2.9e7, "N", "Axial stiffness EA (> 0)"),
+    V::parameter("GJ", vr::GJ, 100.0, "N.m2", "Torsional stiffness GJ (> 0)"),
+    V::parameter("g", vr::GRAVITY, 9.81, "m/s2", "Gravitational acceleration (> 0)"),
+    // --- cross-section (as the section model) ---
+    V::parameter("m", vr::MASS, 1.8, "kg/m", "Mass per unit length, conductor and ice (> 0)"),
+    V::parameter("J", vr::INERTIA, 2.0e-4, "kg.m2/m", "Rotational inertia per unit length about the mass centre (> 0)"),
+    V::parameter("D", vr::DIAMETER, 0.0286, "m", "Reference dimension D of the coefficients (> 0)"),
+    V::parameter("rho", vr::RHO, 1.25, "kg/m3", "Air density (> 0)"),
+    V::parameter("nu", vr::NU, 1.5e-5, "m2/s", "Kinematic viscosity of air (> 0)"),
+    V::parameter("L_e", vr::L_E, 0.0, "m", "Ice eccentricity: mass-centre offset from the elastic axis (>= 0)"),
+    V::parameter("gamma0", vr::GAMMA0, -std::f64::consts::FRAC_PI_2, "rad",
+        "Angle of the mass centre in the reference configuration, counter-clockwise from +x (-90 deg: below the axis)")
+        .with_display("deg"),
+    V::parameter("R_delta", vr::R_DELTA, 0.0143, "m", "Distance of the aerodynamic reference point (>= 0)"),
+    V::parameter("delta", vr::DELTA, 0.0, "rad", "Angle of the reference point from the upstream direction").with_display("deg"),
+    V::parameter("theta_ref", vr::THETA_REF, 0.0, "rad",
+        "Rotation of the iced section in the reference configuration: still-air angle of attack psi - theta_ref")
+        .with_display("deg"),
+    V::parameter("zeta_in", vr::ZETA_IN, 0.005, "1", "Structural damping ratio of every in-plane mode (>= 0)"),
+    V::parameter("zeta_out", vr::ZETA_OUT, 0.005, "1", "Structural damping ratio of every out-of-plane mode (>= 0)"),
+    V::parameter("zeta_twist", vr::ZETA_TWIST, 0.005, "1", "Structural damping ratio of every twist mode (>= 0)"),
+    // --- discretisation ---
+    V::integer_parameter("n_in", vr::N_IN, 1, "Number of in-plane sine modes (0..10)").with_min(0.0).with_max(10.0),
+    V::integer_parameter("n_out", vr::N_OUT, 1, "Number of out-of-plane sine modes (0..10)").with_min(0.0).with_max(10.0),
+    V::integer_parameter("n_twist", vr::N_TWIST, 1, "Number of twist sine modes (0..10)").with_min(0.0).with_max(10.0),
+    V::integer_parameter("n_gauss", vr::N_GAUSS, 0,
+        "Gauss-Legendre points for the wind loads along the span (0: 4 n_max + 8)")
+        .with_min(0.0).with_max(400.0),
+    // --- wind profile ---
+    V::parameter("z_A", vr::Z_A_GROUND, 20.0, "m", "Height of end A above ground (wind profile)"),
+    V::parameter("z_ref", vr::Z_REF, 20.0, "m", "Reference height of U (> 0)"),
+    V::parameter("alpha_profile", vr::ALPHA_PROFILE, 0.0, "1",
+        "Power-law exponent of the wind profile U (z/z_ref)^alpha (0: uniform)"),
+    // --- stations and initial state ---
+    V::parameter("s_1", vr::S_1, DEFAULT_STATIONS[0], "1", "Station 1 as a fraction of the chord from end A (0..1)")
+        .with_min(0.0).with_max(1.0),
+    V::parameter("s_2", vr::S_1 + 1, DEFAULT_STATIONS[1], "1", "Station 2 as a fraction of the chord (0..1)")
+        .with_min(0.0).with_max(1.0),
+    V::parameter("s_3", vr::S_3, DEFAULT_STATIONS[2], "1", "Station 3 as a fraction of the chord (0..1)")
+        .with_min(0.0).with_max(1.0),
+    V::parameter("q_in1_0", vr::Q_IN1_0, 0.0, "m", "Initial amplitude of in-plane mode 1"),
+    V::parameter("q_out1_0", vr::Q_OUT1_0, 0.0, "m", "Initial amplitude of out-of-plane mode 1"),
+    V::parameter("q_tw1_0", vr::Q_TW1_0, 0.0, "rad", "Initial amplitude of twist mode 1").with_display("deg"),
+    // --- data and numerics ---
+    V::string_parameter("coefficient_table", vr::TABLE, "",
+        "Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re]) as for IcedSection: absolute path or file URI; relative = in resources; empty = bundled illustrative table"),
+    V::parameter("rel_tol", vr::REL_TOL, DEFAULT_REL_TOL, "1",
+        "Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one"),
+    V::integer_parameter("max_steps", vr::MAX_STEPS, DEFAULT_MAX_STEPS,
+        "Maximum internal integrator steps per communication step (fmi2Discard beyond)")
+        .with_min(1.0),
+];
+
+pub static UNITS: &[UnitDef] = &[
+    units::ONE,
+    units::M,
+    units::M_PER_S,
+    units::M_PER_S2,
+    units::RAD,
+    units::KG_PER_M,
+    units::KG_M2_PER_M,
+    units::KG_PER_M3,
+    units::M2_PER_S,
+    units::N,
+    units::N_M2,
+    units::JOULE,
+];
+
+pub static INFO: ModelInfo = ModelInfo {
+    model_name: "CableSpan",
+    model_identifier: "CableSpan",
+    guid: "{3e7a1c90-5d2b-4f8e-a6c4-0c1ab1e5a007}",
+    description: "Inclined shallow iced cable span between two supports: Galerkin in-plane, \
+                  out-of-plane and twist modes, quasi-static stretching, ice eccentricity, \
+                  quasi-steady wind loads and support motion at both ends (galloping)",
+    version: env!("CARGO_PKG_VERSION"),
+    variables: VARIABLES,
+    units: UNITS,
+    default_experiment: (0.0, 120.0, 1e-6, 0.02),
+};
