@@ -378,13 +378,13 @@ impl SpanSystem {
         let g1_y = gram(3 + n_in, &basis_y, true);
         let g1_x = gram(2 + n_out, &basis_x, true);
         let g1_t = gram(n_tw, &|xi, i| sine(i + 1, xi), true);
-        // ∫ Y0' ψ' ds = −(q/T) ∫ ψ ds (by parts, Y0 = 0 at the ends).
+        // ∫ Y0' ψ' ds with Y0' = −(q/2T)(L − 2s): zero for the end shapes (a rigid motion does
+        // not stretch the cable), −(q/T) ∫ ψ for shapes vanishing at the ends.
         let g_y = DVector::from_fn(3 + n_in, |i, _| {
-            -q / t
-                * xs.iter()
-                    .zip(&ws)
-                    .map(|(&xi, &w)| w * basis_y(xi, i).0 * l)
-                    .sum::<f64>()
+            xs.iter()
+                .zip(&ws)
+                .map(|(&xi, &w)| w * (-q / (2.0 * t) * l * (1.0 - 2.0 * xi)) * basis_y(xi, i).1)
+                .sum::<f64>()
         });
 
         // Mass matrix of the dynamic coordinates and their coupling to the quasi-static rates.
