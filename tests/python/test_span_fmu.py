@@ -1,0 +1,135 @@
+"""External validation of the CableSpan FMU with fmpy."""
+import math
+import os
+import pathlib
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description, simulate_fmu
+from fmpy.fmi1 import FMICallException
+from fmpy.validation import validate_fmu
+
+from conftest import ROOT, Recorder, slave, write_table
+from test_fmu_fmpy import growth_rate
+
+M, G, L, T, EA, RHO, D = 1.8, 9.81, 200.0, 25_000.0, 2.9e7, 1.25, 0.0286  # FMU start values
+
+
+@pytest.fixture(scope="session")
+def span_fmu():
+    path = pathlib.Path(os.environ.get("CABLESPAN_FMU", ROOT / "out" / "CableSpan.fmu"))
+    if not path.exists():
+        pytest.fail(f"{path} not found: build it with `make fmu` (or set CABLESPAN_FMU)")
+    return str(path)
+
+
+def irvine_first_symmetric():
+    """First in-plane symmetric frequency [rad/s] of the default span from Irvine's equation
+    tan(w/2) = w/2 - (4/lambda^2)(w/2)^3, w = omega L / sqrt(T/m) (Irvine & Caughey 1974)."""
+    q = M * G
+    sag = q * L**2 / (8 * T)
+    le = L * (1 + 8 * (sag / L) ** 2)
+    lam2 = (q * L / T) ** 2 * L * EA / (T * le)
+    f = lambda w: math.tan(w / 2) - w / 2 + 4 / lam2 * (w / 2) ** 3
+    lo, hi = math.pi + 1e-9, 3 * math.pi - 1e-9
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if f(mid) > 0 else (mid, hi)
+    return 0.5 * (lo + hi) * math.sqrt(T / M) / L
+
+
+def test_validate_fmu_reports_no_problems(span_fmu):
+    assert validate_fmu(span_fmu) == []
+
+
+def test_model_structure_declares_the_direct_dependencies(span_fmu):
+    md = read_model_description(span_fmu)
+    deps = {u.variable.name: sorted(v.name for v in u.dependencies) for u in md.outputs}
+    displacements = sorted(f"{c}_{e}" for c in "XYZ" for e in "AB")
+    assert deps["F_A_Z"] == displacements and deps["h"] == displacements
+    assert deps["q_in_1"] == [] and deps["theta_2"] == []
+    assert len(deps["E_mech"]) == 12
+    assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
+
+
+def test_still_air_span_hangs_with_its_weight_on_the_towers(span_fmu):
+    r = simulate_fmu(span_fmu, stop_time=2.0, output_interval=0.5,
+                     start_values={"U": 0.0, "chord_angle": 0.2},
+                     output=["F_A_X", "F_B_X", "F_A_Z", "F_B_Z", "h", "y_2"])
+    w = M * G * L
+    assert r["F_A_Z"][-1] + r["F_B_Z"][-1] == pytest.approx(-w, rel=1e-9)
+    assert r["F_A_X"][-1] == pytest.approx(-r["F_B_X"][-1], rel=1e-9)
+    assert np.all(r["h"] == 0.0) and np.all(r["y_2"] == 0.0)
+
+
+def test_first_in_plane_mode_gallops_at_den_hartogs_rate(span_fmu, tmp_path):
+    # C_D = 1, C_L = -3 sin(alpha): Den Hartog coefficient C_D + C_L' = -2 at alpha = 0.
+    table = write_table(tmp_path / "dh.csv", lambda a: 1.0, lambda a: -3.0 * math.sin(a))
+    w1 = irvine_first_symmetric()
+    zeta, u = 0.01, 14.0
+    expected = -zeta * w1 + RHO * u * D * 2.0 / (4 * M)
+    r = simulate_fmu(span_fmu, stop_time=60.0, output_interval=0.05,
+                     start_values={"coefficient_table": table, "U": u, "zeta_in": zeta,
+                                   "n_in": 5, "n_out": 0, "n_twist": 0, "q_in1_0": 1e-4},
+                     output=["y_2"])
+    rate = growth_rate(r["time"], r["y_2"])
+    assert rate == pytest.approx(expected, rel=0.02)
+    # Below the onset speed the same mode decays.
+    u_c = 4 * M * zeta * w1 / (RHO * D * 2.0)
+    r = simulate_fmu(span_fmu, stop_time=60.0, output_interval=0.05,
+                     start_values={"coefficient_table": table, "U": 0.8 * u_c, "zeta_in": zeta,
+                                   "n_in": 5, "n_out": 0, "n_twist": 0, "q_in1_0": 1e-4},
+                     output=["y_2"])
+    assert growth_rate(r["time"], r["y_2"]) < 0
+
+
+def test_serialized_state_replays_bit_for_bit(span_fmu, tmp_path):
+    unzip = extract(span_fmu, unzipdir=str(tmp_path / "x"))
+    fmu, vrs = slave(span_fmu, unzip)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.setReal([vrs["q_in1_0"], vrs["U"]], [0.2, 12.0])
+    fmu.setInteger([vrs["n_in"], vrs["n_out"]], [3, 2])
+    fmu.exitInitializationMode()
+    outs = [vrs[n] for n in ["y_2", "x_2", "theta_2", "h", "F_B_Z"]]
+    t, h = 0.0, 0.1
+    for _ in range(20):
+        fmu.doStep(t, h)
+        t += h
+    state = fmu.serializeFMUstate(fmu.getFMUstate())
+    first = []
+    for k in range(20):
+        fmu.setReal([vrs["vZ_B"]], [0.01 * math.sin(k)])
+        fmu.doStep(t + k * h, h)
+        first.append(fmu.getReal(outs))
+    fmu.setFMUstate(fmu.deSerializeFMUstate(state))
+    second = []
+    for k in range(20):
+        fmu.setReal([vrs["vZ_B"]], [0.01 * math.sin(k)])
+        fmu.doStep(t + k * h, h)
+        second.append(fmu.getReal(outs))
+    assert first == second
+    fmu.terminate()
+    fmu.freeInstance()
+
+
+def test_bad_parameters_are_rejected_with_the_variable_named(span_fmu, tmp_path):
+    unzip = extract(span_fmu, unzipdir=str(tmp_path / "x"))
+    rec = Recorder()
+    fmu, vrs = slave(span_fmu, unzip, recorder=rec)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        fmu.setInteger([vrs["n_in"]], [11])
+    assert any("n_in = 11 is invalid" in m for _, _, m in rec.messages)
+    fmu.freeInstance()
+    # A cross-check at initialisation: sag beyond the shallow-cable range.
+    rec = Recorder()
+    fmu, vrs = slave(span_fmu, unzip, recorder=rec)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.setReal([vrs["sag"]], [30.0])
+    with pytest.raises(FMICallException):
+        fmu.exitInitializationMode()
+    assert any("sag = 30 is invalid" in m for _, _, m in rec.messages)
+    fmu.freeInstance()
