@@ -1,5 +1,6 @@
-//! Cost of the section model's doStep and right-hand side (release build), reported as
-//! microseconds per call and as a real-time factor. Run: `cargo bench --bench doStep`.
+//! Cost of the section and span models' doStep and right-hand side (release build), reported as
+//! microseconds per call, as a real-time factor and (span) as a ratio to the section's doStep in
+//! the same run. Run: `cargo bench --bench doStep`.
 //! Uses `std::time::Instant` with repeated runs and reports the median.
 
 use std::hint::black_box;
@@ -10,6 +11,8 @@ use icedsection::fmi2::Model;
 use icedsection::physics::{state_derivative, AeroTable, SectionParams, Wind};
 use icedsection::section::variables::vr;
 use icedsection::section::SectionModel;
+use icedsection::span::variables::vr as span_vr;
+use icedsection::span::SpanModel;
 use icedsection::wind::variables::vr as wind_vr;
 use icedsection::wind::WindModel;
 
@@ -26,6 +29,42 @@ fn galloping_model(rel_tol: f64) -> SectionModel {
     m.set_real(vr::Y0, 0.01).unwrap();
     m.set_real(vr::L_E, 0.004).unwrap();
     m.set_real(vr::REL_TOL, rel_tol).unwrap();
+    m.exit_initialization().unwrap();
+    m
+}
+
+/// Median wall time of stepping a fresh model to `sim_time` with communication step `h`.
+fn time_steps<M: Model>(make: impl Fn() -> M, h: f64, sim_time: f64) -> f64 {
+    let steps = (sim_time / h) as usize;
+    let runs: Vec<f64> = (0..5)
+        .map(|_| {
+            let mut m = make();
+            let t0 = Instant::now();
+            for k in 0..steps {
+                let t = m.time();
+                m.do_step(t, (k + 1) as f64 * h - t).unwrap();
+            }
+            black_box(m.time());
+            t0.elapsed().as_secs_f64()
+        })
+        .collect();
+    median(runs)
+}
+
+/// The span galloping in its first in-plane mode (illustrative table at alpha = 38 deg).
+fn galloping_span(modes: [i32; 3]) -> SpanModel {
+    let res = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources");
+    let mut m = SpanModel::new(Some(res));
+    m.set_real(span_vr::U, 15.0).unwrap();
+    m.set_real(span_vr::THETA_REF, -38f64.to_radians()).unwrap();
+    m.set_real(span_vr::L_E, 0.004).unwrap();
+    m.set_real(span_vr::Q_IN1_0, 0.05).unwrap();
+    for (r, n) in [span_vr::N_IN, span_vr::N_OUT, span_vr::N_TWIST]
+        .into_iter()
+        .zip(modes)
+    {
+        m.set_integer(r, n).unwrap();
+    }
     m.exit_initialization().unwrap();
     m
 }
@@ -58,27 +97,36 @@ fn main() {
         median(rhs) * 1e9
     );
 
+    let sim_time = 60.0;
+    let mut section_cost = 0.0;
     for (rel_tol, h) in [(1e-6, 0.01), (1e-6, 0.1), (1e-8, 0.01)] {
-        let sim_time = 60.0;
-        let steps = (sim_time / h) as usize;
-        let runs: Vec<f64> = (0..5)
-            .map(|_| {
-                let mut m = galloping_model(rel_tol);
-                let t0 = Instant::now();
-                for k in 0..steps {
-                    let t = m.time();
-                    m.do_step(t, (k + 1) as f64 * h - t).unwrap();
-                }
-                black_box(m.get_real(vr::Y).unwrap());
-                t0.elapsed().as_secs_f64()
-            })
-            .collect();
-        let wall = median(runs);
+        let wall = time_steps(|| galloping_model(rel_tol), h, sim_time);
+        let per_step = wall / (sim_time / h);
+        if (rel_tol, h) == (1e-6, 0.01) {
+            section_cost = per_step;
+        }
         println!(
             "doStep (3DOF galloping, rtol {rel_tol:e}, h = {h} s): {:.2} us/doStep, \
              {sim_time} s simulated in {:.2} ms, real-time factor {:.0}x",
-            wall / steps as f64 * 1e6,
+            per_step * 1e6,
             wall * 1e3,
+            sim_time / wall
+        );
+    }
+
+    // The span, rtol 1e-6 and h = 10 ms like the first section case.
+    for modes in [[1, 1, 0], [1, 1, 1], [10, 10, 0], [10, 10, 10]] {
+        let h = 0.01;
+        let wall = time_steps(|| galloping_span(modes), h, sim_time);
+        let per_step = wall / (sim_time / h);
+        println!(
+            "span doStep ({}+{}+{} in-plane+out-of-plane+twist modes, rtol 1e-6, h = {h} s): \
+             {:.1} us/doStep = {:.1}x the section's, real-time factor {:.0}x",
+            modes[0],
+            modes[1],
+            modes[2],
+            per_step * 1e6,
+            per_step / section_cost,
             sim_time / wall
         );
     }
