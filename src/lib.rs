@@ -7,13 +7,16 @@
 //! [`fmi2`] (generic FMI 2.0 glue: state machine, logging, FMU state, C exports; no physics) →
 //! [`packaging`] (modelDescription.xml and the .fmu archive).
 
+pub mod cli;
 pub mod fmi2;
 pub mod packaging;
 pub mod physics;
+pub mod plotting;
 pub mod section;
 pub mod solver;
 pub mod span;
 pub mod stability;
+pub mod study;
 pub mod tower;
 pub mod wind;
 

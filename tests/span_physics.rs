@@ -8,7 +8,7 @@ use std::f64::consts::{PI, TAU};
 
 use common::{envelope_rate, peaks, write_table};
 use icedsection::physics::span::{
-    EndMotion, SpanParams, SpanSystem, IN_PLANE, OUT_OF_PLANE, TWIST,
+    irvine_symmetric, EndMotion, SpanParams, SpanSystem, IN_PLANE, OUT_OF_PLANE, TWIST,
 };
 use icedsection::physics::{state_derivative, AeroTable, SectionParams, Wind};
 use icedsection::solver::Dopri5;
@@ -22,34 +22,6 @@ fn span(modes: [usize; 3], f: impl FnOnce(&mut SpanParams)) -> SpanSystem {
     };
     f(&mut p);
     SpanSystem::new(p).unwrap()
-}
-
-/// Roots of Irvine's symmetric in-plane equation tan(ω̄/2) = ω̄/2 − (4/λ²)(ω̄/2)³, ascending,
-/// by bisection on each branch of the tangent (Irvine & Caughey 1974, eq. 21).
-fn irvine_symmetric(lambda2: f64, count: usize) -> Vec<f64> {
-    let f = |w: f64| (0.5 * w).tan() - 0.5 * w + 4.0 / lambda2 * (0.5 * w).powi(3);
-    let mut roots = Vec::new();
-    let mut j = 0;
-    while roots.len() < count {
-        // ω̄/2 in ((j − ½)π, (j + ½)π): tan runs from −∞ to +∞ and f is increasing there.
-        let (mut lo, mut hi) = (
-            2.0 * ((j as f64 - 0.5) * PI + 1e-12).max(1e-9),
-            2.0 * ((j as f64 + 0.5) * PI - 1e-12),
-        );
-        if f(lo) < 0.0 && f(hi) > 0.0 {
-            for _ in 0..200 {
-                let mid = 0.5 * (lo + hi);
-                if f(mid) > 0.0 {
-                    hi = mid
-                } else {
-                    lo = mid
-                }
-            }
-            roots.push(0.5 * (lo + hi));
-        }
-        j += 1;
-    }
-    roots
 }
 
 /// Non-dimensional frequencies ω̄ = ω L / √(T/m) of the span's in-plane modes, ascending.

@@ -257,6 +257,35 @@ pub struct QuasiStatic {
     pub chord_stretch: f64,
 }
 
+/// Irvine's symmetric in-plane frequencies ω̄ = ω L / √(T/m), ascending: the roots of
+/// tan(ω̄/2) = ω̄/2 − (4/λ²)(ω̄/2)³ (Irvine & Caughey 1974, eq. 21; Irvine 1981 eq. 4.17), one
+/// per branch of the tangent, by bisection. The closed form the Galerkin model is checked against.
+pub fn irvine_symmetric(lambda2: f64, count: usize) -> Vec<f64> {
+    let f = |w: f64| (0.5 * w).tan() - 0.5 * w + 4.0 / lambda2 * (0.5 * w).powi(3);
+    let mut roots = Vec::with_capacity(count);
+    let mut j = 0;
+    while roots.len() < count {
+        // ω̄/2 in ((j − ½)π, (j + ½)π): tan runs from −∞ to +∞ and f increases there.
+        let (mut lo, mut hi) = (
+            2.0 * ((j as f64 - 0.5) * PI + 1e-12).max(1e-9),
+            2.0 * ((j as f64 + 0.5) * PI - 1e-12),
+        );
+        if f(lo) < 0.0 && f(hi) > 0.0 {
+            for _ in 0..200 {
+                let mid = 0.5 * (lo + hi);
+                if f(mid) > 0.0 {
+                    hi = mid
+                } else {
+                    lo = mid
+                }
+            }
+            roots.push(0.5 * (lo + hi));
+        }
+        j += 1;
+    }
+    roots
+}
+
 /// Shape function k of a sine family at ξ: (value, d/dξ).
 fn sine(k: usize, xi: f64) -> (f64, f64) {
     let w = k as f64 * PI;
@@ -914,5 +943,29 @@ impl SpanSystem {
         state.extend(std::iter::repeat_n(0.0, self.n));
         self.evaluate(&EndMotion::default(), &state)
             .tension_increment
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn irvine_symmetric_roots_have_the_taut_string_and_inextensible_limits() {
+        // λ² → 0: the taut string, ω̄ = π, 3π, 5π; λ² → ∞: tan(ω̄/2) = ω̄/2, ω̄ = 2 × 4.4934….
+        let taut = irvine_symmetric(1e-8, 3);
+        for (k, w) in taut.iter().enumerate() {
+            let e = (2 * k + 1) as f64 * PI;
+            assert!((w - e).abs() < 1e-6, "{w} vs {e}");
+        }
+        let stiff = irvine_symmetric(1e12, 1);
+        assert!(
+            (stiff[0] - 2.0 * 4.493_409_457_909_064).abs() < 1e-6,
+            "{}",
+            stiff[0]
+        );
+        // At the crossover λ² = 4π² the first symmetric root is 2π.
+        let cross = irvine_symmetric(4.0 * PI * PI, 1);
+        assert!((cross[0] - 2.0 * PI).abs() < 1e-6, "{}", cross[0]);
     }
 }

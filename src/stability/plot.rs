@@ -4,28 +4,13 @@
 //! overlaid on a second axis.
 
 use std::path::Path;
-use std::sync::Once;
 
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::linearise::Criterion;
 use super::sweep::{rows_at_speed, unstable_ranges, SweepRow};
-
-/// Font family name under which the bundled font is registered.
-const FONT: &str = "sans-serif";
-
-fn register_font() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        // Ubuntu Light, shipped inside the epaint_default_fonts crate: no system fonts needed.
-        let _ = plotters::style::register_font(
-            FONT,
-            FontStyle::Normal,
-            epaint_default_fonts::UBUNTU_LIGHT,
-        );
-    });
-}
+use crate::plotting::{plot_error as err, write_figure, Figure, FONT};
 
 /// What to draw.
 pub struct PlotData<'a> {
@@ -38,25 +23,17 @@ pub struct PlotData<'a> {
 
 /// Writes `<stem>.png` and `<stem>.svg`.
 pub fn write_plots(data: &PlotData, png: &Path, svg: &Path) -> Result<(), String> {
-    register_font();
     let size = (1200, 560 + 420 * map_count(data) as u32);
-    {
-        let root = BitMapBackend::new(png, size).into_drawing_area();
-        draw(&root, data)?;
-        root.present()
-            .map_err(|e| format!("{}: {e}", png.display()))?;
-    }
-    {
-        let root = SVGBackend::new(svg, size).into_drawing_area();
-        draw(&root, data)?;
-        root.present()
-            .map_err(|e| format!("{}: {e}", svg.display()))?;
-    }
-    Ok(())
+    write_figure(data, size, png, svg)
 }
 
-fn err<E: std::fmt::Display>(e: E) -> String {
-    format!("plot: {e}")
+impl Figure for PlotData<'_> {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String>
+    where
+        DB::ErrorType: 'static,
+    {
+        draw(root, self)
+    }
 }
 
 /// Diverging colour: red for ζ < 0 (unstable), blue for ζ > 0, white at 0.

@@ -1,0 +1,54 @@
+//! What every plot of this crate shares: the bundled font and writing one figure as PNG and SVG.
+
+use std::path::Path;
+use std::sync::Once;
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+/// Font family name under which the bundled font is registered.
+pub const FONT: &str = "sans-serif";
+
+/// Registers Ubuntu Light, shipped inside the epaint_default_fonts crate: no system fonts needed.
+pub fn register_font() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        let _ = plotters::style::register_font(
+            FONT,
+            FontStyle::Normal,
+            epaint_default_fonts::UBUNTU_LIGHT,
+        );
+    });
+}
+
+/// A figure that can be drawn on any plotters backend.
+pub trait Figure {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> Result<(), String>
+    where
+        DB::ErrorType: 'static;
+}
+
+/// Writes the figure to `png` and `svg` at `size` pixels.
+pub fn write_figure(
+    fig: &impl Figure,
+    size: (u32, u32),
+    png: &Path,
+    svg: &Path,
+) -> Result<(), String> {
+    register_font();
+    {
+        let root = BitMapBackend::new(png, size).into_drawing_area();
+        fig.draw(&root)?;
+        root.present()
+            .map_err(|e| format!("{}: {e}", png.display()))?;
+    }
+    let root = SVGBackend::new(svg, size).into_drawing_area();
+    fig.draw(&root)?;
+    root.present()
+        .map_err(|e| format!("{}: {e}", svg.display()))
+}
+
+/// A plotters error as a message.
+pub fn plot_error<E: std::fmt::Display>(e: E) -> String {
+    format!("plot: {e}")
+}
