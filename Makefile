@@ -10,7 +10,7 @@ TOWER_FMU := out/SupportTower.fmu
 WIND_FMU := out/WindSource.fmu
 SPAN_FMU := out/CableSpan.fmu
 
-.PHONY: setup fmu run cosim test test-rust test-python lint bench clean
+.PHONY: setup fmu run cosim span-study test test-rust test-python lint bench clean
 
 setup:
 	@scripts/setup.sh
@@ -32,6 +32,11 @@ run: fmu
 
 cosim: fmu
 	$(PY) examples/tower_cable/cosim.py out out
+
+# Seed 002's studies of the span (docs/span.md): CSV + PNG/SVG in out/span_study.
+span-study: setup
+	$(CARGO) run --release --quiet --bin cable-span -- wind --out out/span_study
+	$(CARGO) run --release --quiet --bin cable-span -- support --out out/span_study
 
 lint: setup
 	$(CARGO) fmt --all -- --check

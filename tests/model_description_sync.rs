@@ -1,5 +1,6 @@
-//! The committed modelDescription/<id>.xml must equal the one generated from the variable table
-//! (regenerate with `cargo run --bin fmu-pack -- model-description section --write`).
+//! The committed modelDescription/<id>.xml and the variable tables in README.md and docs/ must equal
+//! what the models' variable tables generate (regenerate with `cargo run --bin fmu-pack --
+//! model-description <kind> --write` and `variables-md <kind>`).
 
 use icedsection::packaging::model_description::model_description_xml;
 use icedsection::packaging::{committed_model_description, fmu_kinds};
@@ -20,25 +21,35 @@ fn committed_model_descriptions_are_up_to_date() {
     }
 }
 
-#[test]
-fn readme_variable_table_is_up_to_date() {
+/// The variable table between `<!-- variables:KEY:begin -->` and `<!-- variables:KEY:end -->` in
+/// `doc` must equal the one generated from the model's variable table.
+fn assert_doc_table(doc: &str, key: &str, info: &icedsection::fmi2::ModelInfo) {
     use icedsection::packaging::documentation::variables_markdown;
-    let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
+    let text = std::fs::read_to_string(std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(doc))
+        .unwrap_or_else(|e| panic!("cannot read {doc}: {e}"));
     let (begin, end) = (
-        "<!-- variables:section:begin -->\n",
-        "<!-- variables:section:end -->",
+        format!("<!-- variables:{key}:begin -->\n"),
+        format!("<!-- variables:{key}:end -->"),
     );
-    let start = readme
-        .find(begin)
-        .expect("README.md has no variables:section:begin marker");
-    let stop = readme
-        .find(end)
-        .expect("README.md has no variables:section:end marker");
-    let block = &readme[start + begin.len()..stop];
-    let kind = &icedsection::packaging::fmu_kinds()[0];
+    let start = text
+        .find(&begin)
+        .unwrap_or_else(|| panic!("{doc} has no variables:{key}:begin marker"));
+    let stop = text
+        .find(&end)
+        .unwrap_or_else(|| panic!("{doc} has no variables:{key}:end marker"));
     assert!(
-        block == variables_markdown(kind.info),
-        "README.md variable table is stale: replace it with `cargo run --bin fmu-pack -- variables-md section`"
+        text[start + begin.len()..stop] == variables_markdown(info),
+        "{doc} variable table is stale: replace it with `cargo run --bin fmu-pack -- variables-md {key}`"
     );
+}
+
+#[test]
+fn documented_variable_tables_are_up_to_date() {
+    assert_doc_table(
+        "README.md",
+        "section",
+        &icedsection::section::variables::INFO,
+    );
+    assert_doc_table("docs/wind.md", "wind", &icedsection::wind::variables::INFO);
+    assert_doc_table("docs/span.md", "span", &icedsection::span::variables::INFO);
 }

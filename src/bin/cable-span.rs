@@ -48,8 +48,8 @@ enum Command {
             default_value = "0,0.005,0.01,0.02,0.03,0.05"
         )]
         amplitudes: Vec<f64>,
-        /// Wind speed during the support study [m/s].
-        #[arg(long, default_value_t = 8.0)]
+        /// Wind speed during the support study [m/s] (default: below the galloping onset).
+        #[arg(long, default_value_t = 2.0)]
         speed: f64,
         /// Which end moves.
         #[arg(long, value_enum, default_value_t = End::B)]

@@ -9,6 +9,15 @@ use plotters::prelude::*;
 use super::CaseResult;
 use crate::plotting::{plot_error as err, write_figure, Figure, FONT};
 
+/// Curve colours, distinguishable on white.
+const SERIES_COLOURS: [RGBColor; 5] = [
+    RGBColor(200, 30, 30),
+    RGBColor(30, 80, 200),
+    RGBColor(20, 140, 60),
+    RGBColor(0, 0, 0),
+    RGBColor(150, 50, 170),
+];
+
 /// What the horizontal axis shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Axis {
@@ -92,7 +101,7 @@ impl Figure for StudyPlot<'_> {
                 .draw()
                 .map_err(err)?;
             for (i, e) in self.eccentricities().iter().enumerate() {
-                let colour = Palette99::pick(i).to_rgba();
+                let colour = SERIES_COLOURS[i % SERIES_COLOURS.len()];
                 let mut points: Vec<(f64, f64)> = self
                     .results
                     .iter()
