@@ -45,17 +45,18 @@ enum Command {
         #[arg(
             long,
             value_delimiter = ',',
-            default_value = "0,0.005,0.01,0.02,0.03,0.05"
+            default_value = "0,0.005,0.01,0.02,0.03,0.05",
+            allow_negative_numbers = true
         )]
         amplitudes: Vec<f64>,
         /// Wind speed during the support study [m/s] (default: below the galloping onset).
-        #[arg(long, default_value_t = 2.0)]
+        #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
         speed: f64,
         /// Which end moves.
-        #[arg(long, value_enum, default_value_t = End::B)]
+        #[arg(long, value_enum, default_value_t = End::B, allow_negative_numbers = true)]
         end: End,
         /// Global direction of the support motion.
-        #[arg(long, value_enum, default_value_t = Direction::Z)]
+        #[arg(long, value_enum, default_value_t = Direction::Z, allow_negative_numbers = true)]
         direction: Direction,
     },
 }
@@ -80,34 +81,39 @@ enum Direction {
 #[derive(Debug, Args)]
 struct SpanArgs {
     /// Chord length L [m].
-    #[arg(long = "L", default_value_t = 200.0)]
+    #[arg(long = "L", default_value_t = 200.0, allow_negative_numbers = true)]
     length: f64,
     /// Chord angle above the horizontal [deg].
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     chord_angle: f64,
     /// Static chord tension T [N].
-    #[arg(long = "T", default_value_t = 25_000.0)]
+    #[arg(long = "T", default_value_t = 25_000.0, allow_negative_numbers = true)]
     tension: f64,
     /// Axial stiffness EA [N].
-    #[arg(long = "EA", default_value_t = 2.9e7)]
+    #[arg(long = "EA", default_value_t = 2.9e7, allow_negative_numbers = true)]
     ea: f64,
     /// Torsional stiffness GJ [N m^2].
-    #[arg(long = "GJ", default_value_t = 100.0)]
+    #[arg(long = "GJ", default_value_t = 100.0, allow_negative_numbers = true)]
     gj: f64,
     /// Mass per unit length incl. ice [kg/m].
-    #[arg(long, default_value_t = 1.8)]
+    #[arg(long, default_value_t = 1.8, allow_negative_numbers = true)]
     m: f64,
     /// Rotational inertia about the mass centre [kg m^2/m].
-    #[arg(long = "J", default_value_t = 2.0e-4)]
+    #[arg(long = "J", default_value_t = 2.0e-4, allow_negative_numbers = true)]
     inertia: f64,
     /// Angle of the mass centre gamma0 [deg].
     #[arg(long, default_value_t = -90.0, allow_negative_numbers = true)]
     gamma0: f64,
     /// Modes per family: in-plane, out-of-plane, twist.
-    #[arg(long, value_delimiter = ',', default_value = "1,1,1")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "1,1,1",
+        allow_negative_numbers = true
+    )]
     modes: Vec<usize>,
     /// Damping ratio of every mode.
-    #[arg(long, default_value_t = 0.005)]
+    #[arg(long, default_value_t = 0.005, allow_negative_numbers = true)]
     zeta: f64,
 }
 
@@ -126,19 +132,29 @@ struct StudyArgs {
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     psi: f64,
     /// Wind speeds [m/s], comma-separated.
-    #[arg(long, value_delimiter = ',', default_value = "4,6,8,10,12,14,16,18,20")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "4,6,8,10,12,14,16,18,20",
+        allow_negative_numbers = true
+    )]
     speeds: Vec<f64>,
     /// Ice eccentricities L_e [m], comma-separated.
-    #[arg(long, value_delimiter = ',', default_value = "0,0.004,0.008")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0,0.004,0.008",
+        allow_negative_numbers = true
+    )]
     eccentricities: Vec<f64>,
     /// Simulated time per case [s].
-    #[arg(long, default_value_t = 400.0)]
+    #[arg(long, default_value_t = 400.0, allow_negative_numbers = true)]
     duration: f64,
     /// Sampling interval of the response [s].
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
     sample: f64,
     /// Initial amplitude of the first in-plane mode [m].
-    #[arg(long, default_value_t = 0.05)]
+    #[arg(long, default_value_t = 0.05, allow_negative_numbers = true)]
     initial_amplitude: f64,
     /// Output directory.
     #[arg(long, default_value = "out/span_study")]
