@@ -18,6 +18,9 @@ const SERIES_COLOURS: [RGBColor; 5] = [
     RGBColor(150, 50, 170),
 ];
 
+/// A plotted quantity: axis label and how to read it from a result.
+type Quantity = (&'static str, fn(&CaseResult) -> f64);
+
 /// What the horizontal axis shows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Axis {
@@ -60,7 +63,7 @@ impl Figure for StudyPlot<'_> {
         root.fill(&WHITE).map_err(err)?;
         let root = root.titled(&self.title, (FONT, 22)).map_err(err)?;
         let panels = root.split_evenly((3, 1));
-        let quantities: [(&str, fn(&CaseResult) -> f64); 3] = [
+        let quantities: [Quantity; 3] = [
             ("mid-span in-plane amplitude [m]", |r| r.amplitude_y),
             ("mid-span out-of-plane amplitude [m]", |r| r.amplitude_x),
             ("mid-span twist amplitude [deg]", |r| {
