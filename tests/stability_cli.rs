@@ -4,7 +4,7 @@
 mod common;
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
 
 use common::cli::run_ok;
 use icedsection::stability::sweep::CSV_COLUMNS;
