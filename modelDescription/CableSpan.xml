@@ -310,6 +310,9 @@
     <ScalarVariable name="n_gauss" valueReference="233" description="Gauss-Legendre points for the wind loads along the span (0: 4 n_max + 8)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="400"/>
     </ScalarVariable>
+    <ScalarVariable name="twist_quasi_static" valueReference="234" description="Quasi-static twist: no twist inertia, the twist follows the torque balance (GJ, gravity, aerodynamic moment) at every instant; false = dynamic twist modes" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
     <ScalarVariable name="z_A" valueReference="240" description="Height of end A above ground (wind profile)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="20.0"/>
     </ScalarVariable>

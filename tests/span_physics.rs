@@ -90,7 +90,7 @@ fn end_reactions_balance_the_weight_and_share_the_horizontal_tension() {
     for chord_deg in [0.0f64, 15.0, -25.0] {
         let s = span([3, 2, 1], |p| p.chord_angle = chord_deg.to_radians());
         let state = vec![0.0; s.state_len()];
-        let st = s.evaluate(&EndMotion::default(), &state);
+        let st = s.evaluate(None, &EndMotion::default(), &state).unwrap();
         let [a, b] = st.end_force;
         let weight = s.params.section.mass * s.params.gravity * s.params.length;
         // Forces on the towers add up to the cable's weight, straight down.
@@ -120,7 +120,11 @@ fn tension_increment_under_a_uniform_load_solves_irvines_cable_equation() {
     let (q, t, l2) = (s.normal_load, s.tension, s.lambda2);
     for p_star in [0.1, 0.5, 1.0, 2.0] {
         let qs = s.static_equilibrium([0.0, -p_star * q, 0.0]).unwrap();
-        let h = s.static_tension_increment(&qs) / t;
+        let h = s
+            .evaluate(None, &EndMotion::default(), &s.static_state(&qs))
+            .unwrap()
+            .tension_increment
+            / t;
         let residual = h.powi(3) + (2.0 + l2 / 24.0) * h * h + (1.0 + l2 / 12.0) * h
             - l2 / 12.0 * p_star * (1.0 + 0.5 * p_star);
         // Solve the cubic by Newton for the comparison.
@@ -301,7 +305,7 @@ fn energy_is_conserved_without_wind_and_damping_over_100_periods() {
     q0[o[TWIST]] = 0.3;
     let x0 = s.state_from(&EndMotion::default(), &q0, &vec![0.0; n]);
     let rest = EndMotion::default();
-    let e0 = s.evaluate(&rest, &x0).energy;
+    let e0 = s.evaluate(None, &rest, &x0).unwrap().energy;
     let period = TAU / s.frequencies[0];
     let (_, e) = simulate(
         &s,
@@ -310,7 +314,7 @@ fn energy_is_conserved_without_wind_and_damping_over_100_periods() {
         x0,
         (100.0 * period, period / 4.0),
         1e-10,
-        |x, _| s.evaluate(&rest, x).energy,
+        |x, _| s.evaluate(None, &rest, x).unwrap().energy,
     );
     let drift = e.iter().map(|v| (v - e0).abs() / e0).fold(0.0, f64::max);
     assert!(drift < 1e-6, "energy drift {drift:e} of {e0}");
@@ -420,4 +424,97 @@ fn one_in_plane_mode_in_uniform_wind_is_the_section_with_the_modal_frequency() {
         "span vs section: {worst:e} of {scale:e}"
     );
     assert!(scale > 1.5 * a0, "galloping must grow here: {scale:e}");
+}
+
+#[test]
+fn quasi_static_twist_under_a_uniform_torque_is_the_parabola_of_statics() {
+    // GJ θ'' = −M0 with θ(0) = θ(L) = 0: θ(L/2) = M0 L²/(8 GJ); and the dynamic twist settles
+    // to the same static twist (damped, no wind).
+    let m0 = 0.05;
+    let qs = span([1, 0, 10], |p| p.quasi_static_twist = true);
+    assert_eq!(qs.n, 1, "the twist is not a state");
+    let state = qs.static_state(&[0.0]);
+    let twist = qs
+        .twist_amplitudes(None, [0.0, 0.0, m0], &EndMotion::default(), &state)
+        .unwrap();
+    let mid = qs.displacement_at(&EndMotion::default(), &state, &twist, 0.5)[TWIST];
+    let exact = m0 * 200.0f64.powi(2) / (8.0 * 100.0);
+    assert!((mid - exact).abs() < 2e-3 * exact, "{mid} vs {exact}");
+    let dynamic = span([1, 0, 10], |_| {});
+    let q = dynamic.static_equilibrium([0.0, 0.0, m0]).unwrap();
+    let o = dynamic.offsets()[TWIST];
+    for k in 0..10 {
+        assert!(
+            (q[o + k] - twist[k]).abs() < 1e-10 * exact,
+            "twist mode {k}"
+        );
+    }
+}
+
+#[test]
+fn quasi_static_twist_conserves_energy_and_follows_the_light_section_limit() {
+    // Without wind and damping the massless twist is a slave coordinate minimising V: energy is
+    // conserved. With wind, a section of negligible torsional inertia behaves as the
+    // quasi-static one.
+    let s = span([2, 2, 3], |p| {
+        p.quasi_static_twist = true;
+        p.damping_ratio = [0.0; 3];
+        p.section.eccentricity = 0.01;
+        p.section.gamma0 = -1.2;
+    });
+    let rest = EndMotion::default();
+    let x0 = s.state_from(&rest, &[0.6, 0.1, 0.4, 0.0], &[0.0; 4]);
+    let e0 = s.evaluate(None, &rest, &x0).unwrap().energy;
+    let period = TAU / s.frequencies[0];
+    let (_, e) = simulate(
+        &s,
+        None,
+        |_| rest,
+        x0,
+        (50.0 * period, period / 4.0),
+        1e-10,
+        |x, _| s.evaluate(None, &rest, x).unwrap().energy,
+    );
+    let drift = e.iter().map(|v| (v - e0).abs() / e0).fold(0.0, f64::max);
+    assert!(drift < 1e-6, "energy drift {drift:e}");
+
+    let moment_table = write_table("span_cm.csv", |a| [1.0, -3.0 * a.sin(), 0.2 * a.sin()]);
+    let table_m = AeroTable::from_file(&moment_table).unwrap();
+    let wind = Wind {
+        speed: 8.0,
+        psi: 0.0,
+        phi: PI / 2.0,
+    };
+    let run = |qs_twist: bool| {
+        let s = span([1, 0, 2], |p| {
+            p.quasi_static_twist = qs_twist;
+            p.section.inertia = 1e-7;
+            p.section.r_delta = 0.0;
+        });
+        let x0 = s.state_from(&rest, &vec![0.0; s.n], &vec![0.0; s.n]);
+        let mut x0 = x0;
+        x0[0] = 0.01;
+        let period = TAU / s.frequencies[0];
+        let (_, y) = simulate(
+            &s,
+            Some((&table_m, &wind)),
+            |_| rest,
+            x0,
+            (10.0 * period, period / 8.0),
+            1e-9,
+            |x, _| x[0],
+        );
+        y
+    };
+    let (dynamic, quasi) = (run(false), run(true));
+    let scale = dynamic.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    let worst = dynamic
+        .iter()
+        .zip(&quasi)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        worst < 1e-3 * scale,
+        "dynamic vs quasi-static twist: {worst:e} of {scale:e}"
+    );
 }

@@ -104,6 +104,9 @@ pub struct SpanParams {
     pub damping_ratio: [f64; 3],
     /// Number of sine modes of each family (in-plane, out-of-plane, twist), each ≤ MAX_MODES.
     pub modes: [usize; 3],
+    /// Twist without inertia: its amplitudes follow from the torque balance at every instant
+    /// instead of being states (see [`SpanSystem::twist_amplitudes`]).
+    pub quasi_static_twist: bool,
     pub profile: WindProfile,
     /// Gauss points for the loads along the span (0: 4 n_max + 8).
     pub gauss_points: usize,
@@ -125,6 +128,7 @@ impl Default for SpanParams {
             reference_rotation: 0.0,
             damping_ratio: [0.005; 3],
             modes: [1, 1, 1],
+            quasi_static_twist: false,
             profile: WindProfile {
                 height_a: 20.0,
                 reference_height: 20.0,
@@ -239,6 +243,9 @@ impl SpanParams {
     }
 }
 
+/// Optional quasi-steady aerodynamics: the coefficient table and the wind.
+pub type Loads<'a> = Option<(&'a AeroTable, &'a Wind)>;
+
 /// Displacements and velocities of the two ends in the global frame (X, Y, Z); index 0 = A, 1 = B.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct EndMotion {
@@ -321,8 +328,11 @@ pub struct SpanSystem {
     pub stretch_stiffness: f64,
     pub lambda2: f64,
     pub effective_length: f64,
-    /// Dynamic coordinates: n_in in-plane, n_out out-of-plane, n_twist twist amplitudes.
+    /// Dynamic coordinates (states): n_in in-plane, n_out out-of-plane, then n_twist twist
+    /// amplitudes unless the twist is quasi-static.
     pub n: usize,
+    /// For a quasi-static twist: the twist stiffness GJ ∫φ'φ' + gravity, factorised.
+    twist_stiffness: Option<Cholesky<f64, Dyn>>,
     offsets: [usize; 3],
     /// ∫ ψ_i' ψ_j' ds over the y basis (3 quasi-static + n_in sines) and the x basis (2 + n_out).
     g1_y: DMatrix<f64>,
@@ -361,6 +371,8 @@ pub struct SpanState {
     pub end_force: [[f64; 3]; 2],
     /// Mechanical energy T + V [J].
     pub energy: f64,
+    /// Twist amplitudes (states, or the quasi-static balance).
+    pub twist: DVector<f64>,
 }
 
 impl SpanSystem {
@@ -382,7 +394,8 @@ impl SpanSystem {
         let stretch_stiffness = ea / effective_length;
         let lambda2 = (q * l / t).powi(2) * l * stretch_stiffness / t;
         let [n_in, n_out, n_tw] = p.modes;
-        let n = n_in + n_out + n_tw;
+        let n_tw_states = if p.quasi_static_twist { 0 } else { n_tw };
+        let n = n_in + n_out + n_tw_states;
         let offsets = [0, n_in, n_in + n_out];
 
         // Exact integration of the matrices: products of sines up to 2 MAX_MODES π and quadratics.
@@ -473,10 +486,25 @@ impl SpanSystem {
                 stiffness[(offsets[1] + a, offsets[1] + b)] = t * g1_x[(2 + a, 2 + b)];
             }
         }
-        for a in 0..n_tw {
-            for b in 0..n_tw {
-                stiffness[(offsets[2] + a, offsets[2] + b)] = p.torsional_stiffness * g1_t[(a, b)]
-                    + gravity_twist * integral(&|xi| sine(a + 1, xi).0 * sine(b + 1, xi).0);
+        let twist_block = DMatrix::from_fn(n_tw, n_tw, |a, b| {
+            p.torsional_stiffness * g1_t[(a, b)]
+                + gravity_twist * integral(&|xi| sine(a + 1, xi).0 * sine(b + 1, xi).0)
+        });
+        let twist_stiffness = if p.quasi_static_twist {
+            Some(Cholesky::new(twist_block.clone()).ok_or_else(|| {
+                SpanError(format!(
+                    "the reference configuration is unstable in twist: with the mass centre above \
+                     the axis (gamma0 = {:.1} deg) GJ = {} is too small",
+                    p.section.gamma0.to_degrees(),
+                    p.torsional_stiffness
+                ))
+            })?)
+        } else {
+            None
+        };
+        for a in 0..n_tw_states {
+            for b in 0..n_tw_states {
+                stiffness[(offsets[2] + a, offsets[2] + b)] = twist_block[(a, b)];
             }
         }
 
@@ -568,6 +596,7 @@ impl SpanSystem {
             lambda2,
             effective_length,
             n,
+            twist_stiffness,
             offsets,
             g1_y,
             g1_x,
@@ -623,22 +652,17 @@ impl SpanSystem {
         }
     }
 
-    /// Coefficient vectors over the y, x and twist bases (quasi-static first) for amplitudes `q`.
-    fn coefficients(
-        &self,
-        qs: &QuasiStatic,
-        q: &[f64],
-    ) -> (DVector<f64>, DVector<f64>, DVector<f64>) {
+    /// Coefficient vectors over the y and x bases (quasi-static first) for amplitudes `q`.
+    fn coefficients(&self, qs: &QuasiStatic, q: &[f64]) -> (DVector<f64>, DVector<f64>) {
         let [n_in, n_out, _] = self.params.modes;
-        let [o_in, o_out, o_tw] = self.offsets;
+        let [o_in, o_out, _] = self.offsets;
         let cy =
             DVector::from_iterator(3 + n_in, qs.y.iter().chain(&q[o_in..o_in + n_in]).copied());
         let cx = DVector::from_iterator(
             2 + n_out,
             qs.x.iter().chain(&q[o_out..o_out + n_out]).copied(),
         );
-        let ct = DVector::from_column_slice(&q[o_tw..self.n]);
-        (cy, cx, ct)
+        (cy, cx)
     }
 
     /// Tension increment h = (EA/L_e)(∫ Y0' y' + ½ ∫ (x'² + y'²) + Δu_1) for coefficients cy, cx.
@@ -656,30 +680,6 @@ impl SpanSystem {
         self.mass_chol.solve(&rhs)
     }
 
-    /// Field values (x, y, θ) and rates at load station g.
-    fn station_fields(
-        &self,
-        g: usize,
-        coeffs: &(DVector<f64>, DVector<f64>, DVector<f64>),
-        rates: &(DVector<f64>, DVector<f64>, DVector<f64>),
-    ) -> ([f64; 3], [f64; 3]) {
-        let row = |m: &DMatrix<f64>, c: &DVector<f64>| {
-            (0..c.len()).map(|i| m[(g, i)] * c[i]).sum::<f64>()
-        };
-        (
-            [
-                row(&self.shapes_x, &coeffs.1),
-                row(&self.shapes_y, &coeffs.0),
-                row(&self.shapes_t, &coeffs.2),
-            ],
-            [
-                row(&self.shapes_x, &rates.1),
-                row(&self.shapes_y, &rates.0),
-                row(&self.shapes_t, &rates.2),
-            ],
-        )
-    }
-
     /// Gravity torque per unit length on the offset mass relative to the reference,
     /// −∂/∂θ of m g cos θ_c L_e (sin(γ0+θ) − θ cos γ0).
     fn gravity_torque(&self, theta: f64) -> f64 {
@@ -691,57 +691,60 @@ impl SpanSystem {
             * ((s.gamma0 + theta).cos() - s.gamma0.cos())
     }
 
-    /// Generalised forces −∂V/∂q + loads (without damping) and the rates, at state (q, p).
-    /// `table` None: no aerodynamic loads (still air), `extra_load` a uniform load per unit
-    /// length (F_x, F_y, M_θ) added at every station.
-    fn forces(
+    /// Generalised forces −∂V/∂(amplitude) + loads (without damping) on the in-plane and
+    /// out-of-plane amplitudes (length n_in + n_out) and on the twist amplitudes (n_twist), for
+    /// amplitudes `q` (translations first), twist amplitudes `twist` and their rates.
+    /// `aero` None: no aerodynamic loads (still air); `extra_load` a uniform load per unit length
+    /// (F_x, F_y, M_θ) added at every station.
+    #[allow(clippy::too_many_arguments)]
+    fn generalised_forces(
         &self,
-        table: Option<(&AeroTable, &Wind)>,
+        aero: Loads,
         extra_load: [f64; 3],
         qs: &QuasiStatic,
         q: &[f64],
-        rates: &DVector<f64>,
-    ) -> DVector<f64> {
+        rates: &[f64],
+        twist: &DVector<f64>,
+        twist_rates: &DVector<f64>,
+    ) -> (DVector<f64>, DVector<f64>) {
         let [n_in, n_out, n_tw] = self.params.modes;
-        let [o_in, o_out, o_tw] = self.offsets;
-        let coeffs = self.coefficients(qs, q);
-        let (cy, cx, ct) = &coeffs;
-        let h = self.tension_increment(qs, cy, cx);
+        let [o_in, o_out, _] = self.offsets;
+        let (cy, cx) = self.coefficients(qs, q);
+        let h = self.tension_increment(qs, &cy, &cx);
         let t = self.tension;
-        let mut f = DVector::zeros(self.n);
-        let gy = &self.g1_y * cy;
-        let gx = &self.g1_x * cx;
+        let mut f = DVector::zeros(n_in + n_out);
+        let gy = &self.g1_y * &cy;
+        let gx = &self.g1_x * &cx;
         for k in 0..n_in {
             f[o_in + k] = -(t + h) * gy[3 + k] - h * self.g_y[3 + k];
         }
         for k in 0..n_out {
             f[o_out + k] = -(t + h) * gx[2 + k];
         }
-        let gt = &self.g1_t * ct;
-        for k in 0..n_tw {
-            f[o_tw + k] = -self.params.torsional_stiffness * gt[k];
-        }
-        let rate_coeffs = (
-            DVector::from_iterator(
-                3 + n_in,
-                qs.y_rate
-                    .iter()
-                    .chain(rates.rows(o_in, n_in).iter())
-                    .copied(),
-            ),
-            DVector::from_iterator(
-                2 + n_out,
-                qs.x_rate
-                    .iter()
-                    .chain(rates.rows(o_out, n_out).iter())
-                    .copied(),
-            ),
-            rates.rows(o_tw, n_tw).into_owned(),
+        let mut f_tw = -(&self.g1_t * twist) * self.params.torsional_stiffness;
+        let vy = DVector::from_iterator(
+            3 + n_in,
+            qs.y_rate.iter().chain(&rates[o_in..o_in + n_in]).copied(),
         );
+        let vx = DVector::from_iterator(
+            2 + n_out,
+            qs.x_rate
+                .iter()
+                .chain(&rates[o_out..o_out + n_out])
+                .copied(),
+        );
+        let row = |m: &DMatrix<f64>, c: &DVector<f64>, g: usize| {
+            (0..c.len()).map(|i| m[(g, i)] * c[i]).sum::<f64>()
+        };
         for g in 0..self.gauss_s.len() {
-            let (disp, vel) = self.station_fields(g, &coeffs, &rate_coeffs);
+            let theta = row(&self.shapes_t, twist, g);
+            let velocity = [
+                row(&self.shapes_x, &vx, g),
+                row(&self.shapes_y, &vy, g),
+                row(&self.shapes_t, twist_rates, g),
+            ];
             let mut load = extra_load;
-            if let Some((table, wind)) = table {
+            if let Some((table, wind)) = aero {
                 let local = Wind {
                     speed: wind.speed * self.wind_factor[g],
                     ..*wind
@@ -750,14 +753,14 @@ impl SpanSystem {
                     &self.params.section,
                     table,
                     &local,
-                    self.params.reference_rotation + disp[THETA],
-                    vel,
+                    self.params.reference_rotation + theta,
+                    velocity,
                 );
                 for (l, a) in load.iter_mut().zip(a.load) {
                     *l += a;
                 }
             }
-            load[THETA] += self.gravity_torque(disp[THETA]);
+            load[THETA] += self.gravity_torque(theta);
             let w = self.gauss_w[g];
             for k in 0..n_in {
                 f[o_in + k] += w * self.shapes_y[(g, 3 + k)] * load[Y];
@@ -766,10 +769,81 @@ impl SpanSystem {
                 f[o_out + k] += w * self.shapes_x[(g, 2 + k)] * load[X];
             }
             for k in 0..n_tw {
-                f[o_tw + k] += w * self.shapes_t[(g, k)] * load[THETA];
+                f_tw[k] += w * self.shapes_t[(g, k)] * load[THETA];
             }
         }
-        f
+        (f, f_tw)
+    }
+
+    /// Twist amplitudes of a state: its twist coordinates, or, for a quasi-static twist, the
+    /// solution of the torque balance GJ-stiffness = aerodynamic + gravity torque (twist inertia
+    /// and twist rate neglected), by Newton iterations with the linear twist stiffness.
+    /// `None` when the balance has no solution the iteration finds (aerodynamic torsional
+    /// divergence).
+    pub fn twist_amplitudes(
+        &self,
+        aero: Loads,
+        extra_load: [f64; 3],
+        ends: &EndMotion,
+        state: &[f64],
+    ) -> Option<DVector<f64>> {
+        let (q, p) = state.split_at(self.n);
+        let n_tw = self.params.modes[TWIST];
+        let Some(k) = &self.twist_stiffness else {
+            return Some(DVector::from_column_slice(&q[self.offsets[TWIST]..self.n]));
+        };
+        let qs = self.quasi_static(ends);
+        let rates = self.rates(&qs, p);
+        let zero = DVector::zeros(n_tw);
+        let mut twist = DVector::zeros(n_tw);
+        for _ in 0..100 {
+            let (_, residual) =
+                self.generalised_forces(aero, extra_load, &qs, q, rates.as_slice(), &twist, &zero);
+            let step = k.solve(&residual);
+            twist += &step;
+            if !twist.iter().all(|v| v.is_finite()) {
+                return None;
+            }
+            if step.amax() <= 1e-13 * (1.0 + twist.amax()) {
+                return Some(twist);
+            }
+        }
+        None
+    }
+
+    /// Generalised forces on the state coordinates (without damping) and the rates.
+    fn state_forces(
+        &self,
+        aero: Loads,
+        extra_load: [f64; 3],
+        ends: &EndMotion,
+        state: &[f64],
+    ) -> Option<(DVector<f64>, DVector<f64>)> {
+        let (q, p) = state.split_at(self.n);
+        let qs = self.quasi_static(ends);
+        let rates = self.rates(&qs, p);
+        let twist = self.twist_amplitudes(aero, extra_load, ends, state)?;
+        let o_tw = self.offsets[TWIST];
+        let twist_rates = if self.twist_stiffness.is_some() {
+            DVector::zeros(twist.len())
+        } else {
+            rates.rows(o_tw, self.n - o_tw).into_owned()
+        };
+        let (f, f_tw) = self.generalised_forces(
+            aero,
+            extra_load,
+            &qs,
+            q,
+            rates.as_slice(),
+            &twist,
+            &twist_rates,
+        );
+        let forces = if self.twist_stiffness.is_some() {
+            f
+        } else {
+            DVector::from_iterator(self.n, f.iter().chain(f_tw.iter()).copied())
+        };
+        Some((forces, rates))
     }
 
     /// d/dt (q, p) for the state (q, p) under wind and end motion (the right-hand side).
@@ -786,15 +860,13 @@ impl SpanSystem {
     /// The right-hand side with optional aerodynamics and a uniform extra load.
     pub fn derivative_with(
         &self,
-        aero: Option<(&AeroTable, &Wind)>,
+        aero: Loads,
         extra_load: [f64; 3],
         ends: &EndMotion,
         state: &[f64],
     ) -> Option<Vec<f64>> {
-        let (q, p) = state.split_at(self.n);
-        let qs = self.quasi_static(ends);
-        let rates = self.rates(&qs, p);
-        let forces = self.forces(aero, extra_load, &qs, q, &rates) - &self.damping * &rates;
+        let (forces, rates) = self.state_forces(aero, extra_load, ends, state)?;
+        let forces = forces - &self.damping * &rates;
         let out: Vec<f64> = rates.iter().chain(forces.iter()).copied().collect();
         out.iter().all(|v| v.is_finite()).then_some(out)
     }
@@ -813,23 +885,32 @@ impl SpanSystem {
         self.rates(&qs, &state[self.n..]).iter().copied().collect()
     }
 
-    /// (x, y, θ) at a fraction ξ of the span: displacement from the static profile.
-    pub fn displacement_at(&self, ends: &EndMotion, state: &[f64], xi: f64) -> [f64; 3] {
+    /// (x, y, θ) at a fraction ξ of the span, from the static profile, for twist amplitudes
+    /// `twist` ([`SpanSystem::twist_amplitudes`]).
+    pub fn displacement_at(
+        &self,
+        ends: &EndMotion,
+        state: &[f64],
+        twist: &DVector<f64>,
+        xi: f64,
+    ) -> [f64; 3] {
         let qs = self.quasi_static(ends);
-        let (cy, cx, ct) = self.coefficients(&qs, &state[..self.n]);
+        let (cy, cx) = self.coefficients(&qs, &state[..self.n]);
         let field = |c: &DVector<f64>, n_qs: usize| -> f64 {
             (0..c.len()).map(|i| c[i] * basis(n_qs, i, xi).0).sum()
         };
         let (y, x) = (field(&cy, 3), field(&cx, 2));
-        let theta: f64 = (0..ct.len()).map(|i| ct[i] * sine(i + 1, xi).0).sum();
+        let theta: f64 = (0..twist.len()).map(|i| twist[i] * sine(i + 1, xi).0).sum();
         [x, y, theta]
     }
 
-    /// Tension increment, end forces and energy at a state.
-    pub fn evaluate(&self, ends: &EndMotion, state: &[f64]) -> SpanState {
+    /// Tension increment, end forces, energy and twist at a state (`aero` is needed only by a
+    /// quasi-static twist; `None` there when its balance fails).
+    pub fn evaluate(&self, aero: Loads, ends: &EndMotion, state: &[f64]) -> Option<SpanState> {
+        let twist = &self.twist_amplitudes(aero, [0.0; 3], ends, state)?;
         let (q, p) = state.split_at(self.n);
         let qs = self.quasi_static(ends);
-        let (cy, cx, ct) = self.coefficients(&qs, q);
+        let (cy, cx) = self.coefficients(&qs, q);
         let h = self.tension_increment(&qs, &cy, &cx);
         let (l, t) = (self.params.length, self.tension);
         // Slopes dy/ds, dx/ds at the ends (the static profile's Y0' = ∓ qL/(2T) added below).
@@ -866,7 +947,9 @@ impl SpanSystem {
         let g_coef = s.mass * self.params.gravity * self.params.chord_angle.cos() * s.eccentricity;
         let gravity: f64 = (0..self.gauss_s.len())
             .map(|g| {
-                let th: f64 = (0..ct.len()).map(|i| self.shapes_t[(g, i)] * ct[i]).sum();
+                let th: f64 = (0..twist.len())
+                    .map(|i| self.shapes_t[(g, i)] * twist[i])
+                    .sum();
                 self.gauss_w[g]
                     * g_coef
                     * ((s.gamma0 + th).sin() - s.gamma0.sin() - th * s.gamma0.cos())
@@ -874,13 +957,14 @@ impl SpanSystem {
             .sum();
         let potential = 0.5 * t * (cy.dot(&(&self.g1_y * &cy)) + cx.dot(&(&self.g1_x * &cx)))
             + 0.5 * h * h / self.stretch_stiffness
-            + 0.5 * self.params.torsional_stiffness * ct.dot(&(&self.g1_t * &ct))
+            + 0.5 * self.params.torsional_stiffness * twist.dot(&(&self.g1_t * twist))
             + gravity;
-        SpanState {
+        Some(SpanState {
             tension_increment: h,
             end_force,
             energy: kinetic + potential,
-        }
+            twist: twist.clone(),
+        })
     }
 
     /// Linear stiffness K of the dynamic coordinates at the reference (structural only).
@@ -906,19 +990,23 @@ impl SpanSystem {
     /// the exact forces (a study helper, not used in time stepping).
     pub fn static_equilibrium(&self, extra_load: [f64; 3]) -> Result<Vec<f64>, SpanError> {
         let ends = EndMotion::default();
-        let qs = self.quasi_static(&ends);
-        let zero = DVector::zeros(self.n);
-        let force = |q: &[f64]| self.forces(None, extra_load, &qs, q, &zero);
+        let force = |q: &[f64]| -> Result<DVector<f64>, SpanError> {
+            let mut state = q.to_vec();
+            state.extend(std::iter::repeat_n(0.0, self.n));
+            self.state_forces(None, extra_load, &ends, &state)
+                .map(|f| f.0)
+                .ok_or_else(|| SpanError("static equilibrium: no twist balance".into()))
+        };
         let mut q = vec![0.0; self.n];
         for _ in 0..50 {
-            let f = force(&q);
+            let f = force(&q)?;
             let mut jac = DMatrix::zeros(self.n, self.n);
             for j in 0..self.n {
                 let step = 1e-7 * (1.0 + q[j].abs());
                 let (mut qp, mut qm) = (q.clone(), q.clone());
                 qp[j] += step;
                 qm[j] -= step;
-                let col = (force(&qp) - force(&qm)) / (2.0 * step);
+                let col = (force(&qp)? - force(&qm)?) / (2.0 * step);
                 jac.set_column(j, &col);
             }
             let dq = jac
@@ -937,12 +1025,11 @@ impl SpanSystem {
         ))
     }
 
-    /// Tension increment of a static state with the ends at rest.
-    pub fn static_tension_increment(&self, q: &[f64]) -> f64 {
+    /// The first-order state of static amplitudes q (at rest, ends at rest).
+    pub fn static_state(&self, q: &[f64]) -> Vec<f64> {
         let mut state = q.to_vec();
         state.extend(std::iter::repeat_n(0.0, self.n));
-        self.evaluate(&EndMotion::default(), &state)
-            .tension_increment
+        state
     }
 }
 

@@ -25,6 +25,8 @@ struct Outputs {
     tension_increment: f64,
     energy: f64,
     end_force: [[f64; 3]; 2],
+    /// Twist amplitudes (states, or the quasi-static balance).
+    twist: [f64; MAX_MODES],
 }
 
 #[derive(Debug, Clone)]
@@ -135,10 +137,16 @@ impl SpanModel {
         let offsets = system.offsets();
         for family in [IN_PLANE, OUT_OF_PLANE, TWIST] {
             let v = self.initial[family];
-            if self.params.modes[family] > 0 {
+            let name = ["q_in1_0", "q_out1_0", "q_tw1_0"][family];
+            if family == TWIST && self.params.quasi_static_twist {
+                if v != 0.0 {
+                    events.push(format!(
+                        "{name} = {v} ignored: the twist is quasi-static (no twist state)"
+                    ));
+                }
+            } else if self.params.modes[family] > 0 {
                 q[offsets[family]] = v;
             } else if v != 0.0 {
-                let name = ["q_in1_0", "q_out1_0", "q_tw1_0"][family];
                 events.push(format!("{name} = {v} ignored: that family has no mode"));
             }
         }
@@ -149,16 +157,28 @@ impl SpanModel {
     fn compute_outputs(&mut self) -> Result<(), ModelError> {
         let system = self.system.as_ref().ok_or("span equations not built")?;
         let ends = self.end_motion(0.0);
-        let st = system.evaluate(&ends, &self.state);
+        let table = &self
+            .table
+            .as_ref()
+            .ok_or("coefficient table not loaded")?
+            .data;
+        let st = system
+            .evaluate(Some((table, &self.wind)), &ends, &self.state)
+            .ok_or("quasi-static twist: no torque balance found (torsional divergence)")?;
         let mut stations = [[0.0; 3]; 3];
         for (out, &xi) in stations.iter_mut().zip(&self.stations) {
-            *out = system.displacement_at(&ends, &self.state, xi);
+            *out = system.displacement_at(&ends, &self.state, &st.twist, xi);
+        }
+        let mut twist = [0.0; MAX_MODES];
+        for (t, v) in twist.iter_mut().zip(st.twist.iter()) {
+            *t = *v;
         }
         self.outputs = Outputs {
             stations,
             tension_increment: st.tension_increment,
             energy: st.energy,
             end_force: st.end_force,
+            twist,
         };
         Ok(())
     }
@@ -166,6 +186,7 @@ impl SpanModel {
     /// Modal amplitude k of a family (0 when that mode is not modelled).
     fn amplitude(&self, family: usize, k: usize) -> f64 {
         match &self.system {
+            Some(_) if family == TWIST => self.outputs.twist[k],
             Some(s) if k < self.params.modes[family] && self.state.len() == s.state_len() => {
                 self.state[s.offsets()[family] + k]
             }
@@ -189,7 +210,8 @@ impl SpanModel {
         w.f64(p.profile.height_a)
             .f64(p.profile.reference_height)
             .f64(p.profile.exponent)
-            .u32(p.gauss_points as u32);
+            .u32(p.gauss_points as u32)
+            .bool(p.quasi_static_twist);
     }
 
     fn deserialize_params(r: &mut ByteReader) -> Result<SpanParams, String> {
@@ -213,6 +235,7 @@ impl SpanModel {
         p.profile.reference_height = r.f64("z_ref")?;
         p.profile.exponent = r.f64("alpha_profile")?;
         p.gauss_points = r.u32("n_gauss")? as usize;
+        p.quasi_static_twist = r.bool("twist_quasi_static")?;
         p.validate().map_err(|e| format!("serialized state: {e}"))?;
         Ok(p)
     }
@@ -404,11 +427,20 @@ impl Model for SpanModel {
     }
 
     fn get_boolean(&self, r: u32) -> Result<bool, ModelError> {
-        Err(format!("no Boolean variable with value reference {r}").into())
+        match r {
+            vr::TWIST_QUASI_STATIC => Ok(self.params.quasi_static_twist),
+            _ => Err(format!("no Boolean variable with value reference {r}").into()),
+        }
     }
 
-    fn set_boolean(&mut self, r: u32, _v: bool) -> Result<(), ModelError> {
-        Err(format!("no Boolean variable with value reference {r}").into())
+    fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), ModelError> {
+        match r {
+            vr::TWIST_QUASI_STATIC => {
+                self.params.quasi_static_twist = v;
+                Ok(())
+            }
+            _ => Err(format!("no Boolean variable with value reference {r}").into()),
+        }
     }
 
     fn get_string(&self, r: u32) -> Result<String, ModelError> {
@@ -677,5 +709,38 @@ mod tests {
         assert!(events.iter().any(|e| e.contains("q_out1_0 = 0.1 ignored")));
         assert_eq!(m.get_real(vr::Q_OUT).unwrap(), 0.0);
         assert_eq!(m.get_real(vr::Q_IN + 3).unwrap(), 0.0);
+    }
+
+    #[test]
+    fn quasi_static_twist_is_an_output_not_a_state() {
+        let mut m = SpanModel::new(Some(resources()));
+        m.set_boolean(vr::TWIST_QUASI_STATIC, true).unwrap();
+        m.set_integer(vr::N_TWIST, 3).unwrap();
+        m.set_real(vr::Q_TW1_0, 0.1).unwrap();
+        m.set_real(vr::THETA_REF, -0.66).unwrap();
+        m.set_real(vr::U, 12.0).unwrap();
+        let events = m.exit_initialization().unwrap();
+        assert!(
+            events.iter().any(|e| e.contains("q_tw1_0 = 0.1 ignored")),
+            "{events:?}"
+        );
+        assert_eq!(
+            m.state.len(),
+            4,
+            "1 in-plane + 1 out-of-plane mode, no twist state"
+        );
+        // The bundled table's moment twists the section in the wind at once.
+        let twist = m.get_real(vr::Q_TW).unwrap();
+        assert!(twist.abs() > 1e-6, "{twist}");
+        m.do_step(0.0, 0.5).unwrap();
+        assert_eq!(
+            m.get_real(vr::STATION + 5).unwrap(),
+            m.outputs.stations[1][2]
+        );
+        let bytes = m.serialize();
+        let mut b = SpanModel::new(None);
+        b.deserialize(&bytes).unwrap();
+        assert!(b.params.quasi_static_twist);
+        assert_eq!(b.get_real(vr::Q_TW).unwrap(), m.get_real(vr::Q_TW).unwrap());
     }
 }

@@ -67,6 +67,8 @@ pub mod vr {
     pub const N_OUT: u32 = 231;
     pub const N_TWIST: u32 = 232;
     pub const N_GAUSS: u32 = 233;
+    // Boolean parameter
+    pub const TWIST_QUASI_STATIC: u32 = 234;
     pub const MAX_STEPS: u32 = 272;
     // String parameter
     pub const TABLE: u32 = 270;
@@ -213,6 +215,8 @@ pub static VARIABLES: &[Variable] = &[
     V::integer_parameter("n_gauss", vr::N_GAUSS, 0,
         "Gauss-Legendre points for the wind loads along the span (0: 4 n_max + 8)")
         .with_min(0.0).with_max(400.0),
+    V::boolean_parameter("twist_quasi_static", vr::TWIST_QUASI_STATIC, false,
+        "Quasi-static twist: no twist inertia, the twist follows the torque balance (GJ, gravity, aerodynamic moment) at every instant; false = dynamic twist modes"),
     // --- wind profile ---
     V::parameter("z_A", vr::Z_A_GROUND, 20.0, "m", "Height of end A above ground (wind profile)"),
     V::parameter("z_ref", vr::Z_REF, 20.0, "m", "Reference height of U (> 0)"),

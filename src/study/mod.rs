@@ -151,11 +151,14 @@ pub fn run_case(
             .0;
         if k + 1 >= first_sample {
             let e = ends(t1);
-            let [x, y, th] = system.displacement_at(&e, &state, 0.5);
+            let st = system
+                .evaluate(Some((table, &wind)), &e, &state)
+                .ok_or_else(|| format!("U = {} m/s: no quasi-static twist balance", case.speed))?;
+            let [x, y, th] = system.displacement_at(&e, &state, &st.twist, 0.5);
             xs.push(x);
             ys.push(y);
             ths.push(th);
-            hs.push(system.evaluate(&e, &state).tension_increment);
+            hs.push(st.tension_increment);
         }
     }
     Ok(CaseResult {
