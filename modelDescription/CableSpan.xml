@@ -354,16 +354,16 @@
     <Outputs>
       <Unknown index="16" dependencies="4 5 6 10 11 12"/>
       <Unknown index="17" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="18" dependencies=""/>
+      <Unknown index="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
       <Unknown index="19" dependencies="4 5 6 10 11 12"/>
       <Unknown index="20" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="21" dependencies=""/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
       <Unknown index="22" dependencies="4 5 6 10 11 12"/>
       <Unknown index="23" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="24" dependencies=""/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
       <Unknown index="25" dependencies="4 5 6 10 11 12"/>
       <Unknown index="26" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="27" dependencies="4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
       <Unknown index="28" dependencies="4 5 6 10 11 12"/>
       <Unknown index="29" dependencies="4 5 6 10 11 12"/>
       <Unknown index="30" dependencies="4 5 6 10 11 12"/>
@@ -390,16 +390,16 @@
       <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
-      <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
-      <Unknown index="60" dependencies=""/>
-      <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
-      <Unknown index="63" dependencies=""/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="16"/>

@@ -77,19 +77,14 @@ pub mod vr {
 const _: () = assert!(MAX_MODES == 10, "one q_* output per mode: update the table");
 
 const DISPLACEMENTS: &[u32] = &[vr::X_A, vr::Y_A, vr::Z_A, vr::X_B, vr::Y_B, vr::Z_B];
-const END_INPUTS: &[u32] = &[
-    vr::X_A,
-    vr::Y_A,
-    vr::Z_A,
-    vr::VX_A,
-    vr::VY_A,
-    vr::VZ_A,
-    vr::X_B,
-    vr::Y_B,
-    vr::Z_B,
-    vr::VX_B,
-    vr::VY_B,
-    vr::VZ_B,
+/// A quasi-static twist (twist_quasi_static = true) follows the aerodynamic moment at once, so
+/// the twist outputs and the energy may depend on every input; with the default dynamic twist
+/// they are states. ModelStructure is fixed for every parameter value, so it lists the superset.
+#[rustfmt::skip]
+const ALL_INPUTS: &[u32] = &[
+    vr::U, vr::PSI, vr::PHI,
+    vr::X_A, vr::Y_A, vr::Z_A, vr::VX_A, vr::VY_A, vr::VZ_A,
+    vr::X_B, vr::Y_B, vr::Z_B, vr::VX_B, vr::VY_B, vr::VZ_B,
 ];
 
 pub const DEFAULT_REL_TOL: f64 = 1e-6;
@@ -127,20 +122,21 @@ pub static VARIABLES: &[Variable] = &[
         .with_dependencies(DISPLACEMENTS),
     V::output("y_1", vr::STATION + 1, "m", "In-plane displacement y (normal to the chord) at station 1 from the static profile")
         .with_dependencies(DISPLACEMENTS),
-    V::output("theta_1", vr::STATION + 2, "rad", "Twist at station 1 from the reference configuration").with_display("deg"),
+    V::output("theta_1", vr::STATION + 2, "rad", "Twist at station 1 from the reference configuration").with_display("deg")
+        .with_dependencies(ALL_INPUTS),
     V::output("x_2", vr::STATION + 3, "m", "Out-of-plane displacement x at station 2 (s_2)").with_dependencies(DISPLACEMENTS),
     V::output("y_2", vr::STATION + 4, "m", "In-plane displacement y at station 2").with_dependencies(DISPLACEMENTS),
-    V::output("theta_2", vr::STATION + 5, "rad", "Twist at station 2").with_display("deg"),
+    V::output("theta_2", vr::STATION + 5, "rad", "Twist at station 2").with_display("deg").with_dependencies(ALL_INPUTS),
     V::output("x_3", vr::STATION + 6, "m", "Out-of-plane displacement x at station 3 (s_3)").with_dependencies(DISPLACEMENTS),
     V::output("y_3", vr::STATION + 7, "m", "In-plane displacement y at station 3").with_dependencies(DISPLACEMENTS),
-    V::output("theta_3", vr::STATION + 8, "rad", "Twist at station 3").with_display("deg"),
+    V::output("theta_3", vr::STATION + 8, "rad", "Twist at station 3").with_display("deg").with_dependencies(ALL_INPUTS),
     V::output("h", vr::TENSION_INCREMENT, "N",
         "Dynamic tension increment h = (EA/L_e) (int Y0' y' + 1/2 int (x'^2 + y'^2) + chord stretch)")
         .with_dependencies(DISPLACEMENTS),
     V::output("T_total", vr::TENSION, "N", "Chord tension at mid-span T + h").with_dependencies(DISPLACEMENTS),
     V::output("E_mech", vr::ENERGY, "J",
         "Mechanical energy of the span (kinetic + elastic + gravity of the offset mass) relative to the reference configuration")
-        .with_dependencies(END_INPUTS),
+        .with_dependencies(ALL_INPUTS),
     V::output("F_A_X", vr::F_A, "N", "Force the span puts on the support at end A along X (static + dynamic)")
         .with_dependencies(DISPLACEMENTS),
     V::output("F_A_Y", vr::F_A + 1, "N", "Force on the support at end A along Y").with_dependencies(DISPLACEMENTS),
@@ -170,16 +166,16 @@ pub static VARIABLES: &[Variable] = &[
     V::output("q_out_8", vr::Q_OUT + 7, "m", "Amplitude of out-of-plane sine mode 8 (0 when not modelled)"),
     V::output("q_out_9", vr::Q_OUT + 8, "m", "Amplitude of out-of-plane sine mode 9 (0 when not modelled)"),
     V::output("q_out_10", vr::Q_OUT + 9, "m", "Amplitude of out-of-plane sine mode 10 (0 when not modelled)"),
-    V::output("q_tw_1", vr::Q_TW, "rad", "Amplitude of twist sine mode 1 (0 when not modelled)").with_display("deg"),
-    V::output("q_tw_2", vr::Q_TW + 1, "rad", "Amplitude of twist sine mode 2 (0 when not modelled)").with_display("deg"),
-    V::output("q_tw_3", vr::Q_TW + 2, "rad", "Amplitude of twist sine mode 3 (0 when not modelled)").with_display("deg"),
-    V::output("q_tw_4", vr::Q_TW + 3, "rad", "Amplitude of twist sine mode 4 (0 when not modelled)").with_display("deg"),
-    V::output("q_tw_5", vr::Q_TW + 4, "rad", "Amplitude of twist sine mode 5 (0 when not modelled)").with_display("deg"),
-    V::output("q_tw_6", vr::Q_TW + 5, "rad", "Amplitude of twist sine mode 6 (0 when not modelled)").with_display("deg"),
-    V::output("q_tw_7", vr::Q_TW + 6, "rad", "Amplitude of twist sine mode 7 (0 when not modelled)").with_display("deg"),
-    V::output("q_tw_8", vr::Q_TW + 7, "rad", "Amplitude of twist sine mode 8 (0 when not modelled)").with_display("deg"),
-    V::output("q_tw_9", vr::Q_TW + 8, "rad", "Amplitude of twist sine mode 9 (0 when not modelled)").with_display("deg"),
-    V::output("q_tw_10", vr::Q_TW + 9, "rad", "Amplitude of twist sine mode 10 (0 when not modelled)").with_display("deg"),
+    V::output("q_tw_1", vr::Q_TW, "rad", "Amplitude of twist sine mode 1 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
+    V::output("q_tw_2", vr::Q_TW + 1, "rad", "Amplitude of twist sine mode 2 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
+    V::output("q_tw_3", vr::Q_TW + 2, "rad", "Amplitude of twist sine mode 3 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
+    V::output("q_tw_4", vr::Q_TW + 3, "rad", "Amplitude of twist sine mode 4 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
+    V::output("q_tw_5", vr::Q_TW + 4, "rad", "Amplitude of twist sine mode 5 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
+    V::output("q_tw_6", vr::Q_TW + 5, "rad", "Amplitude of twist sine mode 6 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
+    V::output("q_tw_7", vr::Q_TW + 6, "rad", "Amplitude of twist sine mode 7 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
+    V::output("q_tw_8", vr::Q_TW + 7, "rad", "Amplitude of twist sine mode 8 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
+    V::output("q_tw_9", vr::Q_TW + 8, "rad", "Amplitude of twist sine mode 9 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
+    V::output("q_tw_10", vr::Q_TW + 9, "rad", "Amplitude of twist sine mode 10 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
     // --- cable ---
     V::parameter("L", vr::LENGTH, 200.0, "m", "Chord length between the supports (> 0)"),
     V::parameter("chord_angle", vr::CHORD_ANGLE, 0.0, "rad",

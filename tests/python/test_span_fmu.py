@@ -47,8 +47,9 @@ def test_model_structure_declares_the_direct_dependencies(span_fmu):
     deps = {u.variable.name: sorted(v.name for v in u.dependencies) for u in md.outputs}
     displacements = sorted(f"{c}_{e}" for c in "XYZ" for e in "AB")
     assert deps["F_A_Z"] == displacements and deps["h"] == displacements
-    assert deps["q_in_1"] == [] and deps["theta_2"] == []
-    assert len(deps["E_mech"]) == 12
+    assert deps["q_in_1"] == [] and deps["q_out_3"] == []
+    # The twist may be quasi-static (a parameter), so it is declared to depend on every input.
+    assert len(deps["theta_2"]) == 15 and len(deps["E_mech"]) == 15
     assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
 
 
