@@ -8,6 +8,7 @@ pub mod data_file;
 pub mod hold;
 pub mod instance;
 pub mod model;
+pub mod stepping;
 pub mod uri;
 
 pub use model::{

@@ -10,6 +10,7 @@ use crate::fmi2::bytes::{ByteReader, ByteWriter};
 use crate::fmi2::data_file::DataFile;
 use crate::fmi2::hold::FirstOrderHold;
 use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
+use crate::fmi2::stepping::Clock;
 use crate::physics::{
     evaluate_with_support, mechanical_energy_with_support, state_derivative_with_support,
     support_reaction, AeroTable, SectionParams, State, Support, Wind,
@@ -38,48 +39,78 @@ pub struct SectionModel {
     wind: Wind,
     /// Support displacement q_s held to first order with its velocity q̇_s over a step.
     support: FirstOrderHold<3>,
-    table_param: String,
-    table: Option<Arc<DataFile<AeroTable>>>,
-    rel_tol: f64,
-    tolerance_from_master: Option<f64>,
-    max_steps: i32,
-    start_time: f64,
-    time: f64,
+    table: CoefficientTable,
+    clock: Clock,
     state: State,
     solver: Dopri5,
     initialized: bool,
     outputs: Outputs,
 }
 
-/// (Re)loads the coefficient table named by the `coefficient_table` parameter into `table` if the
-/// parameter changed since the last load; returns the event message of a load. Shared by every
-/// model with quasi-steady loads (section, span).
-pub(crate) fn ensure_table(
-    table: &mut Option<Arc<DataFile<AeroTable>>>,
-    param: &str,
-    resources: Option<&Path>,
-) -> Result<Option<String>, ModelError> {
-    if matches!(table, Some(t) if t.requested == param) {
-        return Ok(None);
-    }
-    let loaded = DataFile::load(
-        "coefficient_table",
-        param,
-        resources,
-        DEFAULT_TABLE_FILE,
-        AeroTable::parse,
-    )?;
-    let msg = format!(
-        "coefficient table loaded from '{}'{}",
-        loaded.path.display(),
-        if loaded.data.has_reynolds_axis() {
-            " (with Reynolds-number axis)"
-        } else {
-            ""
+/// The `coefficient_table` parameter and the table loaded for it (kept in the FMU state, so a
+/// restored state does not depend on the file). Shared by every model with quasi-steady loads
+/// (section, span).
+#[derive(Debug, Clone, Default)]
+pub(crate) struct CoefficientTable {
+    pub param: String,
+    loaded: Option<Arc<DataFile<AeroTable>>>,
+}
+
+impl CoefficientTable {
+    /// (Re)loads the table if the parameter changed since the last load; returns the event
+    /// message of a load.
+    pub fn ensure(&mut self, resources: Option<&Path>) -> Result<Option<String>, ModelError> {
+        if matches!(&self.loaded, Some(t) if t.requested == self.param) {
+            return Ok(None);
         }
-    );
-    *table = Some(Arc::new(loaded));
-    Ok(Some(msg))
+        let loaded = DataFile::load(
+            "coefficient_table",
+            &self.param,
+            resources,
+            DEFAULT_TABLE_FILE,
+            AeroTable::parse,
+        )?;
+        let msg = format!(
+            "coefficient table loaded from '{}'{}",
+            loaded.path.display(),
+            if loaded.data.has_reynolds_axis() {
+                " (with Reynolds-number axis)"
+            } else {
+                ""
+            }
+        );
+        self.loaded = Some(Arc::new(loaded));
+        Ok(Some(msg))
+    }
+
+    pub fn data(&self) -> Result<&AeroTable, ModelError> {
+        self.loaded
+            .as_ref()
+            .map(|t| &t.data)
+            .ok_or_else(|| ModelError("coefficient table not loaded".into()))
+    }
+
+    pub fn is_loaded(&self) -> bool {
+        self.loaded.is_some()
+    }
+
+    pub fn write(&self, w: &mut ByteWriter) {
+        w.str(&self.param);
+        w.bool(self.loaded.is_some());
+        if let Some(t) = &self.loaded {
+            t.write(w);
+        }
+    }
+
+    pub fn read(r: &mut ByteReader) -> Result<Self, String> {
+        let param = r.str("coefficient_table")?;
+        let loaded = if r.bool("table present")? {
+            Some(Arc::new(DataFile::read(r, AeroTable::parse)?))
+        } else {
+            None
+        };
+        Ok(Self { param, loaded })
+    }
 }
 
 /// Wraps an angle to [−π, π).
@@ -107,20 +138,12 @@ impl SectionModel {
 
     /// Loads the table if the parameter changed since the last load.
     fn ensure_table(&mut self) -> Result<Option<String>, ModelError> {
-        ensure_table(
-            &mut self.table,
-            &self.table_param,
-            self.resources.as_deref(),
-        )
-    }
-
-    fn effective_rtol(&self) -> f64 {
-        self.tolerance_from_master.unwrap_or(self.rel_tol)
+        self.table.ensure(self.resources.as_deref())
     }
 
     /// Absolute tolerances scaled to the section: D for displacements, 1 rad for rotation.
     fn atol(&self) -> [f64; 6] {
-        let rtol = self.effective_rtol();
+        let rtol = self.clock.rtol();
         let w = self.params.omega().into_iter().fold(0.0, f64::max);
         let d = self.params.diameter;
         let a = 1e-3 * rtol;
@@ -136,11 +159,7 @@ impl SectionModel {
     }
 
     fn compute_outputs(&mut self) -> Result<(), ModelError> {
-        let table = &self
-            .table
-            .as_ref()
-            .ok_or("coefficient table not loaded")?
-            .data;
+        let table = self.table.data()?;
         let support = self.support_after(0.0);
         let e = evaluate_with_support(&self.params, table, &self.wind, &support, &self.state)
             .ok_or_else(|| {
@@ -225,13 +244,8 @@ impl Model for SectionModel {
                 phi: DEFAULT_PHI,
             },
             support: FirstOrderHold::default(),
-            table_param: String::new(),
-            table: None,
-            rel_tol: DEFAULT_REL_TOL,
-            tolerance_from_master: None,
-            max_steps: DEFAULT_MAX_STEPS,
-            start_time: 0.0,
-            time: 0.0,
+            table: CoefficientTable::default(),
+            clock: Clock::new(DEFAULT_REL_TOL, DEFAULT_MAX_STEPS),
             state: [0.0; 6],
             solver: Dopri5::new(DEFAULT_REL_TOL, [0.0; 6]),
             initialized: false,
@@ -267,7 +281,7 @@ impl Model for SectionModel {
             vr::F_X | vr::F_Y | vr::F_THETA => p.frequency[(r - vr::F_X) as usize],
             vr::ZETA_X | vr::ZETA_Y | vr::ZETA_THETA => p.damping_ratio[(r - vr::ZETA_X) as usize],
             vr::X0..=vr::OMEGA0 => self.initial[(r - vr::X0) as usize],
-            vr::REL_TOL => self.rel_tol,
+            vr::REL_TOL => self.clock.rel_tol,
             _ => {
                 return Err(ModelError(format!(
                     "no Real variable with value reference {r}"
@@ -298,7 +312,7 @@ impl Model for SectionModel {
                 }
             }
             vr::X0..=vr::OMEGA0 => self.set_initial((r - vr::X0) as usize, finite(name, v)?),
-            vr::REL_TOL => self.rel_tol = check_rel_tol(v)?,
+            vr::REL_TOL => self.clock.rel_tol = check_rel_tol(v)?,
             _ => {
                 let mut p = self.params;
                 let slot = match r {
@@ -327,7 +341,7 @@ impl Model for SectionModel {
 
     fn get_integer(&self, r: u32) -> Result<i32, ModelError> {
         match r {
-            vr::MAX_STEPS => Ok(self.max_steps),
+            vr::MAX_STEPS => Ok(self.clock.max_steps),
             _ => Err(format!("no Integer variable with value reference {r}").into()),
         }
     }
@@ -335,7 +349,7 @@ impl Model for SectionModel {
     fn set_integer(&mut self, r: u32, v: i32) -> Result<(), ModelError> {
         match r {
             vr::MAX_STEPS if v >= 1 => {
-                self.max_steps = v;
+                self.clock.max_steps = v;
                 Ok(())
             }
             vr::MAX_STEPS => Err(format!("max_steps = {v} is invalid: must be >= 1").into()),
@@ -362,7 +376,7 @@ impl Model for SectionModel {
 
     fn get_string(&self, r: u32) -> Result<String, ModelError> {
         match r {
-            vr::TABLE => Ok(self.table_param.clone()),
+            vr::TABLE => Ok(self.table.param.clone()),
             _ => Err(format!("no String variable with value reference {r}").into()),
         }
     }
@@ -370,7 +384,7 @@ impl Model for SectionModel {
     fn set_string(&mut self, r: u32, v: &str) -> Result<(), ModelError> {
         match r {
             vr::TABLE => {
-                self.table_param = v.to_owned();
+                self.table.param = v.to_owned();
                 Ok(())
             }
             _ => Err(format!("no String variable with value reference {r}").into()),
@@ -378,9 +392,7 @@ impl Model for SectionModel {
     }
 
     fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64) {
-        self.tolerance_from_master = tolerance;
-        self.start_time = start_time;
-        self.time = start_time;
+        self.clock.setup(tolerance, start_time);
     }
 
     fn update_outputs(&mut self) -> Result<(), ModelError> {
@@ -408,58 +420,33 @@ impl Model for SectionModel {
                 self.state[3 + i] = 0.0;
             }
         }
-        self.time = self.start_time;
-        self.solver = Dopri5::new(self.effective_rtol(), self.atol());
+        self.clock.time = self.clock.start_time;
+        self.solver = Dopri5::new(self.clock.rtol(), self.atol());
         self.initialized = true;
         self.compute_outputs()?;
-        events.push(format!(
-            "initialised at t = {} with rtol = {:e}{}",
-            self.time,
-            self.effective_rtol(),
-            if self.tolerance_from_master.is_some() {
-                " (from fmi2SetupExperiment)"
-            } else {
-                " (parameter rel_tol)"
-            }
-        ));
+        events.push(self.clock.describe());
         Ok(events)
     }
 
     fn time(&self) -> f64 {
-        self.time
+        self.clock.time
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
-        let table = &self
-            .table
-            .as_ref()
-            .expect("initialised models have a table")
-            .data;
-        let (p, wind) = (self.params, self.wind);
-        let mut solver = self.solver;
-        solver.max_steps = self.max_steps as usize;
-        let (t0, t_end) = (self.time, t + h);
-        let result = solver.integrate(
-            |ts, s| {
-                let support = self.support_after(ts - t0);
+        let table = self.table.data().map_err(|e| StepError::Error(e.0))?;
+        let (p, wind, t0) = (self.params, self.wind, self.clock.time);
+        let support = self.support;
+        self.clock
+            .do_step(&mut self.solver, &mut self.state, t, h, |ts, s| {
+                let hold = support.at(ts - t0);
+                let support = Support {
+                    displacement: hold,
+                    velocity: support.rate,
+                };
                 state_derivative_with_support(&p, table, &wind, &support, s)
-            },
-            t0,
-            self.state,
-            t_end,
-        );
-        match result {
-            Ok((state, _stats)) => {
-                self.state = state;
-                self.time = t_end;
-                self.support.advance(t_end - t0);
-                self.solver = solver;
-                self.compute_outputs().map_err(|e| StepError::Discard(e.0))
-            }
-            Err(e) => Err(StepError::Discard(format!(
-                "integration from t = {t} to {t_end} failed: {e}; state kept at t = {t}"
-            ))),
-        }
+            })?;
+        self.support.advance(self.clock.time - t0);
+        self.compute_outputs().map_err(|e| StepError::Discard(e.0))
     }
 
     fn serialize(&self) -> Vec<u8> {
@@ -471,16 +458,8 @@ impl Model for SectionModel {
         }
         w.f64(self.wind.speed).f64(self.wind.psi).f64(self.wind.phi);
         self.support.write(&mut w);
-        w.str(&self.table_param);
-        w.bool(self.table.is_some());
-        if let Some(t) = &self.table {
-            t.write(&mut w);
-        }
-        w.f64(self.rel_tol);
-        w.opt_f64(self.tolerance_from_master);
-        w.u32(self.max_steps as u32)
-            .f64(self.start_time)
-            .f64(self.time);
+        self.table.write(&mut w);
+        self.clock.write(&mut w);
         for v in self.state {
             w.f64(v);
         }
@@ -502,32 +481,23 @@ impl Model for SectionModel {
             phi: r.f64("phi")?,
         };
         m.support = FirstOrderHold::read(&mut r, "support motion")?;
-        m.table_param = r.str("coefficient_table")?;
-        m.table = if r.bool("table present")? {
-            Some(Arc::new(DataFile::read(&mut r, AeroTable::parse)?))
-        } else {
-            None
-        };
-        m.rel_tol = r.f64("rel_tol")?;
-        m.tolerance_from_master = r.opt_f64("tolerance")?;
-        m.max_steps = i32::try_from(r.u32("max_steps")?).map_err(|_| "max_steps out of range")?;
-        m.start_time = r.f64("start time")?;
-        m.time = r.f64("time")?;
+        m.table = CoefficientTable::read(&mut r)?;
+        m.clock = Clock::read(&mut r)?;
         for v in m.state.iter_mut() {
             *v = r.f64("state")?;
         }
         let h_next = r.f64("solver step")?;
         m.initialized = r.bool("initialized")?;
         r.finish()?;
-        if m.initialized && m.table.is_none() {
+        if m.initialized && !m.table.is_loaded() {
             return Err("serialized state of an initialised model has no coefficient table".into());
         }
         if m.state.iter().chain(&m.initial).any(|v| !v.is_finite()) {
             return Err("serialized state contains non-finite values".into());
         }
-        m.solver = Dopri5::new(m.effective_rtol(), m.atol());
+        m.solver = Dopri5::new(m.clock.rtol(), m.atol());
         m.solver.h_next = h_next;
-        if m.table.is_some() {
+        if m.table.is_loaded() {
             m.compute_outputs()?;
         }
         *self = m;

@@ -7,14 +7,14 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
-use crate::fmi2::data_file::DataFile;
 use crate::fmi2::hold::FirstOrderHold;
 use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
+use crate::fmi2::stepping::Clock;
 use crate::physics::span::{
     EndMotion, SpanParams, SpanSystem, IN_PLANE, MAX_MODES, OUT_OF_PLANE, TWIST,
 };
-use crate::physics::{AeroTable, Wind};
-use crate::section::{ensure_table, SectionModel};
+use crate::physics::Wind;
+use crate::section::{CoefficientTable, SectionModel};
 use crate::solver::{check_rel_tol, Dopri5};
 use variables::{vr, DEFAULT_MAX_STEPS, DEFAULT_REL_TOL, DEFAULT_STATIONS};
 
@@ -40,15 +40,10 @@ pub struct SpanModel {
     wind: Wind,
     /// End displacements (X, Y, Z of A, then of B) held with their velocities over a step.
     ends: FirstOrderHold<6>,
-    table_param: String,
-    table: Option<Arc<DataFile<AeroTable>>>,
+    table: CoefficientTable,
     /// The precomputed equations for `params` (rebuilt when they change before initialisation).
     system: Option<Arc<SpanSystem>>,
-    rel_tol: f64,
-    tolerance_from_master: Option<f64>,
-    max_steps: i32,
-    start_time: f64,
-    time: f64,
+    clock: Clock,
     /// (q, p): modal amplitudes and generalised momenta.
     state: Vec<f64>,
     solver: Dopri5<Vec<f64>>,
@@ -80,6 +75,16 @@ fn non_negative(name: &str, v: f64) -> Result<f64, ModelError> {
     }
 }
 
+/// The ends' motion `dt` after the current time (X, Y, Z of A, then of B, held to first order).
+fn end_motion(hold: &FirstOrderHold<6>, dt: f64) -> EndMotion {
+    let d = hold.at(dt);
+    let v = hold.rate;
+    EndMotion {
+        displacement: [[d[0], d[1], d[2]], [d[3], d[4], d[5]]],
+        velocity: [[v[0], v[1], v[2]], [v[3], v[4], v[5]]],
+    }
+}
+
 impl SpanModel {
     /// Model-state format version (bump on any layout change).
     const STATE_VERSION: u32 = 1;
@@ -92,22 +97,13 @@ impl SpanModel {
     }
 
     fn end_motion(&self, dt: f64) -> EndMotion {
-        let d = self.ends.at(dt);
-        let v = self.ends.rate;
-        EndMotion {
-            displacement: [[d[0], d[1], d[2]], [d[3], d[4], d[5]]],
-            velocity: [[v[0], v[1], v[2]], [v[3], v[4], v[5]]],
-        }
-    }
-
-    fn effective_rtol(&self) -> f64 {
-        self.tolerance_from_master.unwrap_or(self.rel_tol)
+        end_motion(&self.ends, dt)
     }
 
     /// Absolute tolerances: 1e-3 rtol D for the translations, 1e-3 rtol rad for the twist, and
     /// those times the modal mass and the highest frequency for the momenta.
     fn atol(&self, system: &SpanSystem) -> Vec<f64> {
-        let a = 1e-3 * self.effective_rtol();
+        let a = 1e-3 * self.clock.rtol();
         let d = self.params.section.diameter;
         let w_max = system.frequencies.iter().fold(0.0f64, |m, w| m.max(*w));
         let twist0 = system.offsets()[TWIST];
@@ -157,11 +153,7 @@ impl SpanModel {
     fn compute_outputs(&mut self) -> Result<(), ModelError> {
         let system = self.system.as_ref().ok_or("span equations not built")?;
         let ends = self.end_motion(0.0);
-        let table = &self
-            .table
-            .as_ref()
-            .ok_or("coefficient table not loaded")?
-            .data;
+        let table = self.table.data()?;
         let st = system
             .evaluate(Some((table, &self.wind)), &ends, &self.state)
             .ok_or("quasi-static twist: no torque balance found (torsional divergence)")?;
@@ -258,14 +250,9 @@ impl Model for SpanModel {
                 phi: std::f64::consts::FRAC_PI_2,
             },
             ends: FirstOrderHold::default(),
-            table_param: String::new(),
-            table: None,
+            table: CoefficientTable::default(),
             system: None,
-            rel_tol: DEFAULT_REL_TOL,
-            tolerance_from_master: None,
-            max_steps: DEFAULT_MAX_STEPS,
-            start_time: 0.0,
-            time: 0.0,
+            clock: Clock::new(DEFAULT_REL_TOL, DEFAULT_MAX_STEPS),
             state: Vec::new(),
             solver: Dopri5::new(DEFAULT_REL_TOL, Vec::new()),
             initialized: false,
@@ -323,7 +310,7 @@ impl Model for SpanModel {
             vr::ALPHA_PROFILE => p.profile.exponent,
             vr::S_1..=vr::S_3 => self.stations[(r - vr::S_1) as usize],
             vr::Q_IN1_0..=vr::Q_TW1_0 => self.initial[(r - vr::Q_IN1_0) as usize],
-            vr::REL_TOL => self.rel_tol,
+            vr::REL_TOL => self.clock.rel_tol,
             _ => return Err(format!("no Real variable with value reference {r}").into()),
         })
     }
@@ -388,7 +375,7 @@ impl Model for SpanModel {
             vr::Q_IN1_0..=vr::Q_TW1_0 => {
                 self.initial[(r - vr::Q_IN1_0) as usize] = finite(name, v)?
             }
-            vr::REL_TOL => self.rel_tol = check_rel_tol(v)?,
+            vr::REL_TOL => self.clock.rel_tol = check_rel_tol(v)?,
             _ => return Err(format!("Real variable {r} ({name}) cannot be set").into()),
         }
         Ok(())
@@ -399,7 +386,7 @@ impl Model for SpanModel {
         match r {
             vr::N_IN..=vr::N_TWIST => Ok(p.modes[(r - vr::N_IN) as usize] as i32),
             vr::N_GAUSS => Ok(p.gauss_points as i32),
-            vr::MAX_STEPS => Ok(self.max_steps),
+            vr::MAX_STEPS => Ok(self.clock.max_steps),
             _ => Err(format!("no Integer variable with value reference {r}").into()),
         }
     }
@@ -420,7 +407,7 @@ impl Model for SpanModel {
                 self.params.modes[(r - vr::N_IN) as usize] = in_range(0, MAX_MODES as i32)?
             }
             vr::N_GAUSS => self.params.gauss_points = in_range(0, 400)?,
-            vr::MAX_STEPS => self.max_steps = in_range(1, i32::MAX)? as i32,
+            vr::MAX_STEPS => self.clock.max_steps = in_range(1, i32::MAX)? as i32,
             _ => return Err(format!("no Integer variable with value reference {r}").into()),
         }
         Ok(())
@@ -445,7 +432,7 @@ impl Model for SpanModel {
 
     fn get_string(&self, r: u32) -> Result<String, ModelError> {
         match r {
-            vr::TABLE => Ok(self.table_param.clone()),
+            vr::TABLE => Ok(self.table.param.clone()),
             _ => Err(format!("no String variable with value reference {r}").into()),
         }
     }
@@ -453,7 +440,7 @@ impl Model for SpanModel {
     fn set_string(&mut self, r: u32, v: &str) -> Result<(), ModelError> {
         match r {
             vr::TABLE => {
-                self.table_param = v.to_owned();
+                self.table.param = v.to_owned();
                 Ok(())
             }
             _ => Err(format!("no String variable with value reference {r}").into()),
@@ -461,18 +448,12 @@ impl Model for SpanModel {
     }
 
     fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64) {
-        self.tolerance_from_master = tolerance;
-        self.start_time = start_time;
-        self.time = start_time;
+        self.clock.setup(tolerance, start_time);
     }
 
     fn update_outputs(&mut self) -> Result<(), ModelError> {
         if !self.initialized {
-            ensure_table(
-                &mut self.table,
-                &self.table_param,
-                self.resources.as_deref(),
-            )?;
+            self.table.ensure(self.resources.as_deref())?;
             let system = self.ensure_system()?;
             self.state = self.initial_state(&system).0;
         }
@@ -480,19 +461,17 @@ impl Model for SpanModel {
     }
 
     fn exit_initialization(&mut self) -> Result<Vec<String>, ModelError> {
-        let mut events: Vec<String> = ensure_table(
-            &mut self.table,
-            &self.table_param,
-            self.resources.as_deref(),
-        )?
-        .into_iter()
-        .collect();
+        let mut events: Vec<String> = self
+            .table
+            .ensure(self.resources.as_deref())?
+            .into_iter()
+            .collect();
         let system = self.ensure_system()?;
         let (state, more) = self.initial_state(&system);
         events.extend(more);
         self.state = state;
-        self.time = self.start_time;
-        self.solver = Dopri5::new(self.effective_rtol(), self.atol(&system));
+        self.clock.time = self.clock.start_time;
+        self.solver = Dopri5::new(self.clock.rtol(), self.atol(&system));
         self.initialized = true;
         self.compute_outputs()?;
         let f: Vec<String> = system
@@ -502,9 +481,8 @@ impl Model for SpanModel {
             .map(|w| format!("{:.4}", w / std::f64::consts::TAU))
             .collect();
         events.push(format!(
-            "initialised at t = {} with rtol = {:e}: T = {:.1} N, lambda^2 = {:.3}, {} modes, lowest frequencies [Hz] {}",
-            self.time,
-            self.effective_rtol(),
+            "{}: T = {:.1} N, lambda^2 = {:.3}, {} modes, lowest frequencies [Hz] {}",
+            self.clock.describe(),
             system.tension,
             system.lambda2,
             system.n,
@@ -514,41 +492,25 @@ impl Model for SpanModel {
     }
 
     fn time(&self) -> f64 {
-        self.time
+        self.clock.time
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
-        let table = &self
-            .table
-            .as_ref()
-            .expect("initialised models have a table")
-            .data;
+        let table = self.table.data().map_err(|e| StepError::Error(e.0))?;
         let system = self
             .system
             .clone()
-            .expect("initialised models have their equations");
-        let wind = self.wind;
-        let mut solver = self.solver.clone();
-        solver.max_steps = self.max_steps as usize;
-        let (t0, t_end) = (self.time, t + h);
-        let result = solver.integrate(
-            |ts, s: &Vec<f64>| system.derivative(table, &wind, &self.end_motion(ts - t0), s),
-            t0,
-            self.state.clone(),
-            t_end,
-        );
-        match result {
-            Ok((state, _stats)) => {
-                self.state = state;
-                self.time = t_end;
-                self.ends.advance(t_end - t0);
-                self.solver = solver;
-                self.compute_outputs().map_err(|e| StepError::Discard(e.0))
-            }
-            Err(e) => Err(StepError::Discard(format!(
-                "integration from t = {t} to {t_end} failed: {e}; state kept at t = {t}"
-            ))),
-        }
+            .ok_or_else(|| StepError::Error("span equations not built".into()))?;
+        let (wind, t0, ends) = (self.wind, self.clock.time, self.ends);
+        self.clock.do_step(
+            &mut self.solver,
+            &mut self.state,
+            t,
+            h,
+            |ts, s: &Vec<f64>| system.derivative(table, &wind, &end_motion(&ends, ts - t0), s),
+        )?;
+        self.ends.advance(self.clock.time - t0);
+        self.compute_outputs().map_err(|e| StepError::Discard(e.0))
     }
 
     fn serialize(&self) -> Vec<u8> {
@@ -560,16 +522,8 @@ impl Model for SpanModel {
         }
         w.f64(self.wind.speed).f64(self.wind.psi).f64(self.wind.phi);
         self.ends.write(&mut w);
-        w.str(&self.table_param);
-        w.bool(self.table.is_some());
-        if let Some(t) = &self.table {
-            t.write(&mut w);
-        }
-        w.f64(self.rel_tol);
-        w.opt_f64(self.tolerance_from_master);
-        w.u32(self.max_steps as u32)
-            .f64(self.start_time)
-            .f64(self.time);
+        self.table.write(&mut w);
+        self.clock.write(&mut w);
         w.u32(self.state.len() as u32);
         for v in &self.state {
             w.f64(*v);
@@ -592,23 +546,14 @@ impl Model for SpanModel {
             phi: r.f64("phi")?,
         };
         m.ends = FirstOrderHold::read(&mut r, "end motion")?;
-        m.table_param = r.str("coefficient_table")?;
-        m.table = if r.bool("table present")? {
-            Some(Arc::new(DataFile::read(&mut r, AeroTable::parse)?))
-        } else {
-            None
-        };
-        m.rel_tol = r.f64("rel_tol")?;
-        m.tolerance_from_master = r.opt_f64("tolerance")?;
-        m.max_steps = i32::try_from(r.u32("max_steps")?).map_err(|_| "max_steps out of range")?;
-        m.start_time = r.f64("start time")?;
-        m.time = r.f64("time")?;
+        m.table = CoefficientTable::read(&mut r)?;
+        m.clock = Clock::read(&mut r)?;
         let len = r.u32("state length")? as usize;
         m.state = (0..len).map(|_| r.f64("state")).collect::<Result<_, _>>()?;
         let h_next = r.f64("solver step")?;
         m.initialized = r.bool("initialized")?;
         r.finish()?;
-        if m.initialized && m.table.is_none() {
+        if m.initialized && !m.table.is_loaded() {
             return Err("serialized state of an initialised model has no coefficient table".into());
         }
         if m.state.iter().any(|v| !v.is_finite()) {
@@ -624,7 +569,7 @@ impl Model for SpanModel {
                 )
                 .into());
             }
-            m.solver = Dopri5::new(m.effective_rtol(), m.atol(&system));
+            m.solver = Dopri5::new(m.clock.rtol(), m.atol(&system));
             m.solver.h_next = h_next;
             m.compute_outputs()?;
         }
