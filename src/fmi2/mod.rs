@@ -8,6 +8,8 @@ pub mod data_file;
 pub mod hold;
 pub mod instance;
 pub mod model;
+#[cfg(test)]
+pub mod state_tests;
 pub mod stepping;
 pub mod uri;
 

@@ -581,6 +581,9 @@ impl Model for SpanModel {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi2::state_tests::{
+        assert_corrupt_state_is_rejected, assert_round_trip_continues_identically,
+    };
 
     fn resources() -> PathBuf {
         PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources")
@@ -600,27 +603,14 @@ mod tests {
         let mut a = initialised();
         a.set_real(vr::VZ_B, 0.01).unwrap();
         a.do_step(0.0, 0.37).unwrap();
-        let bytes = a.serialize();
-        let mut b = SpanModel::new(None);
-        b.deserialize(&bytes).unwrap();
-        assert_eq!(b.serialize(), bytes);
-        a.do_step(0.37, 1.0).unwrap();
-        b.do_step(0.37, 1.0).unwrap();
-        assert_eq!(a.state, b.state);
-        assert_eq!(a.outputs, b.outputs);
+        assert_round_trip_continues_identically(a, 0.37, 1.0);
     }
 
     #[test]
     fn corrupt_state_is_rejected_and_model_unchanged() {
-        let a = initialised();
-        let mut bytes = a.serialize();
         let mut b = initialised();
         b.set_real(vr::U, 3.0).unwrap();
-        let before = b.serialize();
-        assert!(b.deserialize(&bytes[..bytes.len() - 3]).is_err());
-        bytes[0] = 99;
-        assert!(b.deserialize(&bytes).unwrap_err().0.contains("version 99"));
-        assert_eq!(b.serialize(), before);
+        assert_corrupt_state_is_rejected(&initialised(), b);
     }
 
     #[test]
