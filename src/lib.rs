@@ -7,6 +7,7 @@
 //! [`fmi2`] (generic FMI 2.0 glue: state machine, logging, FMU state, C exports; no physics) →
 //! [`packaging`] (modelDescription.xml and the .fmu archive).
 
+pub mod cli;
 pub mod fmi2;
 pub mod packaging;
 pub mod physics;

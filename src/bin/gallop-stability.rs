@@ -9,6 +9,7 @@ use std::time::Instant;
 use clap::{Parser, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 
+use icedsection::cli::{main_with, parse_range};
 use icedsection::physics::{AeroTable, SectionParams};
 use icedsection::stability::plot::{write_plots, PlotData};
 use icedsection::stability::sweep::{self, SweepBy, SweepConfig};
@@ -150,43 +151,6 @@ struct Cli {
     quiet: bool,
 }
 
-/// Parses `START:STOP:COUNT`.
-fn parse_range(s: &str) -> Result<Vec<f64>, String> {
-    let parts: Vec<&str> = s.split(':').collect();
-    if parts.len() != 3 {
-        return Err(format!(
-            "--speed-range '{s}' must be START:STOP:COUNT, e.g. 2:30:15"
-        ));
-    }
-    let start: f64 = parts[0]
-        .trim()
-        .parse()
-        .map_err(|_| format!("--speed-range: '{}' is not a number", parts[0]))?;
-    let stop: f64 = parts[1]
-        .trim()
-        .parse()
-        .map_err(|_| format!("--speed-range: '{}' is not a number", parts[1]))?;
-    let count: usize = parts[2]
-        .trim()
-        .parse()
-        .map_err(|_| format!("--speed-range: count '{}' is not a whole number", parts[2]))?;
-    if count == 0 {
-        return Err(format!("--speed-range '{s}' has no points (COUNT = 0)"));
-    }
-    if count > 1 && stop < start {
-        return Err(format!(
-            "--speed-range '{s}' is empty: STOP is smaller than START"
-        ));
-    }
-    Ok(if count == 1 {
-        vec![start]
-    } else {
-        (0..count)
-            .map(|i| start + (stop - start) * i as f64 / (count - 1) as f64)
-            .collect()
-    })
-}
-
 fn default_table() -> Result<PathBuf, String> {
     let mut candidates = vec![Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("fmu")
@@ -246,8 +210,8 @@ fn run(cli: Cli) -> Result<(), String> {
         return Err(format!("--alpha-step {} is too fine", cli.alpha_step));
     }
     let mut speeds = match &cli.speed_range {
-        Some(r) => parse_range(r)?,
-        None if cli.speeds.is_empty() => parse_range("2:30:15")?,
+        Some(r) => parse_range("--speed-range", r)?,
+        None if cli.speeds.is_empty() => parse_range("--speed-range", "2:30:15")?,
         None => cli.speeds.clone(),
     };
     if let Some(u) = speeds.iter().find(|u| !(u.is_finite() && **u >= 0.0)) {
@@ -362,41 +326,5 @@ fn run(cli: Cli) -> Result<(), String> {
 }
 
 fn main() -> ExitCode {
-    // Any unexpected panic still ends with one line and a non-zero code, no backtrace.
-    std::panic::set_hook(Box::new(|info| {
-        let msg = info
-            .payload()
-            .downcast_ref::<&str>()
-            .map(|s| s.to_string())
-            .or_else(|| info.payload().downcast_ref::<String>().cloned())
-            .unwrap_or_else(|| "unknown".into());
-        eprintln!(
-            "error: internal error: {}",
-            msg.lines().next().unwrap_or("")
-        );
-    }));
-    let cli = match Cli::try_parse() {
-        Ok(c) => c,
-        Err(e) => {
-            use clap::error::ErrorKind;
-            if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) {
-                let _ = e.print();
-                return ExitCode::SUCCESS;
-            }
-            let text = e.render().to_string();
-            let line = text
-                .lines()
-                .find(|l| !l.trim().is_empty())
-                .unwrap_or("error: invalid arguments");
-            eprintln!("{line}");
-            return ExitCode::from(2);
-        }
-    };
-    match run(cli) {
-        Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {}", e.lines().next().unwrap_or(&e));
-            ExitCode::from(1)
-        }
-    }
+    main_with(run)
 }

@@ -1,10 +1,14 @@
-//! Physics core of the quasi-steady 3DOF iced-section model (seed paper, Eqs. 1–13).
-//! Free of FMI types: the FMU, the stability analysis and the tests all call these functions.
+//! Physics core: the quasi-steady 3DOF iced-section model (seed 000, Eqs. 1–13), the tethered
+//! rotorcraft (seed 001, Eqs. 1–24, [`rotorcraft`]) and the standard atmosphere
+//! ([`atmosphere`]). Free of FMI types: the FMUs, the stability analyses and the tests all call
+//! these functions.
 
 pub mod aero_table;
 pub mod aerodynamics;
+pub mod atmosphere;
 pub mod dynamics;
 pub mod params;
+pub mod rotorcraft;
 
 pub use aero_table::{AeroTable, CoeffSample, TableError};
 pub use aerodynamics::{aero_loads, relative_flow, AeroLoads, RelativeFlow, Wind};

@@ -76,6 +76,40 @@ pub fn modes(a: &DMatrix<f64>, scale: f64) -> Result<Vec<Mode>, StabilityError> 
     Ok(m)
 }
 
+/// First-order form of M q̈ + C q̇ + K q = 0 in the time scale τ = s·t, given M⁻¹K and M⁻¹C:
+/// A/s = [[0, I], [−M⁻¹K/s², −M⁻¹C/s]] acting on (q, q̇/s); its eigenvalues are λ/s. Shared by
+/// the section (6×6) and the tethered rotorcraft (4×4).
+pub fn second_order_state_matrix(
+    stiffness: &DMatrix<f64>,
+    damping: &DMatrix<f64>,
+    s: f64,
+) -> DMatrix<f64> {
+    let n = stiffness.nrows();
+    let mut a = DMatrix::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(i, n + i)] = 1.0;
+        for j in 0..n {
+            a[(n + i, j)] = -stiffness[(i, j)] / (s * s);
+            a[(n + i, n + j)] = -damping[(i, j)] / s;
+        }
+    }
+    a
+}
+
+/// The state matrix of M q̈ + C q̇ + K q = 0 (s = 1), solving with M by LU.
+pub fn state_matrix_of(
+    m: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+    k: &DMatrix<f64>,
+) -> Result<DMatrix<f64>, StabilityError> {
+    let lu = m.clone().lu();
+    let (mk, mc) = match (lu.solve(k), lu.solve(c)) {
+        (Some(mk), Some(mc)) if lu.determinant() != 0.0 => (mk, mc),
+        _ => return Err(StabilityError::Singular("mass matrix is singular".into())),
+    };
+    Ok(second_order_state_matrix(&mk, &mc, 1.0))
+}
+
 /// Characteristic polynomial det(λI − A) = λⁿ + c₁λⁿ⁻¹ + … + cₙ by Faddeev–LeVerrier:
 /// M₁ = I, c_k = −tr(A M_k)/k, M_{k+1} = A M_k + c_k I. Returns [1, c₁, …, cₙ].
 pub fn characteristic_polynomial(a: &DMatrix<f64>) -> Vec<f64> {

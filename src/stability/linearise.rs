@@ -421,16 +421,10 @@ impl ReducedModel {
     /// λ/s. `s = 1` gives the physical state matrix.
     pub fn state_matrix(&self, zeta: [f64; 3], s: f64) -> nalgebra::DMatrix<f64> {
         let n = self.free.len();
-        let mut a = nalgebra::DMatrix::zeros(2 * n, 2 * n);
-        for i in 0..n {
-            a[(i, n + i)] = 1.0;
-            for j in 0..n {
-                a[(n + i, j)] = -self.stiffness[(i, j)] / (s * s);
-                let c = self.aero_damping[(i, j)] + self.unit_damping[(i, j)] * zeta[self.free[j]];
-                a[(n + i, n + j)] = -c / s;
-            }
-        }
-        a
+        let damping = nalgebra::DMatrix::from_fn(n, n, |i, j| {
+            self.aero_damping[(i, j)] + self.unit_damping[(i, j)] * zeta[self.free[j]]
+        });
+        super::eigen::second_order_state_matrix(&self.stiffness, &damping, s)
     }
 
     /// The balanced state matrix (s = ω_ref) used for eigenvalues and Routh–Hurwitz.

@@ -8,6 +8,9 @@
 //! * [`eigen`]: eigenvalues, modal frequencies and damping ratios, characteristic polynomial.
 //! * [`routh`]: Routh–Hurwitz test and divergence/flutter classification (seed Ref. [8]).
 //! * [`sweep`]: α × U sweeps in parallel, CSV and unstable ranges; [`plot`]: Fig. 8-style plot.
+//! * [`tether`]: the tethered rotorcraft of seed 001 (stability quartic Eq. 25, its hover and
+//!   zero-damping forms, the closed-form Routh criteria Eqs. 26–43, Γ and h_p sweeps, root loci),
+//!   on the same eigenvalue and Routh–Hurwitz code.
 //!
 //! The linearised equations (from Eqs. 8–10 of [`crate::physics::dynamics`], with the
 //! centripetal term dropped because it is quadratic in θ̇) are
@@ -25,6 +28,7 @@ pub mod linearise;
 pub mod plot;
 pub mod routh;
 pub mod sweep;
+pub mod tether;
 
 use std::fmt;
 
@@ -112,18 +116,7 @@ pub fn analyse_reduced(
     let modes = eigen::modes(&a, reduced.omega_ref)?;
     let routh = routh_hurwitz(&eigen::characteristic_polynomial(&a));
     let least = modes[0];
-    let critical = modes
-        .iter()
-        .max_by(|a, b| a.eigenvalue.re.total_cmp(&b.eigenvalue.re))
-        .copied()
-        .unwrap_or(least);
-    let onset = if critical.eigenvalue.re < 0.0 {
-        Onset::Stable
-    } else if critical.is_real() {
-        Onset::Divergence
-    } else {
-        Onset::Flutter
-    };
+    let (critical, onset) = critical_mode(&modes).unwrap_or((least, Onset::Stable));
     Ok(Analysis {
         model,
         reduced,
@@ -135,6 +128,22 @@ pub fn analyse_reduced(
         routh,
         onset,
     })
+}
+
+/// The mode with the largest real part and the verdict it implies: stable when Re λ < 0,
+/// otherwise divergence for a real root and flutter for a complex pair. `None` for no modes.
+pub fn critical_mode(modes: &[Mode]) -> Option<(Mode, Onset)> {
+    let critical = *modes
+        .iter()
+        .max_by(|a, b| a.eigenvalue.re.total_cmp(&b.eigenvalue.re))?;
+    let onset = if critical.eigenvalue.re < 0.0 {
+        Onset::Stable
+    } else if critical.is_real() {
+        Onset::Divergence
+    } else {
+        Onset::Flutter
+    };
+    Some((critical, onset))
 }
 
 /// Smallest structural damping ratios that make every mode stable.

@@ -13,9 +13,9 @@ use super::linearise::Criterion;
 use super::sweep::{rows_at_speed, unstable_ranges, SweepRow};
 
 /// Font family name under which the bundled font is registered.
-const FONT: &str = "sans-serif";
+pub(crate) const FONT: &str = "sans-serif";
 
-fn register_font() {
+pub(crate) fn register_font() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
         // Ubuntu Light, shipped inside the epaint_default_fonts crate: no system fonts needed.
@@ -55,7 +55,7 @@ pub fn write_plots(data: &PlotData, png: &Path, svg: &Path) -> Result<(), String
     Ok(())
 }
 
-fn err<E: std::fmt::Display>(e: E) -> String {
+pub(crate) fn err<E: std::fmt::Display>(e: E) -> String {
     format!("plot: {e}")
 }
 

@@ -1,0 +1,394 @@
+//! `tether-stability`: stability of a hovering tethered rotorcraft (seed 001, Eqs. 25–43,
+//! Figs. 4–7). See docs/rotorcraft.md.
+//!
+//! ```text
+//! tether-stability gamma   [--l-c 1 --h-p 0.05 --gamma-range 1.02:3:200]      (Fig. 5)
+//! tether-stability hp      [--l-c 10,30,100,300,1000,3000 --h-p-range -0.3:0.3:121
+//!                           --density sea-level|standard --gamma 1.2]          (Figs. 6, 7)
+//! tether-stability fig4    [--m 0,0.25,0.5,0.75 --n-points 199]                (Fig. 4)
+//! tether-stability all                                                          (everything)
+//! ```
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use indicatif::{ProgressBar, ProgressStyle};
+
+use icedsection::cli::{main_with, parse_range};
+use icedsection::physics::rotorcraft::Rotorcraft;
+use icedsection::stability::tether::criteria;
+use icedsection::stability::tether::plot::{write_fig4, write_root_loci, RootSeries};
+use icedsection::stability::tether::sweep::{self, Density, Row};
+
+/// Longitudinal stability of a hovering rotorcraft on a straight, inextensible tether: roots of
+/// the stability quartic (Eq. 25) and the seed's closed-form Routh criteria, reproducing the
+/// studies of its Figs. 4–7 as CSV, text and PNG/SVG plots.
+#[derive(Debug, Parser)]
+#[command(name = "tether-stability", version)]
+struct Cli {
+    #[command(subcommand)]
+    study: Study,
+}
+
+#[derive(Debug, Subcommand)]
+enum Study {
+    /// Roots against the thrust-to-weight ratio Γ on one cable (Fig. 5).
+    Gamma(GammaArgs),
+    /// Root loci against the attachment height h_p for several cable lengths (Figs. 6, 7).
+    Hp(HpArgs),
+    /// The boundary (Γ − 1) = n/((1 − n)(1 − m)) of Eq. (39) (Fig. 4).
+    Fig4(Fig4Args),
+    /// Every study with its defaults (Fig. 4, Fig. 5, Fig. 6 and Fig. 7).
+    All(Common),
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum DensityArg {
+    /// 1.225 kg/m³ at every cable length (Fig. 6).
+    SeaLevel,
+    /// U.S. Standard Atmosphere 1976 at altitude l_c R (Fig. 7).
+    Standard,
+}
+
+#[derive(Debug, Clone, Args)]
+struct Common {
+    /// Output directory.
+    #[arg(long, default_value = "out/tether")]
+    out: PathBuf,
+    /// No PNG/SVG plots.
+    #[arg(long)]
+    no_plot: bool,
+    /// No progress bar and no summary on stdout.
+    #[arg(long)]
+    quiet: bool,
+    /// Rotor hub height above the centre of gravity h_r [rotor radii] (not given by the seed).
+    #[arg(long = "h-r", default_value_t = Rotorcraft::default().h_r, allow_negative_numbers = true)]
+    h_r: f64,
+    /// Rotor hub behind the centre of gravity l_r [rotor radii] (Appendix 3: 0.06).
+    #[arg(long = "l-r", default_value_t = Rotorcraft::default().l_r, allow_negative_numbers = true)]
+    l_r: f64,
+    /// Number of rotors (the gyromill: 2 single-bladed rotors).
+    #[arg(long, default_value_t = Rotorcraft::default().rotors)]
+    rotors: f64,
+    /// Blades per rotor b.
+    #[arg(long, default_value_t = Rotorcraft::default().blades)]
+    blades: f64,
+    /// Pitch radius of gyration squared k² = I/(m R²).
+    #[arg(long, default_value_t = Rotorcraft::default().k2)]
+    k2: f64,
+    /// Vehicle mass m [kg].
+    #[arg(long, default_value_t = Rotorcraft::default().mass)]
+    mass: f64,
+    /// Rotor radius R [m].
+    #[arg(long, default_value_t = Rotorcraft::default().radius)]
+    radius: f64,
+    /// Rotor speed Ω [rad/s].
+    #[arg(long, default_value_t = Rotorcraft::default().omega)]
+    omega: f64,
+    /// Blade chord c [m].
+    #[arg(long, default_value_t = Rotorcraft::default().chord)]
+    chord: f64,
+    /// Blade flapping inertia B [kg·m²].
+    #[arg(long = "blade-inertia", default_value_t = Rotorcraft::default().blade_inertia)]
+    blade_inertia: f64,
+    /// Lift-curve slope a [1/rad].
+    #[arg(long = "lift-slope", default_value_t = Rotorcraft::default().lift_slope)]
+    lift_slope: f64,
+    /// Profile drag coefficient δ.
+    #[arg(long = "profile-drag", default_value_t = Rotorcraft::default().profile_drag)]
+    profile_drag: f64,
+}
+
+#[derive(Debug, Clone, Args)]
+struct GammaArgs {
+    /// Cable length l_c [rotor radii].
+    #[arg(long = "l-c", default_value_t = 1.0)]
+    l_c: f64,
+    /// Attachment height above the centre of gravity h_p [rotor radii].
+    #[arg(long = "h-p", default_value_t = 0.05, allow_negative_numbers = true)]
+    h_p: f64,
+    /// Γ values START:STOP:COUNT.
+    #[arg(long = "gamma-range", default_value = "1.02:3:200")]
+    gamma_range: String,
+    #[command(flatten)]
+    common: Common,
+}
+
+#[derive(Debug, Clone, Args)]
+struct HpArgs {
+    /// Cable lengths l_c [rotor radii], comma-separated.
+    #[arg(long = "l-c", value_delimiter = ',', default_values_t = [10.0, 30.0, 100.0, 300.0, 1000.0, 3000.0])]
+    l_c: Vec<f64>,
+    /// h_p values START:STOP:COUNT [rotor radii].
+    #[arg(
+        long = "h-p-range",
+        default_value = "-0.3:0.3:121",
+        allow_hyphen_values = true
+    )]
+    h_p_range: String,
+    /// Air density model.
+    #[arg(long, value_enum, default_value_t = DensityArg::SeaLevel)]
+    density: DensityArg,
+    /// Thrust-to-weight ratio Γ.
+    #[arg(long, default_value_t = 1.2)]
+    gamma: f64,
+    #[command(flatten)]
+    common: Common,
+}
+
+#[derive(Debug, Clone, Args)]
+struct Fig4Args {
+    /// Values of m = h_p/h_p*, comma-separated, each in [0, 1).
+    #[arg(long, value_delimiter = ',', default_values_t = [0.0, 0.25, 0.5, 0.75])]
+    m: Vec<f64>,
+    /// Points in n = l_c/l_c* over (0, 1).
+    #[arg(long = "n-points", default_value_t = 199)]
+    n_points: usize,
+    #[command(flatten)]
+    common: Common,
+}
+
+impl Common {
+    fn machine(&self) -> Rotorcraft {
+        Rotorcraft {
+            h_r: self.h_r,
+            l_r: self.l_r,
+            rotors: self.rotors,
+            blades: self.blades,
+            k2: self.k2,
+            mass: self.mass,
+            radius: self.radius,
+            omega: self.omega,
+            chord: self.chord,
+            blade_inertia: self.blade_inertia,
+            lift_slope: self.lift_slope,
+            profile_drag: self.profile_drag,
+            ..Default::default()
+        }
+    }
+
+    fn out_dir(&self) -> Result<&Path, String> {
+        std::fs::create_dir_all(&self.out)
+            .map_err(|e| format!("cannot create output directory {}: {e}", self.out.display()))?;
+        Ok(&self.out)
+    }
+}
+
+/// Analyses every configuration, with a progress bar on long sweeps shown on a terminal.
+fn analyse_all(configs: &[Rotorcraft], quiet: bool) -> Result<Vec<Row>, String> {
+    let progress = (!quiet && configs.len() >= 500 && std::io::stderr().is_terminal()).then(|| {
+        let pb = ProgressBar::new(configs.len() as u64);
+        if let Ok(style) =
+            ProgressStyle::with_template("{bar:40} {pos}/{len} configurations  {elapsed}")
+        {
+            pb.set_style(style);
+        }
+        pb
+    });
+    let mut rows = Vec::with_capacity(configs.len());
+    for p in configs {
+        let row = sweep::analyse_row(p).map_err(|e| {
+            format!(
+                "{e} (at Gamma = {}, l_c = {}, h_p = {})",
+                p.thrust_to_weight, p.l_c, p.h_p
+            )
+        })?;
+        rows.push(row);
+        if let Some(pb) = &progress {
+            pb.inc(1);
+        }
+    }
+    if let Some(pb) = progress {
+        pb.finish_and_clear();
+    }
+    Ok(rows)
+}
+
+fn write_outputs(
+    dir: &Path,
+    stem: &str,
+    rows: &[Row],
+    study: &str,
+    title: &str,
+    c: &Common,
+) -> Result<String, String> {
+    let csv = dir.join(format!("{stem}.csv"));
+    sweep::write_csv(&csv, rows).map_err(|e| format!("cannot write {}: {e}", csv.display()))?;
+    let report = sweep::report(rows, study);
+    let txt = dir.join(format!("{stem}.txt"));
+    std::fs::write(&txt, &report).map_err(|e| format!("cannot write {}: {e}", txt.display()))?;
+    if !c.no_plot {
+        let mut series: Vec<RootSeries> = Vec::new();
+        let mut lengths: Vec<f64> = rows.iter().map(|r| r.machine.l_c).collect();
+        lengths.dedup();
+        for l_c in lengths {
+            let sel: Vec<&Row> = rows.iter().filter(|r| r.machine.l_c == l_c).collect();
+            series.push(RootSeries {
+                label: format!("l_c = {l_c}"),
+                roots: sel.iter().flat_map(|r| r.roots.iter().copied()).collect(),
+                first: sel[0].roots.clone(),
+            });
+        }
+        write_root_loci(
+            &dir.join(format!("{stem}.png")),
+            &dir.join(format!("{stem}.svg")),
+            title,
+            &series,
+        )?;
+    }
+    if !c.quiet {
+        print!("{report}");
+        println!(
+            "wrote {}/{stem}.{{csv,txt{}}}",
+            dir.display(),
+            if c.no_plot { "" } else { ",png,svg" }
+        );
+    }
+    Ok(report)
+}
+
+fn gamma_study(a: &GammaArgs) -> Result<(), String> {
+    let gammas = parse_range("--gamma-range", &a.gamma_range)?;
+    let base = Rotorcraft {
+        l_c: a.l_c,
+        h_p: a.h_p,
+        ..a.common.machine()
+    };
+    let rows = analyse_all(&sweep::gamma_configs(&base, &gammas), a.common.quiet)?;
+    let title = format!(
+        "Fig. 5: roots against Γ = {}..{} (l_c = {}, h_p = {}, h_r = {}), ringed: first Γ",
+        gammas[0],
+        gammas[gammas.len() - 1],
+        a.l_c,
+        a.h_p,
+        base.h_r
+    );
+    write_outputs(
+        a.common.out_dir()?,
+        "fig5_gamma",
+        &rows,
+        "gamma",
+        &title,
+        &a.common,
+    )?;
+    Ok(())
+}
+
+fn hp_study(a: &HpArgs) -> Result<(), String> {
+    let h_ps = parse_range("--h-p-range", &a.h_p_range)?;
+    let density = match a.density {
+        DensityArg::SeaLevel => Density::SeaLevel,
+        DensityArg::Standard => Density::Standard,
+    };
+    let base = Rotorcraft {
+        thrust_to_weight: a.gamma,
+        ..a.common.machine()
+    };
+    let configs = sweep::hp_configs(&base, &a.l_c, &h_ps, density)?;
+    let rows = analyse_all(&configs, a.common.quiet)?;
+    let (stem, fig) = match density {
+        Density::SeaLevel => ("fig6_hp_sea_level", "Fig. 6"),
+        Density::Standard => ("fig7_hp_standard_atmosphere", "Fig. 7"),
+    };
+    let title = format!(
+        "{fig}: root loci against h_p = {}..{} ({} density, Γ = {}), ringed: first h_p",
+        h_ps[0],
+        h_ps[h_ps.len() - 1],
+        density.name(),
+        a.gamma
+    );
+    write_outputs(a.common.out_dir()?, stem, &rows, "hp", &title, &a.common)?;
+    Ok(())
+}
+
+fn fig4_study(a: &Fig4Args) -> Result<(), String> {
+    if let Some(m) = a.m.iter().find(|m| !(0.0..1.0).contains(*m)) {
+        return Err(format!(
+            "--m {m} is invalid: m = h_p/h_p* must be in [0, 1)"
+        ));
+    }
+    if a.n_points < 2 {
+        return Err(format!(
+            "--n-points {} is invalid: must be >= 2",
+            a.n_points
+        ));
+    }
+    let ns: Vec<f64> = (1..=a.n_points)
+        .map(|i| i as f64 / (a.n_points + 1) as f64)
+        .collect();
+    let dir = a.common.out_dir()?;
+    let pts = sweep::fig4_boundary(&a.m, &ns);
+    let csv = dir.join("fig4_boundary.csv");
+    let mut text = String::from("m,n,gamma_minus_1_min\n");
+    for (m, n, g) in &pts {
+        text.push_str(&format!("{m},{n:.6},{g:.9e}\n"));
+    }
+    std::fs::write(&csv, text).map_err(|e| format!("cannot write {}: {e}", csv.display()))?;
+    // The critical values of the default machine (Appendix 3, Γ = 1.2), for scale.
+    let h = icedsection::stability::tether::HoverTerms::new(&a.common.machine());
+    let (hstar, lstar) = criteria::small_xu_critical(&h);
+    if !a.common.no_plot {
+        let curves: Vec<(f64, Vec<(f64, f64)>)> =
+            a.m.iter()
+                .map(|&m| {
+                    let c = pts
+                        .iter()
+                        .filter(|p| p.0 == m)
+                        .map(|p| (p.1, p.2))
+                        .collect();
+                    (m, c)
+                })
+                .collect();
+        write_fig4(
+            &dir.join("fig4_boundary.png"),
+            &dir.join("fig4_boundary.svg"),
+            &curves,
+        )?;
+    }
+    if !a.common.quiet {
+        println!(
+            "Eq. (39) boundary for m = {:?}; at Gamma = 1.2 the default machine has h_p* = {hstar:.4}, \
+             l_c* = {lstar:.4} (Eqs. 37-38)",
+            a.m
+        );
+        println!("wrote {}", csv.display());
+    }
+    Ok(())
+}
+
+fn run(cli: Cli) -> Result<(), String> {
+    match cli.study {
+        Study::Gamma(a) => gamma_study(&a),
+        Study::Hp(a) => hp_study(&a),
+        Study::Fig4(a) => fig4_study(&a),
+        Study::All(common) => {
+            fig4_study(&Fig4Args {
+                m: vec![0.0, 0.25, 0.5, 0.75],
+                n_points: 199,
+                common: common.clone(),
+            })?;
+            gamma_study(&GammaArgs {
+                l_c: 1.0,
+                h_p: 0.05,
+                gamma_range: "1.02:3:200".into(),
+                common: common.clone(),
+            })?;
+            for density in [DensityArg::SeaLevel, DensityArg::Standard] {
+                hp_study(&HpArgs {
+                    l_c: vec![10.0, 30.0, 100.0, 300.0, 1000.0, 3000.0],
+                    h_p_range: "-0.3:0.3:121".into(),
+                    density,
+                    gamma: 1.2,
+                    common: common.clone(),
+                })?;
+            }
+            Ok(())
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    main_with(run)
+}

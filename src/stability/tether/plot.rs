@@ -1,0 +1,201 @@
+//! Plots of the tether studies (PNG and SVG, plotters): root loci in the s-plane (Re s, Im s in
+//! units of 1/τ, like the seed's Figs. 5–7; one colour per series, the first point of each
+//! series ringed) and the Fig. 4 boundary (Γ − 1 against n for several m).
+
+use std::path::Path;
+
+use nalgebra::Complex;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::stability::plot::{err, register_font, FONT};
+
+/// One series of roots: a label and the roots of every configuration in order.
+pub struct RootSeries {
+    pub label: String,
+    pub roots: Vec<Complex<f64>>,
+    /// Roots of the first configuration (ringed to show the direction of the locus).
+    pub first: Vec<Complex<f64>>,
+}
+
+const PALETTE: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(23, 190, 207),
+    RGBColor(140, 86, 75),
+    RGBColor(0, 0, 0),
+];
+
+fn both(
+    png: &Path,
+    svg: &Path,
+    size: (u32, u32),
+    draw: impl Fn(&DrawingArea<BitMapBackend, Shift>) -> Result<(), String>,
+    draw_svg: impl Fn(&DrawingArea<SVGBackend, Shift>) -> Result<(), String>,
+) -> Result<(), String> {
+    register_font();
+    {
+        let root = BitMapBackend::new(png, size).into_drawing_area();
+        draw(&root)?;
+        root.present()
+            .map_err(|e| format!("{}: {e}", png.display()))?;
+    }
+    let root = SVGBackend::new(svg, size).into_drawing_area();
+    draw_svg(&root)?;
+    root.present()
+        .map_err(|e| format!("{}: {e}", svg.display()))
+}
+
+/// Root loci in the s-plane; `x_range`/`y_range` = None: from the data.
+pub fn write_root_loci(
+    png: &Path,
+    svg: &Path,
+    title: &str,
+    series: &[RootSeries],
+) -> Result<(), String> {
+    both(
+        png,
+        svg,
+        (1000, 760),
+        |a| draw_loci(a, title, series),
+        |a| draw_loci(a, title, series),
+    )
+}
+
+fn draw_loci<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    title: &str,
+    series: &[RootSeries],
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(err)?;
+    let all = series.iter().flat_map(|s| s.roots.iter());
+    let (mut x0, mut x1, mut y1) = (0.0f64, 0.0f64, 0.0f64);
+    for r in all.filter(|r| r.re.is_finite() && r.im.is_finite()) {
+        x0 = x0.min(r.re);
+        x1 = x1.max(r.re);
+        y1 = y1.max(r.im.abs());
+    }
+    let pad = |a: f64, b: f64| 0.05 * (b - a).max(1e-6);
+    let (px, py) = (pad(x0, x1), pad(-y1, y1));
+    let mut chart = ChartBuilder::on(root)
+        .caption(title, (FONT, 20))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d((x0 - px)..(x1 + px), (-y1 - py)..(y1 + py))
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("Re s  [1/τ]")
+        .y_desc("Im s  [1/τ]")
+        .label_style((FONT, 14))
+        .draw()
+        .map_err(err)?;
+    let grey = RGBColor(120, 120, 120);
+    chart
+        .draw_series(LineSeries::new(
+            [(0.0, -y1 - py), (0.0, y1 + py)],
+            grey.stroke_width(1),
+        ))
+        .map_err(err)?;
+    chart
+        .draw_series(LineSeries::new(
+            [(x0 - px, 0.0), (x1 + px, 0.0)],
+            grey.stroke_width(1),
+        ))
+        .map_err(err)?;
+    for (i, s) in series.iter().enumerate() {
+        let c = PALETTE[i % PALETTE.len()];
+        chart
+            .draw_series(
+                s.roots
+                    .iter()
+                    .map(|r| Circle::new((r.re, r.im), 2, c.filled())),
+            )
+            .map_err(err)?
+            .label(s.label.clone())
+            .legend(move |(x, y)| Circle::new((x + 10, y), 4, c.filled()));
+        chart
+            .draw_series(
+                s.first
+                    .iter()
+                    .map(|r| Circle::new((r.re, r.im), 6, c.stroke_width(2))),
+            )
+            .map_err(err)?;
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font((FONT, 14))
+        .position(SeriesLabelPosition::UpperLeft)
+        .draw()
+        .map_err(err)?;
+    Ok(())
+}
+
+/// Fig. 4: curves (m, [(n, Γ−1)]) on a log Γ − 1 axis clipped to [0.01, 100].
+pub fn write_fig4(png: &Path, svg: &Path, curves: &[(f64, Vec<(f64, f64)>)]) -> Result<(), String> {
+    both(
+        png,
+        svg,
+        (900, 650),
+        |a| draw_fig4(a, curves),
+        |a| draw_fig4(a, curves),
+    )
+}
+
+fn draw_fig4<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    curves: &[(f64, Vec<(f64, f64)>)],
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE).map_err(err)?;
+    let mut chart = ChartBuilder::on(root)
+        .caption(
+            "Fig. 4: minimum Γ − 1 = n/((1 − n)(1 − m)) (Eq. 39; stable above each curve)",
+            (FONT, 18),
+        )
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(70)
+        .build_cartesian_2d(0.0..1.0, (0.01f64..100.0).log_scale())
+        .map_err(err)?;
+    chart
+        .configure_mesh()
+        .x_desc("n = l_c / l_c*")
+        .y_desc("Γ − 1")
+        .label_style((FONT, 14))
+        .draw()
+        .map_err(err)?;
+    for (i, (m, pts)) in curves.iter().enumerate() {
+        let c = PALETTE[i % PALETTE.len()];
+        let pts: Vec<(f64, f64)> = pts
+            .iter()
+            .copied()
+            .filter(|&(_, g)| (0.01..=100.0).contains(&g))
+            .collect();
+        chart
+            .draw_series(LineSeries::new(pts, c.stroke_width(2)))
+            .map_err(err)?
+            .label(format!("m = h_p/h_p* = {m}"))
+            .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], c.stroke_width(2)));
+    }
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font((FONT, 14))
+        .position(SeriesLabelPosition::UpperLeft)
+        .draw()
+        .map_err(err)?;
+    Ok(())
+}
