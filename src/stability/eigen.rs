@@ -96,20 +96,6 @@ pub fn second_order_state_matrix(
     a
 }
 
-/// The state matrix of M q̈ + C q̇ + K q = 0 (s = 1), solving with M by LU.
-pub fn state_matrix_of(
-    m: &DMatrix<f64>,
-    c: &DMatrix<f64>,
-    k: &DMatrix<f64>,
-) -> Result<DMatrix<f64>, StabilityError> {
-    let lu = m.clone().lu();
-    let (mk, mc) = match (lu.solve(k), lu.solve(c)) {
-        (Some(mk), Some(mc)) if lu.determinant() != 0.0 => (mk, mc),
-        _ => return Err(StabilityError::Singular("mass matrix is singular".into())),
-    };
-    Ok(second_order_state_matrix(&mk, &mc, 1.0))
-}
-
 /// Characteristic polynomial det(λI − A) = λⁿ + c₁λⁿ⁻¹ + … + cₙ by Faddeev–LeVerrier:
 /// M₁ = I, c_k = −tr(A M_k)/k, M_{k+1} = A M_k + c_k I. Returns [1, c₁, …, cₙ].
 pub fn characteristic_polynomial(a: &DMatrix<f64>) -> Vec<f64> {
@@ -129,6 +115,48 @@ pub fn characteristic_polynomial(a: &DMatrix<f64>) -> Vec<f64> {
         }
     }
     coeffs
+}
+
+/// Roots of the real polynomial a₀λⁿ + … + aₙ ([a₀, …, aₙ], a₀ ≠ 0) by the Weierstrass
+/// (Durand–Kerner) simultaneous iteration: a fallback for the rare matrices on which the QR
+/// iteration stalls. Converges quadratically to simple roots.
+pub fn polynomial_roots(coeffs: &[f64]) -> Result<Vec<Complex<f64>>, StabilityError> {
+    let n = coeffs.len().saturating_sub(1);
+    if n == 0 || coeffs[0] == 0.0 || coeffs.iter().any(|c| !c.is_finite()) {
+        return Err(StabilityError::Singular(format!(
+            "polynomial {coeffs:?} has no finite leading coefficient"
+        )));
+    }
+    let monic: Vec<f64> = coeffs.iter().map(|c| c / coeffs[0]).collect();
+    // Cauchy's bound on the root moduli.
+    let radius = 1.0 + monic[1..].iter().fold(0.0f64, |m, c| m.max(c.abs()));
+    let eval = |z: Complex<f64>| {
+        monic
+            .iter()
+            .fold(Complex::new(0.0, 0.0), |acc, &c| acc * z + c)
+    };
+    let seed = Complex::new(0.4, 0.9);
+    let mut z: Vec<Complex<f64>> = (0..n).map(|k| seed.powu(k as u32) * radius * 0.5).collect();
+    for _ in 0..2000 {
+        let mut change = 0.0f64;
+        for k in 0..n {
+            let mut denom = Complex::new(1.0, 0.0);
+            for j in 0..n {
+                if j != k {
+                    denom *= z[k] - z[j];
+                }
+            }
+            let step = eval(z[k]) / denom;
+            z[k] -= step;
+            change = change.max(step.norm());
+        }
+        if change <= 1e-15 * radius {
+            return Ok(z);
+        }
+    }
+    Err(StabilityError::Singular(
+        "polynomial root iteration did not converge".into(),
+    ))
 }
 
 /// Characteristic polynomial from the eigenvalues: ∏(λ − λ_i), coefficients [1, c₁, …, cₙ].

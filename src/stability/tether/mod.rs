@@ -17,7 +17,7 @@ pub mod sweep;
 
 use nalgebra::{Complex, DMatrix};
 
-use super::eigen::{eigenvalues, state_matrix_of, Mode};
+use super::eigen::{eigenvalues, polynomial_roots, second_order_state_matrix, Mode};
 use super::routh::{routh_hurwitz, Onset, RouthHurwitz};
 use super::{critical_mode, StabilityError};
 use crate::physics::rotorcraft::{Matrices, Rotorcraft};
@@ -160,15 +160,33 @@ impl Analysis {
     }
 }
 
-/// Roots of det([m]s² + [c]s + m̂[k]) = 0 from the 4×4 state matrix of Eq. (24).
+/// Roots of det([m]s² + [c]s + m̂[k]) = 0 from the 4×4 state matrix of Eq. (24), balanced in
+/// the time scale σ = |a0/a4|^¼ of the quartic (the geometric mean modulus of the roots).
 pub fn roots(mats: &Matrices) -> Result<Vec<Complex<f64>>, StabilityError> {
     let to_d = |m: &nalgebra::Matrix2<f64>| DMatrix::from_fn(2, 2, |i, j| m[(i, j)]);
-    let a = state_matrix_of(
-        &to_d(&mats.m),
-        &to_d(&mats.c),
-        &to_d(&(mats.k * mats.m_hat)),
-    )?;
-    let mut r = eigenvalues(&a)?;
+    let q = quartic(mats);
+    let sigma = (q[4] / q[0]).abs().powf(0.25);
+    let sigma = if sigma.is_finite() && sigma > 0.0 {
+        sigma
+    } else {
+        1.0
+    };
+    let lu = to_d(&mats.m).lu();
+    let (mk, mc) = match (
+        lu.solve(&to_d(&(mats.k * mats.m_hat))),
+        lu.solve(&to_d(&mats.c)),
+    ) {
+        (Some(mk), Some(mc)) if lu.determinant() != 0.0 => (mk, mc),
+        _ => return Err(StabilityError::Singular("det [m] = 0".into())),
+    };
+    let a = second_order_state_matrix(&mk, &mc, sigma);
+    // nalgebra's QR iteration occasionally stalls on the undamped matrix (imaginary pairs only):
+    // then the roots of the balanced quartic, which are the same numbers.
+    let eig = eigenvalues(&a).or_else(|_| {
+        let p: Vec<f64> = (0..5).map(|i| q[i] / sigma.powi(i as i32)).collect();
+        polynomial_roots(&p)
+    })?;
+    let mut r: Vec<Complex<f64>> = eig.into_iter().map(|l| l * sigma).collect();
     r.sort_by(|a, b| b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im)));
     Ok(r)
 }
