@@ -8,6 +8,7 @@ PY := .venv/bin/python
 FMU := out/IcedSection.fmu
 TOWER_FMU := out/SupportTower.fmu
 WIND_FMU := out/WindSource.fmu
+ROTORCRAFT_FMU := out/TetheredRotorcraft.fmu
 
 .PHONY: setup fmu run cosim test test-rust test-python lint bench clean
 
@@ -15,13 +16,16 @@ setup:
 	@scripts/setup.sh
 
 fmu: setup
-	$(CARGO) build --release -p icedsection-fmu -p icedsection-tower-fmu -p icedsection-wind-fmu
+	$(CARGO) build --release -p icedsection-fmu -p icedsection-tower-fmu -p icedsection-wind-fmu \
+	    -p icedsection-rotorcraft-fmu
 	$(CARGO) run --release --quiet --bin fmu-pack -- package section \
 	    --lib target/release/libicedsection_fmu.so --out $(FMU)
 	$(CARGO) run --release --quiet --bin fmu-pack -- package tower \
 	    --lib target/release/libicedsection_tower_fmu.so --out $(TOWER_FMU)
 	$(CARGO) run --release --quiet --bin fmu-pack -- package wind \
 	    --lib target/release/libicedsection_wind_fmu.so --out $(WIND_FMU)
+	$(CARGO) run --release --quiet --bin fmu-pack -- package rotorcraft \
+	    --lib target/release/libicedsection_rotorcraft_fmu.so --out $(ROTORCRAFT_FMU)
 
 run: fmu
 	$(PY) scripts/simulate_default.py $(FMU) out
@@ -37,7 +41,8 @@ test-rust: fmu
 	ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) $(CARGO) test --workspace --release
 
 test-python: fmu
-	ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) $(PY) -m pytest -q tests/python
+	ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) \
+	    ROTORCRAFT_FMU=$(abspath $(ROTORCRAFT_FMU)) $(PY) -m pytest -q tests/python
 
 test: lint test-rust test-python
 

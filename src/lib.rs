@@ -11,6 +11,7 @@ pub mod cli;
 pub mod fmi2;
 pub mod packaging;
 pub mod physics;
+pub mod rotorcraft;
 pub mod section;
 pub mod solver;
 pub mod stability;

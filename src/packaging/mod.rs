@@ -30,6 +30,16 @@ pub const TOWER_DOC: &str = "<p>Two uncoupled spring-mass-damper oscillators (x,
     Inputs are held constant over a communication step; outputs are states (no direct \
     feedthrough, so the loop has no algebraic dependency).</p>";
 
+pub const ROTORCRAFT_DOC: &str = "<p>Linear longitudinal model of a rotorcraft (gyromill) \
+    hovering in still air on a straight, inextensible tether (seed 001, Eq. 24): degrees of \
+    freedom pitch theta and cable angle alpha_c, inputs the collective and tailplane perturbations. \
+    Earth axes x horizontal, z up; theta turns the body clockwise in the x-z plane (thrust towards \
+    +x); alpha_c is the cable angle above +x, 90 deg in equilibrium, so a positive perturbation \
+    swings the machine towards -x (Eq. 7). Rotor derivatives x_u, z_w, x_q, z_theta0 from blade-element / \
+    momentum theory (Bramwell), the attachment point trims hover: l_p = l_r Gamma/(Gamma - 1). \
+    Lengths in rotor radii. Inputs are held over a communication step; delta_F_c depends on them \
+    directly. See docs/rotorcraft.md in the source repository.</p>";
+
 /// Every FMU of this repository.
 pub fn fmu_kinds() -> Vec<FmuKind> {
     vec![
@@ -56,6 +66,14 @@ pub fn fmu_kinds() -> Vec<FmuKind> {
             library_file: "libicedsection_wind_fmu.so",
             resources: &["fmu/resources/wind/example_wind_record.csv"],
             documentation_intro: WIND_DOC,
+        },
+        FmuKind {
+            key: "rotorcraft",
+            info: &crate::rotorcraft::variables::INFO,
+            cargo_package: "icedsection-rotorcraft-fmu",
+            library_file: "libicedsection_rotorcraft_fmu.so",
+            resources: &[],
+            documentation_intro: ROTORCRAFT_DOC,
         },
     ]
 }

@@ -58,28 +58,31 @@ pub struct Rotorcraft {
     pub air_density: f64,
 }
 
+/// Seed Appendix 3 (a, B, b, c, k², ℓ_r, m, R, δ, Ω), two rotors, our h_r = 0.1, a short
+/// tether (ℓ_c = 1, h_p = 0.05), Γ = 1.2 and sea-level density.
+pub const DEFAULT_MACHINE: Rotorcraft = Rotorcraft {
+    lift_slope: 5.2,
+    blade_inertia: 2.853,
+    blades: 1.0,
+    chord: 0.124,
+    k2: 0.473,
+    l_r: 0.06,
+    h_r: 0.1,
+    h_p: 0.05,
+    l_c: 1.0,
+    mass: 30.0,
+    radius: 1.803,
+    profile_drag: 0.012,
+    omega: 62.83,
+    rotors: 2.0,
+    thrust_to_weight: 1.2,
+    air_density: super::atmosphere::SEA_LEVEL_DENSITY,
+};
+
 impl Default for Rotorcraft {
-    /// Seed Appendix 3 (a, B, b, c, k², ℓ_r, m, R, δ, Ω), two rotors, our h_r = 0.1, a short
-    /// tether (ℓ_c = 1, h_p = 0.05), Γ = 1.2 and sea-level density.
+    /// [`DEFAULT_MACHINE`].
     fn default() -> Self {
-        Self {
-            lift_slope: 5.2,
-            blade_inertia: 2.853,
-            blades: 1.0,
-            chord: 0.124,
-            k2: 0.473,
-            l_r: 0.06,
-            h_r: 0.1,
-            h_p: 0.05,
-            l_c: 1.0,
-            mass: 30.0,
-            radius: 1.803,
-            profile_drag: 0.012,
-            omega: 62.83,
-            rotors: 2.0,
-            thrust_to_weight: 1.2,
-            air_density: super::atmosphere::SEA_LEVEL_DENSITY,
-        }
+        DEFAULT_MACHINE
     }
 }
 

@@ -275,9 +275,9 @@ mod tests {
         let mut seed = 3;
         for _ in 0..100 {
             let p = random_machine(&mut seed);
-            let (eq, mut d) = p.hover_case([0.0; 3]);
+            let (eq, _) = p.hover_case([0.0; 3]);
             let l = eq.lengths();
-            d = crate::physics::rotorcraft::Derivatives::rotor_only(
+            let d = crate::physics::rotorcraft::Derivatives::rotor_only(
                 &l,
                 Default::default(),
                 [0.0; 3],

@@ -1,0 +1,174 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredRotorcraft" guid="{5b1d7c3e-2f40-4e8a-9c61-7a0e3b1c0008}" description="Linear 2DOF (pitch theta, cable angle alpha_c) longitudinal model of a rotorcraft hovering on a straight, inextensible tether (seed 001, Eq. 24 in seconds), rotor derivatives from blade-element/momentum theory" version="0.1.0" generationTool="icedsection 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="TetheredRotorcraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="kg/m3">
+      <BaseUnit kg="1" m="-3"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="1/rad">
+      <BaseUnit rad="-1"/>
+    </Unit>
+    <Unit name="1/s">
+      <BaseUnit s="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Initialisation, table loading, reset and FMU-state events"/>
+    <Category name="logStatusWarning" description="Messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Messages with status fmi2Discard (a step that could not be completed)"/>
+    <Category name="logStatusError" description="Messages with status fmi2Error (bad input, illegal calls)"/>
+    <Category name="logCalls" description="Every FMI function call with its arguments"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="20.0" tolerance="1e-10" stepSize="0.01"/>
+  <ModelVariables>
+    <ScalarVariable name="delta_theta0" valueReference="0" description="Collective pitch perturbation from its hover trim (seed control theta_0)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta_zeta" valueReference="1" description="Tailplane setting perturbation (seed control zeta; acts through x_zeta, z_zeta, m_zeta, zero in hover)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta" valueReference="10" description="Pitch attitude perturbation (clockwise in the x-z plane, z up)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha_c" valueReference="11" description="Cable angle perturbation (from the vertical equilibrium)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_theta" valueReference="12" description="Pitch rate d theta/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_alpha" valueReference="13" description="Cable angular rate d alpha_c/dt" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta_F_c" valueReference="14" description="Cable tension perturbation (seed Eq. 23, from Eqs. 21-22; depends on the inputs directly)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta_x" valueReference="15" description="Horizontal displacement of the centre of gravity (seed Eq. 7)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta_z" valueReference="16" description="Vertical (upward) displacement of the centre of gravity (seed Eq. 8)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="growth_rate" valueReference="17" description="Largest real part of the eigenvalues of Eq. 24 (&gt; 0: the hover is unstable)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="a" valueReference="100" description="Blade lift-curve slope (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/rad" start="5.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="B" valueReference="101" description="Blade flapping moment of inertia (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" start="2.853"/>
+    </ScalarVariable>
+    <ScalarVariable name="b" valueReference="102" description="Blades per rotor (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="c" valueReference="103" description="Blade chord (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.124"/>
+    </ScalarVariable>
+    <ScalarVariable name="k2" valueReference="104" description="Pitch radius of gyration squared k^2 = I/(m R^2) (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.473"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_r" valueReference="105" description="Rotor hub behind the centre of gravity, in rotor radii (!= 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.06"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_r" valueReference="106" description="Rotor hub above the centre of gravity, in rotor radii (our choice)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="h_p" valueReference="107" description="Cable attachment above the centre of gravity, in rotor radii" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="l_c" valueReference="108" description="Cable length in rotor radii (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="m" valueReference="109" description="Vehicle mass (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="30.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="R" valueReference="110" description="Rotor radius (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.803"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta" valueReference="111" description="Blade profile drag coefficient (&gt;= 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.012"/>
+    </ScalarVariable>
+    <ScalarVariable name="Omega" valueReference="112" description="Rotor speed (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="62.83"/>
+    </ScalarVariable>
+    <ScalarVariable name="rotors" valueReference="113" description="Number of identical rotors (gyromill: 2)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="Gamma" valueReference="114" description="Thrust-to-weight ratio T/(m g) (&gt; 1); fixes the trim l_p = l_r Gamma/(Gamma - 1)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="rho" valueReference="115" description="Air density (&gt; 0), used unless standard_atmosphere is true" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg/m3" start="1.225"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_zeta" valueReference="120" description="Tailplane control derivative x_zeta (seed Eq. 18; 0 in hover)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_zeta" valueReference="121" description="Tailplane control derivative z_zeta (seed Eq. 19; 0 in hover)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="m_zeta" valueReference="122" description="Tailplane control derivative m_zeta (seed Eq. 20; 0 in hover)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="theta_start" valueReference="130" description="Initial theta" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="alpha_c_start" valueReference="131" description="Initial alpha_c" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_theta_start" valueReference="132" description="Initial d theta/dt" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="omega_alpha_start" valueReference="133" description="Initial d alpha_c/dt" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="rad/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rel_tol" valueReference="140" description="Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1e-10"/>
+    </ScalarVariable>
+    <ScalarVariable name="standard_atmosphere" valueReference="150" description="Density from the US Standard Atmosphere 1976 at altitude l_c R (seed Fig. 7) instead of rho" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="3" dependencies=""/>
+      <Unknown index="4" dependencies=""/>
+      <Unknown index="5" dependencies=""/>
+      <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies="1 2"/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="3"/>
+      <Unknown index="4"/>
+      <Unknown index="5"/>
+      <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>
