@@ -53,3 +53,11 @@ def slave(fmu_path, unzip_dir, recorder=None, logging=False, instance_name="inst
                     modelIdentifier=md.coSimulation.modelIdentifier, instanceName=instance_name)
     fmu.instantiate(callbacks=recorder.callbacks if recorder else None, loggingOn=logging)
     return fmu, {v.name: v.valueReference for v in md.modelVariables}
+
+
+@pytest.fixture(scope="session")
+def rotorcraft_fmu_path():
+    path = pathlib.Path(os.environ.get("ROTORCRAFT_FMU", ROOT / "out" / "TetheredRotorcraft.fmu"))
+    if not path.exists():
+        pytest.fail(f"{path} not found: build it with `make fmu` (or set ROTORCRAFT_FMU)")
+    return str(path)
