@@ -1,8 +1,12 @@
 //! The `gallop-stability` command line: outputs of a small run, and one clear error line with a
 //! non-zero exit code for bad input.
 
+mod common;
+
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Command;
+
+use common::cli::run_ok;
 
 use icedsection::stability::sweep::CSV_COLUMNS;
 
@@ -10,38 +14,12 @@ fn bin() -> Command {
     Command::new(env!("CARGO_BIN_EXE_gallop-stability"))
 }
 
-/// Runs the command and asserts that it succeeded (stderr in the failure message).
-fn run_ok(cmd: &mut Command) -> Output {
-    let out = cmd.output().unwrap();
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    out
-}
-
 fn tmp_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!(
-        "gallop-stability-test-{}-{name}",
-        std::process::id()
-    ));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::cli::tmp_dir("gallop-stability", name)
 }
 
-/// Runs the binary and checks it failed with exactly one non-empty stderr line; returns it.
 fn one_error_line(args: &[&str]) -> String {
-    let out: Output = bin().args(args).output().unwrap();
-    assert!(!out.status.success(), "{args:?} succeeded");
-    assert!(out.status.code().is_some_and(|c| c != 0));
-    let err = String::from_utf8_lossy(&out.stderr);
-    let lines: Vec<&str> = err.lines().filter(|l| !l.trim().is_empty()).collect();
-    assert_eq!(lines.len(), 1, "{args:?}: stderr was {err:?}");
-    assert!(lines[0].starts_with("error:"), "{}", lines[0]);
-    assert!(!err.contains("panicked"), "{err}");
-    lines[0].to_string()
+    common::cli::one_error_line(bin(), args)
 }
 
 #[test]

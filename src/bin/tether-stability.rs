@@ -104,13 +104,13 @@ struct Common {
 #[derive(Debug, Clone, Args)]
 struct GammaArgs {
     /// Cable length l_c [rotor radii].
-    #[arg(long = "l-c", default_value_t = 1.0)]
+    #[arg(long = "l-c", default_value_t = 1.0, allow_negative_numbers = true)]
     l_c: f64,
     /// Attachment height above the centre of gravity h_p [rotor radii].
     #[arg(long = "h-p", default_value_t = 0.05, allow_negative_numbers = true)]
     h_p: f64,
     /// Γ values START:STOP:COUNT.
-    #[arg(long = "gamma-range", default_value = "1.02:3:200")]
+    #[arg(long = "gamma-range", default_value = "1.02:3:200", allow_hyphen_values = true)]
     gamma_range: String,
     #[command(flatten)]
     common: Common,

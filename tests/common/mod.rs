@@ -2,6 +2,7 @@
 //! that steps the section model exactly as an FMI master would, and envelope-rate estimation.
 #![allow(dead_code)]
 
+pub mod cli;
 pub mod fmu;
 
 use std::path::PathBuf;

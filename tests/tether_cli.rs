@@ -1,0 +1,104 @@
+//! The `tether-stability` command line: outputs of each study, and one clear error line with a
+//! non-zero exit code for bad input.
+
+mod common;
+
+use std::process::Command;
+
+use common::cli::{one_error_line, run_ok, tmp_dir};
+use icedsection::stability::tether::sweep::CSV_HEADER;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_tether-stability"))
+}
+
+#[test]
+fn gamma_study_writes_csv_report_and_plots() {
+    let dir = tmp_dir("tether-stability", "gamma");
+    run_ok(
+        bin()
+            .args(["gamma", "--gamma-range", "1.1:2.5:15", "--quiet", "--out"])
+            .arg(&dir),
+    );
+    let csv = std::fs::read_to_string(dir.join("fig5_gamma.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next().unwrap(), CSV_HEADER);
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    assert_eq!(rows.len(), 15);
+    let width = CSV_HEADER.split(',').count();
+    assert!(rows.iter().all(|r| r.len() == width));
+    // Γ = 1.1 unstable, Γ = 2.5 stable (the Fig. 5 window starts near 1.53).
+    let exact = CSV_HEADER.split(',').position(|c| c == "exact").unwrap();
+    assert_ne!(rows[0][exact], "stable");
+    assert_eq!(rows[14][exact], "stable");
+    let report = std::fs::read_to_string(dir.join("fig5_gamma.txt")).unwrap();
+    assert!(report.contains("stable for Gamma in"), "{report}");
+    for ext in ["png", "svg"] {
+        assert!(
+            std::fs::metadata(dir.join(format!("fig5_gamma.{ext}")))
+                .unwrap()
+                .len()
+                > 1000
+        );
+    }
+}
+
+#[test]
+fn hp_study_in_the_standard_atmosphere_and_fig4() {
+    let dir = tmp_dir("tether-stability", "hp");
+    run_ok(
+        bin()
+            .args(["hp", "--l-c", "30,300", "--h-p-range", "-0.2:0.2:9"])
+            .args(["--density", "standard", "--no-plot", "--quiet", "--out"])
+            .arg(&dir),
+    );
+    let csv = std::fs::read_to_string(dir.join("fig7_hp_standard_atmosphere.csv")).unwrap();
+    let rows: Vec<Vec<&str>> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(rows.len(), 18);
+    let rho: Vec<f64> = rows.iter().map(|r| r[3].parse().unwrap()).collect();
+    // 300 R = 541 m: lower density than at 30 R = 54 m.
+    assert!(rho[17] < rho[0] && rho[0] < 1.225);
+    assert!(!dir.join("fig7_hp_standard_atmosphere.png").exists());
+    run_ok(
+        bin()
+            .args([
+                "fig4",
+                "--m",
+                "0,0.5",
+                "--n-points",
+                "9",
+                "--quiet",
+                "--out",
+            ])
+            .arg(&dir),
+    );
+    let fig4 = std::fs::read_to_string(dir.join("fig4_boundary.csv")).unwrap();
+    // m = 0.5, n = 0.5: (Γ − 1) = 0.5/(0.5·0.5) = 2.
+    assert!(
+        fig4.lines().any(|l| l.starts_with("0.5,0.500000,2.0000")),
+        "{fig4}"
+    );
+}
+
+#[test]
+fn bad_input_gives_one_clear_line() {
+    for (args, what) in [
+        (vec!["gamma", "--gamma-range", "1.1:2"], "START:STOP:COUNT"),
+        (vec!["gamma", "--gamma-range", "0.5:2:3"], "Gamma = 0.5"),
+        (vec!["gamma", "--l-c", "-1"], "l_c = -1"),
+        (
+            vec!["hp", "--l-c", "20000", "--density", "standard"],
+            "altitude",
+        ),
+        (vec!["fig4", "--m", "1.5"], "--m 1.5"),
+        (vec!["gamma", "--mass", "abc"], "abc"),
+        (vec!["nonsense"], "nonsense"),
+    ] {
+        let line = one_error_line(bin(), &args);
+        assert!(line.contains(what), "{args:?}: {line}");
+    }
+}
