@@ -110,7 +110,11 @@ struct GammaArgs {
     #[arg(long = "h-p", default_value_t = 0.05, allow_negative_numbers = true)]
     h_p: f64,
     /// Γ values START:STOP:COUNT.
-    #[arg(long = "gamma-range", default_value = "1.02:3:200", allow_hyphen_values = true)]
+    #[arg(
+        long = "gamma-range",
+        default_value = "1.02:3:200",
+        allow_hyphen_values = true
+    )]
     gamma_range: String,
     #[command(flatten)]
     common: Common,

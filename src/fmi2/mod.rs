@@ -4,6 +4,7 @@
 
 pub mod api;
 pub mod bytes;
+pub mod clock;
 pub mod data_file;
 pub mod instance;
 pub mod model;

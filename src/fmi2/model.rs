@@ -316,12 +316,26 @@ pub trait Model: Clone + Send + 'static {
 
     fn get_real(&self, vr: u32) -> Result<f64, ModelError>;
     fn set_real(&mut self, vr: u32, value: f64) -> Result<(), ModelError>;
-    fn get_integer(&self, vr: u32) -> Result<i32, ModelError>;
-    fn set_integer(&mut self, vr: u32, value: i32) -> Result<(), ModelError>;
-    fn get_boolean(&self, vr: u32) -> Result<bool, ModelError>;
-    fn set_boolean(&mut self, vr: u32, value: bool) -> Result<(), ModelError>;
-    fn get_string(&self, vr: u32) -> Result<String, ModelError>;
-    fn set_string(&mut self, vr: u32, value: &str) -> Result<(), ModelError>;
+    // A model without variables of a type keeps these defaults: every access is an error naming
+    // the value reference.
+    fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
+        Err(no_variable("Integer", vr))
+    }
+    fn set_integer(&mut self, vr: u32, _value: i32) -> Result<(), ModelError> {
+        Err(no_variable("Integer", vr))
+    }
+    fn get_boolean(&self, vr: u32) -> Result<bool, ModelError> {
+        Err(no_variable("Boolean", vr))
+    }
+    fn set_boolean(&mut self, vr: u32, _value: bool) -> Result<(), ModelError> {
+        Err(no_variable("Boolean", vr))
+    }
+    fn get_string(&self, vr: u32) -> Result<String, ModelError> {
+        Err(no_variable("String", vr))
+    }
+    fn set_string(&mut self, vr: u32, _value: &str) -> Result<(), ModelError> {
+        Err(no_variable("String", vr))
+    }
 
     /// `fmi2SetupExperiment`: tolerance (if defined) and start time.
     fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64);
@@ -345,6 +359,30 @@ pub trait Model: Clone + Send + 'static {
 
     /// Inverse of [`Model::serialize`]; on error the model must be unchanged.
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError>;
+}
+
+/// `v` when finite, else an error naming the variable: "`name` = NaN is invalid: must be finite".
+pub fn check_finite(name: &str, v: f64) -> Result<f64, ModelError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(ModelError(format!(
+            "{name} = {v} is invalid: must be finite"
+        )))
+    }
+}
+
+/// Name of the variable with value reference `vr` in a variable table ("?" when there is none).
+pub fn variable_name(variables: &[Variable], vr: u32) -> &'static str {
+    variables
+        .iter()
+        .find(|v| v.vr == vr)
+        .map_or("?", |v| v.name)
+}
+
+/// The error for a value reference that names no variable of type `ty`.
+pub fn no_variable(ty: &str, vr: u32) -> ModelError {
+    ModelError(format!("no {ty} variable with value reference {vr}"))
 }
 
 /// Looks up a variable of the given type by value reference.

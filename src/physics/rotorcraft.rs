@@ -171,7 +171,7 @@ impl Rotorcraft {
                 )));
             }
         }
-        if !(self.profile_drag >= 0.0) {
+        if self.profile_drag < 0.0 {
             return Err(RotorcraftError(format!(
                 "delta = {} is invalid: must be >= 0",
                 self.profile_drag

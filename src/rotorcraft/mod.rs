@@ -18,7 +18,10 @@ use std::path::PathBuf;
 use nalgebra::{Matrix2, SMatrix};
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
-use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
+use crate::fmi2::clock::Clock;
+use crate::fmi2::model::{
+    check_finite, no_variable, variable_name, Model, ModelError, ModelInfo, StepError,
+};
 use crate::physics::atmosphere::standard_atmosphere;
 use crate::physics::rotorcraft::{
     cable_force, dimensional, displacement, matrices, Derivatives, Equilibrium, Rotorcraft,
@@ -147,30 +150,15 @@ pub struct RotorcraftModel {
     inputs: [f64; 2],
     initial: [f64; 4],
     state: [f64; 4],
-    rel_tol: f64,
-    tolerance_from_master: Option<f64>,
-    start_time: f64,
-    time: f64,
+    clock: Clock,
     solver: Dopri5<4>,
-    initialized: bool,
     /// The linear model and the outputs (ΔF_c, Δx, Δz) last computed.
     linear: Option<Linear>,
     outputs: [f64; 3],
 }
 
-fn finite(name: &str, v: f64) -> Result<f64, ModelError> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("{name} = {v} is invalid: must be finite").into())
-    }
-}
-
 fn name_of(r: u32) -> &'static str {
-    variables::VARIABLES
-        .iter()
-        .find(|x| x.vr == r)
-        .map_or("?", |x| x.name)
+    variable_name(variables::VARIABLES, r)
 }
 
 impl RotorcraftModel {
@@ -193,7 +181,7 @@ impl RotorcraftModel {
     }
 
     fn rtol(&self) -> f64 {
-        self.tolerance_from_master.unwrap_or(self.rel_tol)
+        self.clock.rtol()
     }
 
     fn new_solver(&self) -> Dopri5<4> {
@@ -243,12 +231,8 @@ impl Model for RotorcraftModel {
             inputs: [0.0; 2],
             initial: [0.0; 4],
             state: [0.0; 4],
-            rel_tol: 1e-10,
-            tolerance_from_master: None,
-            start_time: 0.0,
-            time: 0.0,
+            clock: Clock::new(1e-10),
             solver: Dopri5::new(1e-10, [0.0; 4]),
-            initialized: false,
             linear: None,
             outputs: [0.0; 3],
         };
@@ -268,7 +252,7 @@ impl Model for RotorcraftModel {
             vr::GROWTH_RATE => self.linear.as_ref().map_or(f64::NAN, Linear::growth_rate),
             vr::X_ZETA..=vr::M_ZETA => self.tail[(r - vr::X_ZETA) as usize],
             vr::THETA_START..=vr::OMEGA_ALPHA_START => self.initial[(r - vr::THETA_START) as usize],
-            vr::REL_TOL => self.rel_tol,
+            vr::REL_TOL => self.clock.rel_tol,
             _ => return Err(format!("no Real variable with value reference {r}").into()),
         })
     }
@@ -277,17 +261,19 @@ impl Model for RotorcraftModel {
         let name = name_of(r);
         match r {
             vr::D_THETA0 | vr::D_ZETA => {
-                self.inputs[(r - vr::D_THETA0) as usize] = finite(name, v)?
+                self.inputs[(r - vr::D_THETA0) as usize] = check_finite(name, v)?
             }
-            vr::X_ZETA..=vr::M_ZETA => self.tail[(r - vr::X_ZETA) as usize] = finite(name, v)?,
+            vr::X_ZETA..=vr::M_ZETA => {
+                self.tail[(r - vr::X_ZETA) as usize] = check_finite(name, v)?
+            }
             vr::THETA_START..=vr::OMEGA_ALPHA_START => {
                 let i = (r - vr::THETA_START) as usize;
-                self.initial[i] = finite(name, v)?;
-                if !self.initialized {
+                self.initial[i] = check_finite(name, v)?;
+                if !self.clock.initialized {
                     self.state[i] = self.initial[i];
                 }
             }
-            vr::REL_TOL => self.rel_tol = check_rel_tol(v)?,
+            vr::REL_TOL => self.clock.rel_tol = check_rel_tol(v)?,
             _ => {
                 let mut p = self.params;
                 let slot = Self::param_slot(&mut p, r)
@@ -300,16 +286,10 @@ impl Model for RotorcraftModel {
         Ok(())
     }
 
-    fn get_integer(&self, r: u32) -> Result<i32, ModelError> {
-        Err(format!("no Integer variable with value reference {r}").into())
-    }
-    fn set_integer(&mut self, r: u32, _v: i32) -> Result<(), ModelError> {
-        Err(format!("no Integer variable with value reference {r}").into())
-    }
     fn get_boolean(&self, r: u32) -> Result<bool, ModelError> {
         match r {
             vr::STANDARD_ATMOSPHERE => Ok(self.standard_atmosphere),
-            _ => Err(format!("no Boolean variable with value reference {r}").into()),
+            _ => Err(no_variable("Boolean", r)),
         }
     }
     fn set_boolean(&mut self, r: u32, v: bool) -> Result<(), ModelError> {
@@ -318,24 +298,16 @@ impl Model for RotorcraftModel {
                 self.standard_atmosphere = v;
                 Ok(())
             }
-            _ => Err(format!("no Boolean variable with value reference {r}").into()),
+            _ => Err(no_variable("Boolean", r)),
         }
-    }
-    fn get_string(&self, r: u32) -> Result<String, ModelError> {
-        Err(format!("no String variable with value reference {r}").into())
-    }
-    fn set_string(&mut self, r: u32, _v: &str) -> Result<(), ModelError> {
-        Err(format!("no String variable with value reference {r}").into())
     }
 
     fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64) {
-        self.tolerance_from_master = tolerance;
-        self.start_time = start_time;
-        self.time = start_time;
+        self.clock.setup(tolerance, start_time);
     }
 
     fn update_outputs(&mut self) -> Result<(), ModelError> {
-        if !self.initialized {
+        if !self.clock.initialized {
             // Parameters may still change: rebuild (and validate) the linear model.
             self.linear = Some(self.build_linear()?);
         }
@@ -348,13 +320,13 @@ impl Model for RotorcraftModel {
     fn exit_initialization(&mut self) -> Result<Vec<String>, ModelError> {
         let lin = self.build_linear()?;
         self.state = self.initial;
-        self.time = self.start_time;
+        self.clock.time = self.clock.start_time;
         self.solver = self.new_solver();
         self.outputs = lin.outputs(&self.state, self.inputs);
         let msg = format!(
             "initialised at t = {} with rtol = {:e}: l_p = {:.4}, m_hat = {:.3}, rho = {:.4} kg/m3, \
              largest Re(lambda) = {:.4e} 1/s",
-            self.time,
+            self.clock.time,
             self.rtol(),
             lin.eq.l_p,
             lin.eq.m_hat,
@@ -362,12 +334,12 @@ impl Model for RotorcraftModel {
             lin.growth_rate()
         );
         self.linear = Some(lin);
-        self.initialized = true;
+        self.clock.initialized = true;
         Ok(vec![msg])
     }
 
     fn time(&self) -> f64 {
-        self.time
+        self.clock.time
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
@@ -379,14 +351,14 @@ impl Model for RotorcraftModel {
         let mut solver = self.solver;
         match solver.integrate(
             |_, z| Some(lin.derivative(z, u)),
-            self.time,
+            self.clock.time,
             self.state,
             t + h,
         ) {
             Ok((state, _)) if state.iter().all(|v| v.is_finite()) => {
                 self.outputs = lin.outputs(&state, u);
                 self.state = state;
-                self.time = t + h;
+                self.clock.time = t + h;
                 self.solver = solver;
                 Ok(())
             }
@@ -418,12 +390,7 @@ impl Model for RotorcraftModel {
         {
             w.f64(*v);
         }
-        w.f64(self.rel_tol)
-            .opt_f64(self.tolerance_from_master)
-            .f64(self.start_time)
-            .f64(self.time)
-            .f64(self.solver.h_next)
-            .bool(self.initialized);
+        self.clock.write(&mut w, self.solver.h_next);
         w.bytes
     }
 
@@ -444,12 +411,8 @@ impl Model for RotorcraftModel {
         {
             *v = r.f64("state")?;
         }
-        m.rel_tol = r.f64("rel_tol")?;
-        m.tolerance_from_master = r.opt_f64("tolerance")?;
-        m.start_time = r.f64("start time")?;
-        m.time = r.f64("time")?;
-        let h_next = r.f64("solver step")?;
-        m.initialized = r.bool("initialized")?;
+        let (clock, h_next) = Clock::read(&mut r)?;
+        m.clock = clock;
         r.finish()?;
         let lin = m.build_linear()?;
         m.outputs = lin.outputs(&m.state, m.inputs);

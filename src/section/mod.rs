@@ -8,7 +8,7 @@ use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
 use crate::fmi2::data_file::DataFile;
-use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
+use crate::fmi2::model::{check_finite, variable_name, Model, ModelError, ModelInfo, StepError};
 use crate::physics::{
     evaluate_with_support, mechanical_energy_with_support, state_derivative_with_support,
     support_reaction, AeroTable, SectionParams, State, Support, Wind,
@@ -57,22 +57,9 @@ fn wrap_angle(a: f64) -> f64 {
     (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
 }
 
-fn finite(name: &str, v: f64) -> Result<f64, ModelError> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(ModelError(format!(
-            "{name} = {v} is invalid: must be finite"
-        )))
-    }
-}
-
 impl SectionModel {
     fn var_name(vr: u32) -> &'static str {
-        variables::VARIABLES
-            .iter()
-            .find(|v| v.vr == vr)
-            .map_or("?", |v| v.name)
+        variable_name(variables::VARIABLES, vr)
     }
 
     /// Loads the table if the parameter changed since the last load.
@@ -285,17 +272,17 @@ impl Model for SectionModel {
                 }
                 self.wind.speed = v;
             }
-            vr::PSI => self.wind.psi = finite(name, v)?,
-            vr::PHI => self.wind.phi = finite(name, v)?,
+            vr::PSI => self.wind.psi = check_finite(name, v)?,
+            vr::PHI => self.wind.phi = check_finite(name, v)?,
             vr::X_S..=vr::OMEGA_S => {
-                let v = finite(name, v)?;
+                let v = check_finite(name, v)?;
                 self.commit_support();
                 match r {
                     vr::X_S..=vr::THETA_S => self.support.displacement[(r - vr::X_S) as usize] = v,
                     _ => self.support.velocity[(r - vr::VX_S) as usize] = v,
                 }
             }
-            vr::X0..=vr::OMEGA0 => self.set_initial((r - vr::X0) as usize, finite(name, v)?),
+            vr::X0..=vr::OMEGA0 => self.set_initial((r - vr::X0) as usize, check_finite(name, v)?),
             vr::REL_TOL => self.rel_tol = check_rel_tol(v)?,
             _ => {
                 let mut p = self.params;

@@ -55,6 +55,24 @@ pub fn write_plots(data: &PlotData, png: &Path, svg: &Path) -> Result<(), String
     Ok(())
 }
 
+/// The framed series legend used by every plot of this crate.
+pub(crate) fn draw_legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    position: SeriesLabelPosition,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font((FONT, 14))
+        .position(position)
+        .draw()
+        .map_err(err)
+}
+
 pub(crate) fn err<E: std::fmt::Display>(e: E) -> String {
     format!("plot: {e}")
 }
@@ -334,13 +352,5 @@ where
                 .map(|p| Circle::new(p, 3, grey.stroke_width(1))),
         )
         .map_err(err)?;
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font((FONT, 14))
-        .position(SeriesLabelPosition::LowerRight)
-        .draw()
-        .map_err(err)?;
-    Ok(())
+    draw_legend(&mut chart, SeriesLabelPosition::LowerRight)
 }

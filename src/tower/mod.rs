@@ -9,7 +9,8 @@ use std::f64::consts::TAU;
 use std::path::PathBuf;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
-use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
+use crate::fmi2::clock::Clock;
+use crate::fmi2::model::{check_finite, variable_name, Model, ModelError, ModelInfo, StepError};
 use crate::solver::{check_rel_tol, Dopri5};
 use variables::vr;
 
@@ -63,19 +64,15 @@ pub struct TowerModel {
     reaction: [f64; 2],
     initial: [f64; 4],
     state: [f64; 4],
-    rel_tol: f64,
-    tolerance_from_master: Option<f64>,
-    start_time: f64,
-    time: f64,
+    clock: Clock,
     solver: Dopri5<4>,
-    initialized: bool,
 }
 
 impl TowerModel {
     const STATE_VERSION: u32 = 1;
 
     fn rtol(&self) -> f64 {
-        self.tolerance_from_master.unwrap_or(self.rel_tol)
+        self.clock.rtol()
     }
 
     fn new_solver(&self) -> Dopri5<4> {
@@ -83,14 +80,6 @@ impl TowerModel {
         let w = TAU * self.params.frequency[0].max(self.params.frequency[1]);
         let a = 1e-6 * rtol;
         Dopri5::new(rtol, [a, a, a * w, a * w])
-    }
-}
-
-fn finite(name: &str, v: f64) -> Result<f64, ModelError> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("{name} = {v} is invalid: must be finite").into())
     }
 }
 
@@ -110,12 +99,8 @@ impl Model for TowerModel {
             reaction: [0.0; 2],
             initial: [0.0; 4],
             state: [0.0; 4],
-            rel_tol: 1e-8,
-            tolerance_from_master: None,
-            start_time: 0.0,
-            time: 0.0,
+            clock: Clock::new(1e-8),
             solver: Dopri5::new(1e-8, [0.0; 4]),
-            initialized: false,
         }
     }
 
@@ -129,26 +114,23 @@ impl Model for TowerModel {
             vr::ZETA_X | vr::ZETA_Y => p.damping_ratio[(r - vr::ZETA_X) as usize],
             vr::SPAN => p.span_length,
             vr::X0..=vr::VY0 => self.initial[(r - vr::X0) as usize],
-            vr::REL_TOL => self.rel_tol,
+            vr::REL_TOL => self.clock.rel_tol,
             _ => return Err(format!("no Real variable with value reference {r}").into()),
         })
     }
 
     fn set_real(&mut self, r: u32, v: f64) -> Result<(), ModelError> {
-        let name = variables::VARIABLES
-            .iter()
-            .find(|x| x.vr == r)
-            .map_or("?", |x| x.name);
+        let name = variable_name(variables::VARIABLES, r);
         match r {
-            vr::R_X | vr::R_Y => self.reaction[(r - vr::R_X) as usize] = finite(name, v)?,
+            vr::R_X | vr::R_Y => self.reaction[(r - vr::R_X) as usize] = check_finite(name, v)?,
             vr::X0..=vr::VY0 => {
                 let i = (r - vr::X0) as usize;
-                self.initial[i] = finite(name, v)?;
-                if !self.initialized {
+                self.initial[i] = check_finite(name, v)?;
+                if !self.clock.initialized {
                     self.state[i] = self.initial[i];
                 }
             }
-            vr::REL_TOL => self.rel_tol = check_rel_tol(v)?,
+            vr::REL_TOL => self.clock.rel_tol = check_rel_tol(v)?,
             _ => {
                 let mut p = self.params;
                 let slot = match r {
@@ -166,29 +148,8 @@ impl Model for TowerModel {
         Ok(())
     }
 
-    fn get_integer(&self, r: u32) -> Result<i32, ModelError> {
-        Err(format!("no Integer variable with value reference {r}").into())
-    }
-    fn set_integer(&mut self, r: u32, _v: i32) -> Result<(), ModelError> {
-        Err(format!("no Integer variable with value reference {r}").into())
-    }
-    fn get_boolean(&self, r: u32) -> Result<bool, ModelError> {
-        Err(format!("no Boolean variable with value reference {r}").into())
-    }
-    fn set_boolean(&mut self, r: u32, _v: bool) -> Result<(), ModelError> {
-        Err(format!("no Boolean variable with value reference {r}").into())
-    }
-    fn get_string(&self, r: u32) -> Result<String, ModelError> {
-        Err(format!("no String variable with value reference {r}").into())
-    }
-    fn set_string(&mut self, r: u32, _v: &str) -> Result<(), ModelError> {
-        Err(format!("no String variable with value reference {r}").into())
-    }
-
     fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64) {
-        self.tolerance_from_master = tolerance;
-        self.start_time = start_time;
-        self.time = start_time;
+        self.clock.setup(tolerance, start_time);
     }
 
     fn update_outputs(&mut self) -> Result<(), ModelError> {
@@ -199,18 +160,18 @@ impl Model for TowerModel {
     fn exit_initialization(&mut self) -> Result<Vec<String>, ModelError> {
         self.params.validate()?;
         self.state = self.initial;
-        self.time = self.start_time;
+        self.clock.time = self.clock.start_time;
         self.solver = self.new_solver();
-        self.initialized = true;
+        self.clock.initialized = true;
         Ok(vec![format!(
             "initialised at t = {} with rtol = {:e}",
-            self.time,
+            self.clock.time,
             self.rtol()
         )])
     }
 
     fn time(&self) -> f64 {
-        self.time
+        self.clock.time
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
@@ -218,13 +179,13 @@ impl Model for TowerModel {
         let mut solver = self.solver;
         match solver.integrate(
             |_, s| Some(p.derivative(s, r)),
-            self.time,
+            self.clock.time,
             self.state,
             t + h,
         ) {
             Ok((state, _)) => {
                 self.state = state;
-                self.time = t + h;
+                self.clock.time = t + h;
                 self.solver = solver;
                 Ok(())
             }
@@ -248,12 +209,7 @@ impl Model for TowerModel {
         for v in self.initial.iter().chain(&self.state) {
             w.f64(*v);
         }
-        w.f64(self.rel_tol)
-            .opt_f64(self.tolerance_from_master)
-            .f64(self.start_time)
-            .f64(self.time)
-            .f64(self.solver.h_next)
-            .bool(self.initialized);
+        self.clock.write(&mut w, self.solver.h_next);
         w.bytes
     }
 
@@ -271,12 +227,8 @@ impl Model for TowerModel {
         for v in m.initial.iter_mut().chain(m.state.iter_mut()) {
             *v = r.f64("state")?;
         }
-        m.rel_tol = r.f64("rel_tol")?;
-        m.tolerance_from_master = r.opt_f64("tolerance")?;
-        m.start_time = r.f64("start time")?;
-        m.time = r.f64("time")?;
-        let h_next = r.f64("solver step")?;
-        m.initialized = r.bool("initialized")?;
+        let (clock, h_next) = Clock::read(&mut r)?;
+        m.clock = clock;
         r.finish()?;
         m.params.validate()?;
         m.solver = m.new_solver();

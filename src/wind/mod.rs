@@ -11,7 +11,7 @@ use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
 use crate::fmi2::data_file::DataFile;
-use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
+use crate::fmi2::model::{variable_name, Model, ModelError, ModelInfo, StepError};
 use series::{parse_steps, step_value, WindSeries};
 use spectrum::{Spectrum, Synthesis, TurbulenceParams};
 use variables::*;
@@ -129,7 +129,7 @@ pub struct WindModel {
 }
 
 fn var_name(r: u32) -> &'static str {
-    VARIABLES.iter().find(|v| v.vr == r).map_or("?", |v| v.name)
+    variable_name(VARIABLES, r)
 }
 
 /// Checks a Real parameter value; the error names the variable.

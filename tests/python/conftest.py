@@ -6,12 +6,17 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
+def fmu_from_env(env, filename):
+    """Path of a built FMU: $env, else out/<filename>; fails the test when it does not exist."""
+    path = pathlib.Path(os.environ.get(env, ROOT / "out" / filename))
+    if not path.exists():
+        pytest.fail(f"{path} not found: build it with `make fmu` (or set {env})")
+    return str(path)
+
+
 @pytest.fixture(scope="session")
 def fmu_path():
-    path = pathlib.Path(os.environ.get("ICEDSECTION_FMU", ROOT / "out" / "IcedSection.fmu"))
-    if not path.exists():
-        pytest.fail(f"{path} not found: build it with `make fmu` (or set ICEDSECTION_FMU)")
-    return str(path)
+    return fmu_from_env("ICEDSECTION_FMU", "IcedSection.fmu")
 
 
 def write_table(path, cd, cl, cm=lambda a: 0.0, step_deg=1.0):
@@ -57,7 +62,30 @@ def slave(fmu_path, unzip_dir, recorder=None, logging=False, instance_name="inst
 
 @pytest.fixture(scope="session")
 def rotorcraft_fmu_path():
-    path = pathlib.Path(os.environ.get("ROTORCRAFT_FMU", ROOT / "out" / "TetheredRotorcraft.fmu"))
-    if not path.exists():
-        pytest.fail(f"{path} not found: build it with `make fmu` (or set ROTORCRAFT_FMU)")
-    return str(path)
+    return fmu_from_env("ROTORCRAFT_FMU", "TetheredRotorcraft.fmu")
+
+
+def step_and_read(fmu, t, h, n, outs, before_step=lambda i: None):
+    """n steps of h from t; before_step(i) runs before step i; the values of `outs` after each."""
+    rows = []
+    for i in range(n):
+        before_step(i)
+        fmu.doStep(t, h)
+        t += h
+        rows.append(fmu.getReal(outs))
+    return rows
+
+
+def assert_rollback_replays(fmu, advance):
+    """Takes the FMU state now; `advance()` from it twice and once from its serialized copy must
+    give identical results."""
+    state = fmu.getFMUstate()
+    serialized = fmu.serializeFMUstate(state)
+    first = advance()
+    fmu.setFMUstate(state)
+    assert advance() == first
+    restored = fmu.deSerializeFMUstate(serialized)
+    fmu.setFMUstate(restored)
+    assert advance() == first
+    fmu.freeFMUstate(state)
+    fmu.freeFMUstate(restored)

@@ -13,7 +13,7 @@ from fmpy.fmi2 import (
 )
 from fmpy.validation import validate_fmu
 
-from conftest import Recorder, slave, write_table
+from conftest import Recorder, assert_rollback_replays, slave, step_and_read, write_table
 
 
 def slave_section(fmu_path, unzip_dir, recorder=None, logging=False):
@@ -124,27 +124,9 @@ def test_get_set_fmu_state_rollback_reproduces_the_trajectory(fmu_path, unzipped
     for _ in range(40):
         fmu.doStep(t, h)
         t += h
-    state = fmu.getFMUstate()
-    serialized = fmu.serializeFMUstate(state)
     outs = [vr["x"], vr["y"], vr["theta"], vr["F_y"]]
 
-    def advance(t0, n):
-        rows, t_ = [], t0
-        for _ in range(n):
-            fmu.doStep(t_, h)
-            t_ += h
-            rows.append(fmu.getReal(outs))
-        return rows
-
-    first = advance(t, 30)
-    fmu.setFMUstate(state)
-    assert advance(t, 30) == first
-    # The serialized copy, deserialized, gives the same again.
-    restored = fmu.deSerializeFMUstate(serialized)
-    fmu.setFMUstate(restored)
-    assert advance(t, 30) == first
-    fmu.freeFMUstate(state)
-    fmu.freeFMUstate(restored)
+    assert_rollback_replays(fmu, lambda: step_and_read(fmu, t, h, 30, outs))
     fmu.terminate()
     fmu.freeInstance()
 

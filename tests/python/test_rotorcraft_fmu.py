@@ -10,7 +10,7 @@ from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from conftest import Recorder, slave
+from conftest import Recorder, assert_rollback_replays, slave, step_and_read
 
 G = 9.80665
 DEFAULTS = dict(a=5.2, B=2.853, b=1.0, c=0.124, k2=0.473, l_r=0.06, h_r=0.1, h_p=0.05, l_c=1.0,
@@ -157,27 +157,12 @@ def test_fmu_state_rollback_and_serialization(rotorcraft_fmu_path, unzipped):
     for _ in range(10):
         fmu.doStep(t, h)
         t += h
-    state = fmu.getFMUstate()
-    serialized = fmu.serializeFMUstate(state)
     outs = [vr[n] for n in ["theta", "alpha_c", "delta_F_c", "delta_x"]]
 
-    def advance(t0, n, u=0.002):
-        rows, t_ = [], t0
-        for _ in range(n):
-            fmu.setReal([vr["delta_theta0"]], [u])
-            fmu.doStep(t_, h)
-            t_ += h
-            rows.append(fmu.getReal(outs))
-        return rows
+    def vary_input(i):
+        fmu.setReal([vr["delta_theta0"]], [0.002 * (1 + i % 3)])
 
-    first = advance(t, 20)
-    fmu.setFMUstate(state)
-    assert advance(t, 20) == first
-    restored = fmu.deSerializeFMUstate(serialized)
-    fmu.setFMUstate(restored)
-    assert advance(t, 20) == first
-    fmu.freeFMUstate(state)
-    fmu.freeFMUstate(restored)
+    assert_rollback_replays(fmu, lambda: step_and_read(fmu, t, h, 20, outs, vary_input))
     fmu.terminate()
     fmu.freeInstance()
 

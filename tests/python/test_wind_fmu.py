@@ -1,5 +1,4 @@
 """External validation of the WindSource FMU with fmpy (an FMI master nobody here wrote)."""
-import os
 import pathlib
 
 import numpy as np
@@ -9,7 +8,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
-from conftest import Recorder, slave
+from conftest import Recorder, fmu_from_env, slave
 
 
 def slave_wind(fmu_path, unzip_dir, recorder=None, logging=False):
@@ -24,10 +23,7 @@ TURB = {"mode": "turbulence", "U_mean": 12.0, "turbulence_intensity": 0.2, "leng
 
 @pytest.fixture(scope="session")
 def wind_fmu():
-    path = pathlib.Path(os.environ.get("WINDSOURCE_FMU", ROOT / "out" / "WindSource.fmu"))
-    if not path.exists():
-        pytest.fail(f"{path} not found: build it with `make fmu` (or set WINDSOURCE_FMU)")
-    return str(path)
+    return fmu_from_env("WINDSOURCE_FMU", "WindSource.fmu")
 
 
 @pytest.fixture(scope="module")

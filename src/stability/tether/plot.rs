@@ -8,7 +8,7 @@ use nalgebra::Complex;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::stability::plot::{err, register_font, FONT};
+use crate::stability::plot::{draw_legend, err, register_font, FONT};
 
 /// One series of roots: a label and the roots of every configuration in order.
 pub struct RootSeries {
@@ -129,15 +129,7 @@ where
             )
             .map_err(err)?;
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font((FONT, 14))
-        .position(SeriesLabelPosition::UpperLeft)
-        .draw()
-        .map_err(err)?;
-    Ok(())
+    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)
 }
 
 /// Fig. 4: curves (m, [(n, Γ−1)]) on a log Γ − 1 axis clipped to [0.01, 100].
@@ -189,13 +181,5 @@ where
             .label(format!("m = h_p/h_p* = {m}"))
             .legend(move |(x, y)| PathElement::new([(x, y), (x + 20, y)], c.stroke_width(2)));
     }
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font((FONT, 14))
-        .position(SeriesLabelPosition::UpperLeft)
-        .draw()
-        .map_err(err)?;
-    Ok(())
+    draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)
 }

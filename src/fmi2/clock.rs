@@ -1,0 +1,92 @@
+//! Time and tolerance bookkeeping shared by the models that integrate inside `fmi2DoStep`: the
+//! `rel_tol` parameter, the tolerance given to `fmi2SetupExperiment`, start and current time, the
+//! initialised flag, and their place in the serialized FMU state.
+
+use super::bytes::{ByteReader, ByteWriter};
+
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Clock {
+    /// The model's `rel_tol` parameter.
+    pub rel_tol: f64,
+    /// The tolerance from `fmi2SetupExperiment`, when defined (it takes precedence).
+    pub tolerance_from_master: Option<f64>,
+    pub start_time: f64,
+    pub time: f64,
+    /// True after `fmi2ExitInitializationMode`.
+    pub initialized: bool,
+}
+
+impl Clock {
+    pub fn new(rel_tol: f64) -> Self {
+        Self {
+            rel_tol,
+            tolerance_from_master: None,
+            start_time: 0.0,
+            time: 0.0,
+            initialized: false,
+        }
+    }
+
+    /// The relative tolerance in force.
+    pub fn rtol(&self) -> f64 {
+        self.tolerance_from_master.unwrap_or(self.rel_tol)
+    }
+
+    /// `fmi2SetupExperiment`.
+    pub fn setup(&mut self, tolerance: Option<f64>, start_time: f64) {
+        self.tolerance_from_master = tolerance;
+        self.start_time = start_time;
+        self.time = start_time;
+    }
+
+    /// Appends rel_tol, tolerance, start time, time, the solver's next step `h_next` and the
+    /// initialised flag (in that order) to a serialized state.
+    pub fn write(&self, w: &mut ByteWriter, h_next: f64) {
+        w.f64(self.rel_tol)
+            .opt_f64(self.tolerance_from_master)
+            .f64(self.start_time)
+            .f64(self.time)
+            .f64(h_next)
+            .bool(self.initialized);
+    }
+
+    /// Inverse of [`Clock::write`]: the clock and `h_next`.
+    pub fn read(r: &mut ByteReader) -> Result<(Self, f64), String> {
+        let rel_tol = r.f64("rel_tol")?;
+        let tolerance_from_master = r.opt_f64("tolerance")?;
+        let start_time = r.f64("start time")?;
+        let time = r.f64("time")?;
+        let h_next = r.f64("solver step")?;
+        let initialized = r.bool("initialized")?;
+        Ok((
+            Self {
+                rel_tol,
+                tolerance_from_master,
+                start_time,
+                time,
+                initialized,
+            },
+            h_next,
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn round_trip_and_precedence_of_the_master_tolerance() {
+        let mut c = Clock::new(1e-8);
+        assert_eq!(c.rtol(), 1e-8);
+        c.setup(Some(1e-5), 2.0);
+        assert_eq!((c.rtol(), c.time, c.start_time), (1e-5, 2.0, 2.0));
+        c.initialized = true;
+        let mut w = ByteWriter::default();
+        c.write(&mut w, 0.25);
+        let mut r = ByteReader::new(&w.bytes);
+        assert_eq!(Clock::read(&mut r).unwrap(), (c, 0.25));
+        r.finish().unwrap();
+        assert!(Clock::read(&mut ByteReader::new(&w.bytes[..10])).is_err());
+    }
+}
