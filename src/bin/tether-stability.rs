@@ -269,7 +269,7 @@ fn gamma_study(a: &GammaArgs) -> Result<(), String> {
         a.h_p,
         base.h_r
     );
-    write_outputs(
+    let report = write_outputs(
         a.common.out_dir()?,
         "fig5_gamma",
         &rows,
@@ -277,6 +277,23 @@ fn gamma_study(a: &GammaArgs) -> Result<(), String> {
         &title,
         &a.common,
     )?;
+    // Critical Γ from the roots and from the x_u-small criteria (Eqs. 37–39, the seed's open
+    // circle in Fig. 5), by bisection between the first and last Γ.
+    let (lo, hi) = (gammas[0], gammas[gammas.len() - 1]);
+    let exact = sweep::critical_gamma(&base, lo, hi, |r| r.is_stable())?;
+    let seed = sweep::critical_gamma(&base, lo, hi, |r| r.criteria[2].predicts_stable())?;
+    let fmt = |g: Option<f64>| g.map_or("none in range".to_string(), |g| format!("{g:.4}"));
+    let line = format!(
+        "critical Gamma: roots {}, Eqs. 37-39 (x_u neglected) {}\n",
+        fmt(exact),
+        fmt(seed)
+    );
+    let txt = a.common.out.join("fig5_gamma.txt");
+    std::fs::write(&txt, format!("{report}{line}"))
+        .map_err(|e| format!("cannot write {}: {e}", txt.display()))?;
+    if !a.common.quiet {
+        print!("{line}");
+    }
     Ok(())
 }
 

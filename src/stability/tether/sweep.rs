@@ -265,6 +265,36 @@ pub fn report(rows: &[Row], study: &str) -> String {
     s
 }
 
+/// The Γ in (lo, hi) where `stable(row)` switches from false (at `lo`) to true (at `hi`), by
+/// bisection to 1e-9; None when it does not switch between the ends.
+pub fn critical_gamma(
+    base: &Rotorcraft,
+    lo: f64,
+    hi: f64,
+    stable: impl Fn(&Row) -> bool,
+) -> Result<Option<f64>, String> {
+    let at = |g: f64| -> Result<bool, String> {
+        analyse_row(&Rotorcraft {
+            thrust_to_weight: g,
+            ..*base
+        })
+        .map(|r| stable(&r))
+    };
+    if at(lo)? || !at(hi)? {
+        return Ok(None);
+    }
+    let (mut a, mut b) = (lo, hi);
+    while b - a > 1e-9 {
+        let m = 0.5 * (a + b);
+        if at(m)? {
+            b = m;
+        } else {
+            a = m;
+        }
+    }
+    Ok(Some(b))
+}
+
 /// Fig. 4: the minimum Γ − 1 of Eq. (39) against n = ℓ_c/ℓ_c* for each m = h_p/h_p*.
 pub fn fig4_boundary(ms: &[f64], ns: &[f64]) -> Vec<(f64, f64, f64)> {
     let mut out = Vec::new();
