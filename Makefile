@@ -38,7 +38,8 @@ lint: setup
 	$(CARGO) clippy --workspace --all-targets --release -- -D warnings
 
 test-rust: fmu
-	ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) $(CARGO) test --workspace --release
+	ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) \
+	    ROTORCRAFT_FMU=$(abspath $(ROTORCRAFT_FMU)) $(CARGO) test --workspace --release
 
 test-python: fmu
 	ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) \
