@@ -85,6 +85,33 @@ fn hp_study_in_the_standard_atmosphere_and_fig4() {
 }
 
 #[test]
+fn point_reports_roots_verdict_and_every_criterion() {
+    let out = run_ok(bin().args(["point", "--gamma", "2"]));
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(text.matches("root s =").count(), 4, "{text}");
+    assert!(
+        text.contains("exact (roots, Routh-Hurwitz): stable"),
+        "{text}"
+    );
+    for name in [
+        "zero damping (Eqs. 26-28): marginally stable",
+        "rotor damping (Eqs. 31-36)",
+        "x_u and l_c small (Eqs. 37-39): stable",
+        "long cable (Eqs. 40-43): unstable, fails (41)",
+    ] {
+        assert!(text.contains(name), "{name}: {text}");
+    }
+    // Γ = 2 on l_c = 1: the x_u-small assumptions hold, the long-cable ones do not.
+    assert!(
+        text.contains("Eqs. 37-39): stable; assumptions hold"),
+        "{text}"
+    );
+    assert!(text
+        .lines()
+        .any(|l| l.starts_with("long cable") && l.contains("assumptions do not hold")));
+}
+
+#[test]
 fn bad_input_gives_one_clear_line() {
     for (args, what) in [
         (vec!["gamma", "--gamma-range", "1.1:2"], "START:STOP:COUNT"),
@@ -97,6 +124,7 @@ fn bad_input_gives_one_clear_line() {
         (vec!["fig4", "--m", "1.5"], "--m 1.5"),
         (vec!["gamma", "--mass", "abc"], "abc"),
         (vec!["nonsense"], "nonsense"),
+        (vec!["point", "--gamma", "1"], "Gamma = 1"),
     ] {
         let line = one_error_line(bin(), &args);
         assert!(line.contains(what), "{args:?}: {line}");

@@ -6,6 +6,7 @@
 //! tether-stability hp      [--l-c 10,30,100,300,1000,3000 --h-p-range -0.3:0.3:121
 //!                           --density sea-level|standard --gamma 1.2]          (Figs. 6, 7)
 //! tether-stability fig4    [--m 0,0.25,0.5,0.75 --n-points 199]                (Fig. 4)
+//! tether-stability point [--l-c 1 --h-p 0.05 --gamma 1.2]   (one configuration, every criterion)
 //! tether-stability all                                                          (everything)
 //! ```
 
@@ -40,8 +41,29 @@ enum Study {
     Hp(HpArgs),
     /// The boundary (Γ − 1) = n/((1 − n)(1 − m)) of Eq. (39) (Fig. 4).
     Fig4(Fig4Args),
+    /// One configuration: roots, the exact verdict and every closed-form criterion with its
+    /// assumptions and the inequalities that fail.
+    Point(PointArgs),
     /// Every study with its defaults (Fig. 4, Fig. 5, Fig. 6 and Fig. 7).
     All(Common),
+}
+
+#[derive(Debug, Clone, Args)]
+struct PointArgs {
+    /// Cable length l_c [rotor radii].
+    #[arg(long = "l-c", default_value_t = 1.0, allow_negative_numbers = true)]
+    l_c: f64,
+    /// Attachment height above the centre of gravity h_p [rotor radii].
+    #[arg(long = "h-p", default_value_t = 0.05, allow_negative_numbers = true)]
+    h_p: f64,
+    /// Thrust-to-weight ratio Γ.
+    #[arg(long, default_value_t = 1.2, allow_negative_numbers = true)]
+    gamma: f64,
+    /// Air density model.
+    #[arg(long, value_enum, default_value_t = DensityArg::SeaLevel)]
+    density: DensityArg,
+    #[command(flatten)]
+    common: Common,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -379,8 +401,63 @@ fn fig4_study(a: &Fig4Args) -> Result<(), String> {
     Ok(())
 }
 
+fn point_study(a: &PointArgs) -> Result<(), String> {
+    let density = match a.density {
+        DensityArg::SeaLevel => Density::SeaLevel,
+        DensityArg::Standard => Density::Standard,
+    };
+    let mut p = Rotorcraft {
+        l_c: a.l_c,
+        h_p: a.h_p,
+        thrust_to_weight: a.gamma,
+        ..a.common.machine()
+    };
+    p.validate().map_err(|e| e.to_string())?;
+    p.air_density = density.at(&p)?;
+    let r = sweep::analyse_row(&p)?;
+    let t = &r.terms;
+    println!(
+        "Gamma = {}, l_c = {}, h_p = {}, h_r = {}, rho = {:.4} kg/m3: m_hat = {:.4}, l_p = {:.4}, \
+         x_u = {:.4e}, z_w = {:.4e}, x_q = {:.4e}",
+        p.thrust_to_weight, p.l_c, p.h_p, p.h_r, p.air_density, t.m_hat, t.l_p, t.x_u, t.z_w, t.x_q
+    );
+    for s in &r.roots {
+        println!(
+            "  root s = {:+.6e} {:+.6e}i [1/tau]  lambda = {:+.6e} {:+.6e}i [1/s]",
+            s.re,
+            s.im,
+            s.re / r.time_unit,
+            s.im / r.time_unit
+        );
+    }
+    println!("exact (roots, Routh-Hurwitz): {}", r.onset.name());
+    for c in &r.criteria {
+        let verdict = match (c.name, c.predicts_stable()) {
+            ("zero damping", true) => "marginally stable",
+            ("zero damping", false) => "unstable",
+            (_, true) => "stable",
+            (_, false) => "unstable",
+        };
+        let failing = c.failing();
+        println!(
+            "{} (Eqs. {}): {verdict}{}; assumptions {} ({})",
+            c.name,
+            c.equations,
+            if failing.is_empty() {
+                String::new()
+            } else {
+                format!(", fails {}", failing.join("; "))
+            },
+            if c.applicable { "hold" } else { "do not hold" },
+            c.assumptions
+        );
+    }
+    Ok(())
+}
+
 fn run(cli: Cli) -> Result<(), String> {
     match cli.study {
+        Study::Point(a) => point_study(&a),
         Study::Gamma(a) => gamma_study(&a),
         Study::Hp(a) => hp_study(&a),
         Study::Fig4(a) => fig4_study(&a),

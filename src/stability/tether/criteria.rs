@@ -225,14 +225,12 @@ pub fn eq43_h_p_limit(h: &HoverTerms) -> f64 {
     -h.h_r * g / (g - 1.0) * h.kk() * h.x_u / (h.pz() + h.h_r * h.x_q)
 }
 
-/// All four criteria for one configuration.
+/// All four criteria for one configuration. The zero-damping criterion is evaluated on the
+/// machine without its rotor damping; it counts as applicable only when that damping is zero.
 pub fn all(h: &HoverTerms) -> [Criterion; 4] {
-    [
-        zero_damping(&h.undamped()),
-        rotor_damping(h),
-        small_xu(h),
-        long_cable(h),
-    ]
+    let mut undamped = zero_damping(&h.undamped());
+    undamped.applicable = zero_damping(h).applicable;
+    [undamped, rotor_damping(h), small_xu(h), long_cable(h)]
 }
 
 #[cfg(test)]
