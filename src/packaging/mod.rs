@@ -34,8 +34,8 @@ pub const ROTORCRAFT_DOC: &str = "<p>Linear longitudinal model of a rotorcraft (
     hovering in still air on a straight, inextensible tether (seed 001, Eq. 24): degrees of \
     freedom pitch theta and cable angle alpha_c, inputs the collective and tailplane perturbations. \
     Earth axes x horizontal, z up; theta turns the body clockwise in the x-z plane (thrust towards \
-    +x); alpha_c is the cable angle above +x, 90 deg in equilibrium, so a positive perturbation \
-    swings the machine towards -x (Eq. 7). Rotor derivatives x_u, z_w, x_q, z_theta0 from blade-element / \
+    +x); the cable angle is measured above +x, 90 deg in equilibrium, and the output alpha_c is \
+    its perturbation: positive swings the machine towards -x (Eq. 7). Rotor derivatives x_u, z_w, x_q, z_theta0 from blade-element / \
     momentum theory (Bramwell), the attachment point trims hover: l_p = l_r Gamma/(Gamma - 1). \
     Lengths in rotor radii. Inputs are held over a communication step; delta_F_c depends on them \
     directly. See docs/rotorcraft.md in the source repository.</p>";
