@@ -172,3 +172,39 @@ pub fn polynomial_from_roots(roots: &[Complex<f64>]) -> Vec<f64> {
     }
     p.into_iter().map(|c| c.re).collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn polynomial_roots_of_a_known_quartic_and_the_undamped_case() {
+        // (λ − 1)(λ + 2)(λ² + 1) = λ⁴ + λ³ − λ² + λ − 2.
+        let mut r = polynomial_roots(&[1.0, 1.0, -1.0, 1.0, -2.0]).unwrap();
+        r.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+        let want = [
+            Complex::new(-2.0, 0.0),
+            Complex::new(0.0, -1.0),
+            Complex::new(0.0, 1.0),
+            Complex::new(1.0, 0.0),
+        ];
+        for (x, y) in r.iter().zip(&want) {
+            assert!((x - y).norm() < 1e-12, "{r:?}");
+        }
+        // Two imaginary pairs (a biquadratic, as without damping): ±i, ±2i.
+        let r = polynomial_roots(&[1.0, 0.0, 5.0, 0.0, 4.0]).unwrap();
+        assert!(r.iter().all(|z| z.re.abs() < 1e-12));
+        let mut mods: Vec<f64> = r.iter().map(|z| z.im.abs()).collect();
+        mods.sort_by(f64::total_cmp);
+        assert!(
+            (mods[0] - 1.0).abs() < 1e-12 && (mods[3] - 2.0).abs() < 1e-12,
+            "{r:?}"
+        );
+        assert!(polynomial_roots(&[0.0, 1.0]).is_err());
+        // And back: the roots rebuild the coefficients.
+        let back = polynomial_from_roots(&want);
+        for (c, w) in back.iter().zip([1.0, 1.0, -1.0, 1.0, -2.0]) {
+            assert!((c - w).abs() < 1e-12, "{back:?}");
+        }
+    }
+}
