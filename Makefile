@@ -9,6 +9,10 @@ FMU := out/IcedSection.fmu
 TOWER_FMU := out/SupportTower.fmu
 WIND_FMU := out/WindSource.fmu
 SPAN_FMU := out/CableSpan.fmu
+ROTORCRAFT_FMU := out/TetheredRotorcraft.fmu
+# Where the tests find the packaged FMUs.
+FMU_PATHS := ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) \
+    CABLESPAN_FMU=$(abspath $(SPAN_FMU)) ROTORCRAFT_FMU=$(abspath $(ROTORCRAFT_FMU))
 
 .PHONY: setup fmu run cosim span-study test test-rust test-python lint bench clean
 
@@ -17,7 +21,7 @@ setup:
 
 fmu: setup
 	$(CARGO) build --release -p icedsection-fmu -p icedsection-span-fmu -p icedsection-tower-fmu \
-	    -p icedsection-wind-fmu
+	    -p icedsection-wind-fmu -p icedsection-rotorcraft-fmu
 	$(CARGO) run --release --quiet --bin fmu-pack -- package section \
 	    --lib target/release/libicedsection_fmu.so --out $(FMU)
 	$(CARGO) run --release --quiet --bin fmu-pack -- package span \
@@ -26,6 +30,8 @@ fmu: setup
 	    --lib target/release/libicedsection_tower_fmu.so --out $(TOWER_FMU)
 	$(CARGO) run --release --quiet --bin fmu-pack -- package wind \
 	    --lib target/release/libicedsection_wind_fmu.so --out $(WIND_FMU)
+	$(CARGO) run --release --quiet --bin fmu-pack -- package rotorcraft \
+	    --lib target/release/libicedsection_rotorcraft_fmu.so --out $(ROTORCRAFT_FMU)
 
 run: fmu
 	$(PY) scripts/simulate_default.py $(FMU) out
@@ -43,12 +49,10 @@ lint: setup
 	$(CARGO) clippy --workspace --all-targets --release -- -D warnings
 
 test-rust: fmu
-	ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) \
-	    CABLESPAN_FMU=$(abspath $(SPAN_FMU)) $(CARGO) test --workspace --release
+	$(FMU_PATHS) $(CARGO) test --workspace --release
 
 test-python: fmu
-	ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) \
-	    CABLESPAN_FMU=$(abspath $(SPAN_FMU)) $(PY) -m pytest -q tests/python
+	$(FMU_PATHS) $(PY) -m pytest -q tests/python
 
 test: lint test-rust test-python
 

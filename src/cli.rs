@@ -1,11 +1,15 @@
-//! What every command-line tool of this crate shares: one clear error line and a non-zero exit
-//! code on bad input or failure, never a backtrace.
+//! What the command-line tools (`gallop-stability`, `tether-stability`) share: `main` with one
+//! clear error line and a non-zero exit code for bad input (also for an unexpected panic), and
+//! the `START:STOP:COUNT` range syntax.
 
 use std::process::ExitCode;
 
-/// Parses the command line into `C` and runs `run`: exit 0 on success, 2 on bad arguments (the
-/// first line of clap's message), 1 with `error: <first line>` when `run` fails or panics.
-pub fn main_with<C: clap::Parser>(run: impl FnOnce(C) -> Result<(), String>) -> ExitCode {
+use clap::Parser;
+
+/// Parses the command line into `C` and runs `run`: clap errors print their first line and exit
+/// with 2, errors from `run` print `error: <first line>` and exit with 1, help/version exit 0.
+pub fn main_with<C: Parser>(run: fn(C) -> Result<(), String>) -> ExitCode {
+    // Any unexpected panic still ends with one line and a non-zero code, no backtrace.
     std::panic::set_hook(Box::new(|info| {
         let msg = info
             .payload()
@@ -40,6 +44,65 @@ pub fn main_with<C: clap::Parser>(run: impl FnOnce(C) -> Result<(), String>) -> 
         Err(e) => {
             eprintln!("error: {}", e.lines().next().unwrap_or(&e));
             ExitCode::from(1)
+        }
+    }
+}
+
+/// Parses `START:STOP:COUNT` (COUNT evenly spaced values, both ends included) given to option
+/// `option` (named in the errors).
+pub fn parse_range(option: &str, s: &str) -> Result<Vec<f64>, String> {
+    let parts: Vec<&str> = s.split(':').collect();
+    if parts.len() != 3 {
+        return Err(format!(
+            "{option} '{s}' must be START:STOP:COUNT, e.g. 2:30:15"
+        ));
+    }
+    let number = |p: &str| {
+        p.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| format!("{option}: '{p}' is not a number"))
+    };
+    let (start, stop) = (number(parts[0])?, number(parts[1])?);
+    let count: usize = parts[2]
+        .trim()
+        .parse()
+        .map_err(|_| format!("{option}: count '{}' is not a whole number", parts[2]))?;
+    if count == 0 {
+        return Err(format!("{option} '{s}' has no points (COUNT = 0)"));
+    }
+    if count > 1 && stop < start {
+        return Err(format!(
+            "{option} '{s}' is empty: STOP is smaller than START"
+        ));
+    }
+    Ok(if count == 1 {
+        vec![start]
+    } else {
+        (0..count)
+            .map(|i| start + (stop - start) * i as f64 / (count - 1) as f64)
+            .collect()
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::parse_range;
+
+    #[test]
+    fn ranges_and_their_errors() {
+        assert_eq!(parse_range("--r", "1:2:3").unwrap(), vec![1.0, 1.5, 2.0]);
+        assert_eq!(parse_range("--r", "-1:-1:1").unwrap(), vec![-1.0]);
+        for (bad, what) in [
+            ("1:2", "START:STOP:COUNT"),
+            ("a:2:3", "'a' is not a number"),
+            ("1:2:x", "count 'x'"),
+            ("1:2:0", "COUNT = 0"),
+            ("2:1:3", "STOP is smaller"),
+        ] {
+            let e = parse_range("--r", bad).unwrap_err();
+            assert!(e.starts_with("--r") && e.contains(what), "{e}");
         }
     }
 }

@@ -12,6 +12,7 @@ pub mod fmi2;
 pub mod packaging;
 pub mod physics;
 pub mod plotting;
+pub mod rotorcraft;
 pub mod section;
 pub mod solver;
 pub mod span;

@@ -48,6 +48,24 @@ pub fn write_figure(
         .map_err(|e| format!("{}: {e}", svg.display()))
 }
 
+/// The framed series legend used by every plot of this crate.
+pub fn draw_legend<'a, DB: DrawingBackend + 'a, CT: plotters::coord::CoordTranslate>(
+    chart: &mut ChartContext<'a, DB, CT>,
+    position: SeriesLabelPosition,
+) -> Result<(), String>
+where
+    DB::ErrorType: 'static,
+{
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK)
+        .label_font((FONT, 14))
+        .position(position)
+        .draw()
+        .map_err(plot_error)
+}
+
 /// A plotters error as a message.
 pub fn plot_error<E: std::fmt::Display>(e: E) -> String {
     format!("plot: {e}")

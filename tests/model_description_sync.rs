@@ -52,4 +52,9 @@ fn documented_variable_tables_are_up_to_date() {
     );
     assert_doc_table("docs/wind.md", "wind", &icedsection::wind::variables::INFO);
     assert_doc_table("docs/span.md", "span", &icedsection::span::variables::INFO);
+    assert_doc_table(
+        "docs/rotorcraft.md",
+        "rotorcraft",
+        &icedsection::rotorcraft::variables::INFO,
+    );
 }

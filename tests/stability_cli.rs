@@ -7,6 +7,7 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use common::cli::run_ok;
+
 use icedsection::stability::sweep::CSV_COLUMNS;
 
 fn bin() -> Command {

@@ -4,13 +4,13 @@
 
 pub mod api;
 pub mod bytes;
+pub mod clock;
 pub mod data_file;
 pub mod hold;
 pub mod instance;
 pub mod model;
 #[cfg(test)]
 pub mod state_tests;
-pub mod stepping;
 pub mod uri;
 
 pub use model::{

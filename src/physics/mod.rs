@@ -1,12 +1,15 @@
-//! Physics core: the quasi-steady 3DOF iced-section model (seed 000, Eqs. 1–13) and the iced
-//! cable span built on it (seed 002, [`span`]).
-//! Free of FMI types: the FMU, the stability analysis and the tests all call these functions.
+//! Physics core: the quasi-steady 3DOF iced-section model (seed 000, Eqs. 1–13), the iced cable
+//! span built on it (seed 002, [`span`]), the tethered rotorcraft (seed 001, Eqs. 1–24,
+//! [`rotorcraft`]) and the standard atmosphere ([`atmosphere`]). Free of FMI types: the FMUs, the
+//! stability analyses and the tests all call these functions.
 
 pub mod aero_table;
 pub mod aerodynamics;
+pub mod atmosphere;
 pub mod dynamics;
 pub mod params;
 pub mod quadrature;
+pub mod rotorcraft;
 pub mod span;
 
 pub use aero_table::{AeroTable, CoeffSample, TableError};

@@ -7,10 +7,10 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
+use crate::fmi2::clock::Clock;
 use crate::fmi2::data_file::DataFile;
 use crate::fmi2::hold::FirstOrderHold;
-use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
-use crate::fmi2::stepping::Clock;
+use crate::fmi2::model::{check_finite, variable_name, Model, ModelError, ModelInfo, StepError};
 use crate::physics::{
     evaluate_with_support, mechanical_energy_with_support, state_derivative_with_support,
     support_reaction, AeroTable, SectionParams, State, Support, Wind,
@@ -43,7 +43,7 @@ pub struct SectionModel {
     clock: Clock,
     state: State,
     solver: Dopri5,
-    initialized: bool,
+    max_steps: i32,
     outputs: Outputs,
 }
 
@@ -118,22 +118,9 @@ fn wrap_angle(a: f64) -> f64 {
     (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
 }
 
-fn finite(name: &str, v: f64) -> Result<f64, ModelError> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(ModelError(format!(
-            "{name} = {v} is invalid: must be finite"
-        )))
-    }
-}
-
 impl SectionModel {
     fn var_name(vr: u32) -> &'static str {
-        variables::VARIABLES
-            .iter()
-            .find(|v| v.vr == vr)
-            .map_or("?", |v| v.name)
+        variable_name(variables::VARIABLES, vr)
     }
 
     /// Loads the table if the parameter changed since the last load.
@@ -179,7 +166,7 @@ impl SectionModel {
     /// Setting a start value before initialisation also sets the current state.
     fn set_initial(&mut self, i: usize, v: f64) {
         self.initial[i] = v;
-        if !self.initialized {
+        if !self.clock.initialized {
             self.state[i] = v;
         }
     }
@@ -224,7 +211,7 @@ impl SectionModel {
     }
 
     /// Model-state format version (bump on any layout change).
-    const STATE_VERSION: u32 = 2;
+    const STATE_VERSION: u32 = 3;
 }
 
 impl Model for SectionModel {
@@ -245,10 +232,10 @@ impl Model for SectionModel {
             },
             support: FirstOrderHold::default(),
             table: CoefficientTable::default(),
-            clock: Clock::new(DEFAULT_REL_TOL, DEFAULT_MAX_STEPS),
+            clock: Clock::new(DEFAULT_REL_TOL),
             state: [0.0; 6],
             solver: Dopri5::new(DEFAULT_REL_TOL, [0.0; 6]),
-            initialized: false,
+            max_steps: DEFAULT_MAX_STEPS,
             outputs: Outputs::default(),
         }
     }
@@ -302,16 +289,16 @@ impl Model for SectionModel {
                 }
                 self.wind.speed = v;
             }
-            vr::PSI => self.wind.psi = finite(name, v)?,
-            vr::PHI => self.wind.phi = finite(name, v)?,
+            vr::PSI => self.wind.psi = check_finite(name, v)?,
+            vr::PHI => self.wind.phi = check_finite(name, v)?,
             vr::X_S..=vr::OMEGA_S => {
-                let v = finite(name, v)?;
+                let v = check_finite(name, v)?;
                 match r {
                     vr::X_S..=vr::THETA_S => self.support.set_value((r - vr::X_S) as usize, v),
                     _ => self.support.set_rate((r - vr::VX_S) as usize, v),
                 }
             }
-            vr::X0..=vr::OMEGA0 => self.set_initial((r - vr::X0) as usize, finite(name, v)?),
+            vr::X0..=vr::OMEGA0 => self.set_initial((r - vr::X0) as usize, check_finite(name, v)?),
             vr::REL_TOL => self.clock.rel_tol = check_rel_tol(v)?,
             _ => {
                 let mut p = self.params;
@@ -341,7 +328,7 @@ impl Model for SectionModel {
 
     fn get_integer(&self, r: u32) -> Result<i32, ModelError> {
         match r {
-            vr::MAX_STEPS => Ok(self.clock.max_steps),
+            vr::MAX_STEPS => Ok(self.max_steps),
             _ => Err(format!("no Integer variable with value reference {r}").into()),
         }
     }
@@ -349,7 +336,7 @@ impl Model for SectionModel {
     fn set_integer(&mut self, r: u32, v: i32) -> Result<(), ModelError> {
         match r {
             vr::MAX_STEPS if v >= 1 => {
-                self.clock.max_steps = v;
+                self.max_steps = v;
                 Ok(())
             }
             vr::MAX_STEPS => Err(format!("max_steps = {v} is invalid: must be >= 1").into()),
@@ -396,7 +383,7 @@ impl Model for SectionModel {
     }
 
     fn update_outputs(&mut self) -> Result<(), ModelError> {
-        if !self.initialized {
+        if !self.clock.initialized {
             self.params
                 .validate()
                 .map_err(|e| ModelError(e.to_string()))?;
@@ -422,7 +409,7 @@ impl Model for SectionModel {
         }
         self.clock.time = self.clock.start_time;
         self.solver = Dopri5::new(self.clock.rtol(), self.atol());
-        self.initialized = true;
+        self.clock.initialized = true;
         self.compute_outputs()?;
         events.push(self.clock.describe());
         Ok(events)
@@ -436,15 +423,20 @@ impl Model for SectionModel {
         let table = self.table.data().map_err(|e| StepError::Error(e.0))?;
         let (p, wind, t0) = (self.params, self.wind, self.clock.time);
         let support = self.support;
-        self.clock
-            .do_step(&mut self.solver, &mut self.state, t, h, |ts, s| {
+        self.clock.do_step(
+            &mut self.solver,
+            self.max_steps as usize,
+            &mut self.state,
+            (t, h),
+            |ts, s| {
                 let hold = support.at(ts - t0);
                 let support = Support {
                     displacement: hold,
                     velocity: support.rate,
                 };
                 state_derivative_with_support(&p, table, &wind, &support, s)
-            })?;
+            },
+        )?;
         self.support.advance(self.clock.time - t0);
         self.compute_outputs().map_err(|e| StepError::Discard(e.0))
     }
@@ -459,11 +451,11 @@ impl Model for SectionModel {
         w.f64(self.wind.speed).f64(self.wind.psi).f64(self.wind.phi);
         self.support.write(&mut w);
         self.table.write(&mut w);
-        self.clock.write(&mut w);
+        w.u32(self.max_steps as u32);
         for v in self.state {
             w.f64(v);
         }
-        w.f64(self.solver.h_next).bool(self.initialized);
+        self.clock.write(&mut w, self.solver.h_next);
         w.bytes
     }
 
@@ -482,14 +474,14 @@ impl Model for SectionModel {
         };
         m.support = FirstOrderHold::read(&mut r, "support motion")?;
         m.table = CoefficientTable::read(&mut r)?;
-        m.clock = Clock::read(&mut r)?;
+        m.max_steps = i32::try_from(r.u32("max_steps")?).map_err(|_| "max_steps out of range")?;
         for v in m.state.iter_mut() {
             *v = r.f64("state")?;
         }
-        let h_next = r.f64("solver step")?;
-        m.initialized = r.bool("initialized")?;
+        let (clock, h_next) = Clock::read(&mut r)?;
+        m.clock = clock;
         r.finish()?;
-        if m.initialized && !m.table.is_loaded() {
+        if m.clock.initialized && !m.table.is_loaded() {
             return Err("serialized state of an initialised model has no coefficient table".into());
         }
         if m.state.iter().chain(&m.initial).any(|v| !v.is_finite()) {

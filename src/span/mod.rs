@@ -7,9 +7,9 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
+use crate::fmi2::clock::Clock;
 use crate::fmi2::hold::FirstOrderHold;
 use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
-use crate::fmi2::stepping::Clock;
 use crate::physics::span::{
     EndMotion, SpanParams, SpanSystem, IN_PLANE, MAX_MODES, OUT_OF_PLANE, TWIST,
 };
@@ -47,7 +47,7 @@ pub struct SpanModel {
     /// (q, p): modal amplitudes and generalised momenta.
     state: Vec<f64>,
     solver: Dopri5<Vec<f64>>,
-    initialized: bool,
+    max_steps: i32,
     outputs: Outputs,
 }
 
@@ -252,10 +252,10 @@ impl Model for SpanModel {
             ends: FirstOrderHold::default(),
             table: CoefficientTable::default(),
             system: None,
-            clock: Clock::new(DEFAULT_REL_TOL, DEFAULT_MAX_STEPS),
+            clock: Clock::new(DEFAULT_REL_TOL),
             state: Vec::new(),
             solver: Dopri5::new(DEFAULT_REL_TOL, Vec::new()),
-            initialized: false,
+            max_steps: DEFAULT_MAX_STEPS,
             outputs: Outputs::default(),
         }
     }
@@ -386,7 +386,7 @@ impl Model for SpanModel {
         match r {
             vr::N_IN..=vr::N_TWIST => Ok(p.modes[(r - vr::N_IN) as usize] as i32),
             vr::N_GAUSS => Ok(p.gauss_points as i32),
-            vr::MAX_STEPS => Ok(self.clock.max_steps),
+            vr::MAX_STEPS => Ok(self.max_steps),
             _ => Err(format!("no Integer variable with value reference {r}").into()),
         }
     }
@@ -407,7 +407,7 @@ impl Model for SpanModel {
                 self.params.modes[(r - vr::N_IN) as usize] = in_range(0, MAX_MODES as i32)?
             }
             vr::N_GAUSS => self.params.gauss_points = in_range(0, 400)?,
-            vr::MAX_STEPS => self.clock.max_steps = in_range(1, i32::MAX)? as i32,
+            vr::MAX_STEPS => self.max_steps = in_range(1, i32::MAX)? as i32,
             _ => return Err(format!("no Integer variable with value reference {r}").into()),
         }
         Ok(())
@@ -452,7 +452,7 @@ impl Model for SpanModel {
     }
 
     fn update_outputs(&mut self) -> Result<(), ModelError> {
-        if !self.initialized {
+        if !self.clock.initialized {
             self.table.ensure(self.resources.as_deref())?;
             let system = self.ensure_system()?;
             self.state = self.initial_state(&system).0;
@@ -472,7 +472,7 @@ impl Model for SpanModel {
         self.state = state;
         self.clock.time = self.clock.start_time;
         self.solver = Dopri5::new(self.clock.rtol(), self.atol(&system));
-        self.initialized = true;
+        self.clock.initialized = true;
         self.compute_outputs()?;
         let f: Vec<String> = system
             .frequencies
@@ -504,9 +504,9 @@ impl Model for SpanModel {
         let (wind, t0, ends) = (self.wind, self.clock.time, self.ends);
         self.clock.do_step(
             &mut self.solver,
+            self.max_steps as usize,
             &mut self.state,
-            t,
-            h,
+            (t, h),
             |ts, s: &Vec<f64>| system.derivative(table, &wind, &end_motion(&ends, ts - t0), s),
         )?;
         self.ends.advance(self.clock.time - t0);
@@ -523,12 +523,12 @@ impl Model for SpanModel {
         w.f64(self.wind.speed).f64(self.wind.psi).f64(self.wind.phi);
         self.ends.write(&mut w);
         self.table.write(&mut w);
-        self.clock.write(&mut w);
+        w.u32(self.max_steps as u32);
         w.u32(self.state.len() as u32);
         for v in &self.state {
             w.f64(*v);
         }
-        w.f64(self.solver.h_next).bool(self.initialized);
+        self.clock.write(&mut w, self.solver.h_next);
         w.bytes
     }
 
@@ -547,19 +547,19 @@ impl Model for SpanModel {
         };
         m.ends = FirstOrderHold::read(&mut r, "end motion")?;
         m.table = CoefficientTable::read(&mut r)?;
-        m.clock = Clock::read(&mut r)?;
+        m.max_steps = i32::try_from(r.u32("max_steps")?).map_err(|_| "max_steps out of range")?;
         let len = r.u32("state length")? as usize;
         m.state = (0..len).map(|_| r.f64("state")).collect::<Result<_, _>>()?;
-        let h_next = r.f64("solver step")?;
-        m.initialized = r.bool("initialized")?;
+        let (clock, h_next) = Clock::read(&mut r)?;
+        m.clock = clock;
         r.finish()?;
-        if m.initialized && !m.table.is_loaded() {
+        if m.clock.initialized && !m.table.is_loaded() {
             return Err("serialized state of an initialised model has no coefficient table".into());
         }
         if m.state.iter().any(|v| !v.is_finite()) {
             return Err("serialized state contains non-finite values".into());
         }
-        if m.initialized || !m.state.is_empty() {
+        if m.clock.initialized || !m.state.is_empty() {
             let system = m.ensure_system()?;
             if m.state.len() != system.state_len() {
                 return Err(format!(

@@ -76,6 +76,26 @@ pub fn modes(a: &DMatrix<f64>, scale: f64) -> Result<Vec<Mode>, StabilityError> 
     Ok(m)
 }
 
+/// First-order form of M q̈ + C q̇ + K q = 0 in the time scale τ = s·t, given M⁻¹K and M⁻¹C:
+/// A/s = [[0, I], [−M⁻¹K/s², −M⁻¹C/s]] acting on (q, q̇/s); its eigenvalues are λ/s. Shared by
+/// the section (6×6) and the tethered rotorcraft (4×4).
+pub fn second_order_state_matrix(
+    stiffness: &DMatrix<f64>,
+    damping: &DMatrix<f64>,
+    s: f64,
+) -> DMatrix<f64> {
+    let n = stiffness.nrows();
+    let mut a = DMatrix::zeros(2 * n, 2 * n);
+    for i in 0..n {
+        a[(i, n + i)] = 1.0;
+        for j in 0..n {
+            a[(n + i, j)] = -stiffness[(i, j)] / (s * s);
+            a[(n + i, n + j)] = -damping[(i, j)] / s;
+        }
+    }
+    a
+}
+
 /// Characteristic polynomial det(λI − A) = λⁿ + c₁λⁿ⁻¹ + … + cₙ by Faddeev–LeVerrier:
 /// M₁ = I, c_k = −tr(A M_k)/k, M_{k+1} = A M_k + c_k I. Returns [1, c₁, …, cₙ].
 pub fn characteristic_polynomial(a: &DMatrix<f64>) -> Vec<f64> {
@@ -97,6 +117,48 @@ pub fn characteristic_polynomial(a: &DMatrix<f64>) -> Vec<f64> {
     coeffs
 }
 
+/// Roots of the real polynomial a₀λⁿ + … + aₙ ([a₀, …, aₙ], a₀ ≠ 0) by the Weierstrass
+/// (Durand–Kerner) simultaneous iteration: a fallback for the rare matrices on which the QR
+/// iteration stalls. Converges quadratically to simple roots.
+pub fn polynomial_roots(coeffs: &[f64]) -> Result<Vec<Complex<f64>>, StabilityError> {
+    let n = coeffs.len().saturating_sub(1);
+    if n == 0 || coeffs[0] == 0.0 || coeffs.iter().any(|c| !c.is_finite()) {
+        return Err(StabilityError::Singular(format!(
+            "polynomial {coeffs:?} has no finite leading coefficient"
+        )));
+    }
+    let monic: Vec<f64> = coeffs.iter().map(|c| c / coeffs[0]).collect();
+    // Cauchy's bound on the root moduli.
+    let radius = 1.0 + monic[1..].iter().fold(0.0f64, |m, c| m.max(c.abs()));
+    let eval = |z: Complex<f64>| {
+        monic
+            .iter()
+            .fold(Complex::new(0.0, 0.0), |acc, &c| acc * z + c)
+    };
+    let seed = Complex::new(0.4, 0.9);
+    let mut z: Vec<Complex<f64>> = (0..n).map(|k| seed.powu(k as u32) * radius * 0.5).collect();
+    for _ in 0..2000 {
+        let mut change = 0.0f64;
+        for k in 0..n {
+            let mut denom = Complex::new(1.0, 0.0);
+            for j in 0..n {
+                if j != k {
+                    denom *= z[k] - z[j];
+                }
+            }
+            let step = eval(z[k]) / denom;
+            z[k] -= step;
+            change = change.max(step.norm());
+        }
+        if change <= 1e-15 * radius {
+            return Ok(z);
+        }
+    }
+    Err(StabilityError::Singular(
+        "polynomial root iteration did not converge".into(),
+    ))
+}
+
 /// Characteristic polynomial from the eigenvalues: ∏(λ − λ_i), coefficients [1, c₁, …, cₙ].
 pub fn polynomial_from_roots(roots: &[Complex<f64>]) -> Vec<f64> {
     let mut p = vec![Complex::new(1.0, 0.0)];
@@ -109,4 +171,40 @@ pub fn polynomial_from_roots(roots: &[Complex<f64>]) -> Vec<f64> {
         p = next;
     }
     p.into_iter().map(|c| c.re).collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn polynomial_roots_of_a_known_quartic_and_the_undamped_case() {
+        // (λ − 1)(λ + 2)(λ² + 1) = λ⁴ + λ³ − λ² + λ − 2.
+        let mut r = polynomial_roots(&[1.0, 1.0, -1.0, 1.0, -2.0]).unwrap();
+        r.sort_by(|a, b| a.re.total_cmp(&b.re).then(a.im.total_cmp(&b.im)));
+        let want = [
+            Complex::new(-2.0, 0.0),
+            Complex::new(0.0, -1.0),
+            Complex::new(0.0, 1.0),
+            Complex::new(1.0, 0.0),
+        ];
+        for (x, y) in r.iter().zip(&want) {
+            assert!((x - y).norm() < 1e-12, "{r:?}");
+        }
+        // Two imaginary pairs (a biquadratic, as without damping): ±i, ±2i.
+        let r = polynomial_roots(&[1.0, 0.0, 5.0, 0.0, 4.0]).unwrap();
+        assert!(r.iter().all(|z| z.re.abs() < 1e-12));
+        let mut mods: Vec<f64> = r.iter().map(|z| z.im.abs()).collect();
+        mods.sort_by(f64::total_cmp);
+        assert!(
+            (mods[0] - 1.0).abs() < 1e-12 && (mods[3] - 2.0).abs() < 1e-12,
+            "{r:?}"
+        );
+        assert!(polynomial_roots(&[0.0, 1.0]).is_err());
+        // And back: the roots rebuild the coefficients.
+        let back = polynomial_from_roots(&want);
+        for (c, w) in back.iter().zip([1.0, 1.0, -1.0, 1.0, -2.0]) {
+            assert!((c - w).abs() < 1e-12, "{back:?}");
+        }
+    }
 }

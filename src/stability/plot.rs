@@ -10,7 +10,7 @@ use plotters::prelude::*;
 
 use super::linearise::Criterion;
 use super::sweep::{rows_at_speed, unstable_ranges, SweepRow};
-use crate::plotting::{plot_error as err, write_figure, Figure, FONT};
+use crate::plotting::{draw_legend, plot_error as err, write_figure, Figure, FONT};
 
 /// What to draw.
 pub struct PlotData<'a> {
@@ -311,13 +311,5 @@ where
                 .map(|p| Circle::new(p, 3, grey.stroke_width(1))),
         )
         .map_err(err)?;
-    chart
-        .configure_series_labels()
-        .background_style(WHITE.mix(0.85))
-        .border_style(BLACK)
-        .label_font((FONT, 14))
-        .position(SeriesLabelPosition::LowerRight)
-        .draw()
-        .map_err(err)?;
-    Ok(())
+    draw_legend(&mut chart, SeriesLabelPosition::LowerRight)
 }

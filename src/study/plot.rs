@@ -7,7 +7,7 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use super::CaseResult;
-use crate::plotting::{plot_error as err, write_figure, Figure, FONT};
+use crate::plotting::{draw_legend, plot_error as err, write_figure, Figure, FONT};
 
 /// Curve colours, distinguishable on white.
 const SERIES_COLOURS: [RGBColor; 5] = [
@@ -123,14 +123,7 @@ impl Figure for StudyPlot<'_> {
                     .draw_series(points.iter().map(|p| Circle::new(*p, 3, colour.filled())))
                     .map_err(err)?;
             }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.8))
-                .border_style(BLACK)
-                .label_font((FONT, 14))
-                .position(SeriesLabelPosition::UpperLeft)
-                .draw()
-                .map_err(err)?;
+            draw_legend(&mut chart, SeriesLabelPosition::UpperLeft)?;
         }
         Ok(())
     }

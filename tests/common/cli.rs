@@ -1,5 +1,5 @@
-//! Helpers for the command-line tests: successful runs, scratch folders, and the one-error-line
-//! contract of every CLI of this crate.
+//! Helpers for the command-line tests: successful runs, scratch directories and the "one clear
+//! error line, non-zero exit code" check.
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
@@ -15,7 +15,7 @@ pub fn run_ok(cmd: &mut Command) -> Output {
     out
 }
 
-/// A fresh scratch folder for one test.
+/// An empty scratch directory `<tool>-test-<pid>-<name>` in the system temp directory.
 pub fn tmp_dir(tool: &str, name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("{tool}-test-{}-{name}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
@@ -24,7 +24,7 @@ pub fn tmp_dir(tool: &str, name: &str) -> PathBuf {
 }
 
 /// Runs `cmd` with `args` and checks it failed with exactly one non-empty stderr line starting
-/// with `error:` and no panic; returns that line.
+/// with "error:" and no panic; returns the line.
 pub fn one_error_line(mut cmd: Command, args: &[&str]) -> String {
     let out: Output = cmd.args(args).output().unwrap();
     assert!(!out.status.success(), "{args:?} succeeded");
