@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SupportTower" guid="{9a7c2e51-4b3d-4f6a-8e20-70e5a0b00001}" description="Two-direction (x, y) spring-mass-damper support (tower top) carrying the reaction of a span of cable: the far end of the IcedSection coupling ports" version="0.1.0" generationTool="icedsection 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SupportTower" guid="{9a7c2e51-4b3d-4f6a-8e20-70e5a0b00001}" description="Three-direction (x, y, z) spring-mass-damper support (tower top) carrying the reaction of a span of cable (IcedSection coupling ports) or the end force of a CableSpan" version="0.1.0" generationTool="icedsection 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="SupportTower" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -20,6 +20,9 @@
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
     </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
   </UnitDefinitions>
   <LogCategories>
     <Category name="logEvents" description="Initialisation, table loading, reset and FMU-state events"/>
@@ -36,16 +39,31 @@
     <ScalarVariable name="R_y" valueReference="1" description="Reaction per unit cable length received from the section along y (connect IcedSection.R_y)" causality="input" variability="continuous">
       <Real unit="N/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x" valueReference="10" description="Displacement of the support point along x (connect to IcedSection.x_s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_x" valueReference="2" description="Force applied directly to the support along x, added to span_length * R_x (connect CableSpan.F_A_X or F_B_X)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_y" valueReference="3" description="Force applied directly to the support along y, added to span_length * R_y (connect CableSpan.F_A_Y or F_B_Y)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="F_z" valueReference="4" description="Force applied directly to the support along z (up; connect CableSpan.F_A_Z or F_B_Z, negative: the weight carried)" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x" valueReference="10" description="Displacement of the support point along x (connect to IcedSection.x_s, or CableSpan.X_A or X_B)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y" valueReference="11" description="Displacement of the support point along y (connect to IcedSection.y_s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="y" valueReference="11" description="Displacement of the support point along y (connect to IcedSection.y_s, or CableSpan.Y_A or Y_B)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="vx" valueReference="12" description="Velocity of the support point along x (connect to IcedSection.vx_s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vx" valueReference="12" description="Velocity of the support point along x (connect to IcedSection.vx_s, or CableSpan.vX_A or vX_B)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="vy" valueReference="13" description="Velocity of the support point along y (connect to IcedSection.vy_s)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vy" valueReference="13" description="Velocity of the support point along y (connect to IcedSection.vy_s, or CableSpan.vY_A or vY_B)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="z" valueReference="14" description="Displacement of the support point along z (up; connect to CableSpan.Z_A or Z_B)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vz" valueReference="15" description="Velocity of the support point along z (connect to CableSpan.vZ_A or vZ_B)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="M" valueReference="100" description="Modal mass of the support (tower top) (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
@@ -57,13 +75,19 @@
     <ScalarVariable name="f_y" valueReference="102" description="Natural frequency of the support along y (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="Hz" start="2.0"/>
     </ScalarVariable>
+    <ScalarVariable name="f_z" valueReference="106" description="Natural frequency of the support along z (vertical, &gt; 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="2.0"/>
+    </ScalarVariable>
     <ScalarVariable name="zeta_x" valueReference="103" description="Damping ratio of the support along x (&gt;= 0)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.02"/>
     </ScalarVariable>
     <ScalarVariable name="zeta_y" valueReference="104" description="Damping ratio of the support along y (&gt;= 0)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" start="0.02"/>
     </ScalarVariable>
-    <ScalarVariable name="span_length" valueReference="105" description="Cable length whose reaction the support carries: force = span_length * R (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="zeta_z" valueReference="107" description="Damping ratio of the support along z (&gt;= 0)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.02"/>
+    </ScalarVariable>
+    <ScalarVariable name="span_length" valueReference="105" description="Cable length whose reaction the support carries: force = span_length * R + F (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="x0" valueReference="110" description="Initial x" causality="parameter" variability="fixed" initial="exact">
@@ -78,22 +102,32 @@
     <ScalarVariable name="vy0" valueReference="113" description="Initial dy/dt" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
+    <ScalarVariable name="z0" valueReference="114" description="Initial z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vz0" valueReference="115" description="Initial dz/dt" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
     <ScalarVariable name="rel_tol" valueReference="120" description="Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-8"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="3" dependencies=""/>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
       <Unknown index="6" dependencies=""/>
+      <Unknown index="7" dependencies=""/>
+      <Unknown index="8" dependencies=""/>
+      <Unknown index="9" dependencies=""/>
+      <Unknown index="10" dependencies=""/>
+      <Unknown index="11" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="3"/>
-      <Unknown index="4"/>
-      <Unknown index="5"/>
       <Unknown index="6"/>
+      <Unknown index="7"/>
+      <Unknown index="8"/>
+      <Unknown index="9"/>
+      <Unknown index="10"/>
+      <Unknown index="11"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -21,24 +21,24 @@ fn committed_model_descriptions_are_up_to_date() {
 }
 
 #[test]
-fn readme_variable_table_is_up_to_date() {
+fn readme_variable_tables_are_up_to_date() {
     use icedsection::packaging::documentation::variables_markdown;
     let readme =
         std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
-    let (begin, end) = (
-        "<!-- variables:section:begin -->\n",
-        "<!-- variables:section:end -->",
-    );
-    let start = readme
-        .find(begin)
-        .expect("README.md has no variables:section:begin marker");
-    let stop = readme
-        .find(end)
-        .expect("README.md has no variables:section:end marker");
-    let block = &readme[start + begin.len()..stop];
-    let kind = &icedsection::packaging::fmu_kinds()[0];
-    assert!(
-        block == variables_markdown(kind.info),
-        "README.md variable table is stale: replace it with `cargo run --bin fmu-pack -- variables-md section`"
-    );
+    for key in ["section", "tower"] {
+        let begin = format!("<!-- variables:{key}:begin -->\n");
+        let end = format!("<!-- variables:{key}:end -->");
+        let start = readme
+            .find(&begin)
+            .unwrap_or_else(|| panic!("README.md has no {begin:?} marker"));
+        let stop = readme
+            .find(&end)
+            .unwrap_or_else(|| panic!("README.md has no {end:?} marker"));
+        let block = &readme[start + begin.len()..stop];
+        let kind = fmu_kinds().into_iter().find(|k| k.key == key).unwrap();
+        assert!(
+            block == variables_markdown(kind.info),
+            "README.md variable table {key} is stale: replace it with `cargo run --bin fmu-pack -- variables-md {key}`"
+        );
+    }
 }

@@ -24,11 +24,14 @@ pub struct FmuKind {
 
 pub const SECTION_DOC: &str = include_str!("section_doc.html");
 pub const WIND_DOC: &str = include_str!("wind_doc.html");
-pub const TOWER_DOC: &str = "<p>Two uncoupled spring-mass-damper oscillators (x, y) for the point \
-    that carries a span of cable: M x'' + 2 zeta M omega x' + M omega^2 x = span_length * R_x. Wire \
-    IcedSection.R_x/R_y to R_x/R_y and x, y, vx, vy back to IcedSection.x_s, y_s, vx_s, vy_s. \
-    Inputs are held constant over a communication step; outputs are states (no direct \
-    feedthrough, so the loop has no algebraic dependency).</p>";
+pub const TOWER_DOC: &str = "<p>Three uncoupled spring-mass-damper oscillators (x, y, z up) for \
+    the point that carries a span of cable: M x'' + 2 zeta M omega x' + M omega^2 x = span_length * \
+    R_x + F_x (likewise y; z has only F_z). With the section: wire IcedSection.R_x/R_y to R_x/R_y \
+    and x, y, vx, vy back to IcedSection.x_s, y_s, vx_s, vy_s. With the span: wire \
+    CableSpan.F_A_X/Y/Z to F_x/F_y/F_z and x, y, z, vx, vy, vz back to X_A, Y_A, Z_A, vX_A, vY_A, \
+    vZ_A (likewise end B); the tower then also carries half the span's weight (static deflection \
+    F_z/(M omega_z^2)). Inputs are held constant over a communication step; outputs are states (no \
+    direct feedthrough, so the loop has no algebraic dependency).</p>";
 
 pub const SPAN_DOC: &str = "<p>An inclined, shallow, elastic iced cable span between two \
     supports A and B (seed 002 rebuilt from Irvine & Caughey 1974 and Luongo, Zulli & Piccardo \

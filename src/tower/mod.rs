@@ -1,7 +1,14 @@
-//! A support (tower top) for co-simulation with the section FMU: two uncoupled single-DOF
-//! oscillators M ẍ + 2ζMω ẋ + Mω² x = L_span R_x (and likewise in y), where R is the reaction
-//! per unit length the section transmits through its springs (its outputs R_x, R_y). Inputs are
-//! held constant over a communication step.
+//! A support (tower top) for co-simulation with the section or the span FMU: three uncoupled
+//! single-DOF oscillators
+//! ```text
+//! M ẍ + 2ζ_x M ω_x ẋ + M ω_x² x = L_span R_x + F_x      (likewise y)
+//! M z̈ + 2ζ_z M ω_z ż + M ω_z² z = F_z                    (z up)
+//! ```
+//! where R is the reaction per unit length the section transmits through its springs (its outputs
+//! R_x, R_y) and F a force applied directly (a span's end force F_A_*, F_B_*). Inputs are held
+//! constant over a communication step. The horizontal pair (x, y) and the vertical direction z
+//! are integrated by separate error-controlled solvers, so x and y do not depend on z in any bit
+//! (with F = 0 the two-direction support of state version 1 is reproduced exactly).
 
 pub mod variables;
 
@@ -16,8 +23,10 @@ use variables::vr;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TowerParams {
     pub mass: f64,
-    pub frequency: [f64; 2],
-    pub damping_ratio: [f64; 2],
+    /// Natural frequencies along x, y, z [Hz].
+    pub frequency: [f64; 3],
+    /// Damping ratios along x, y, z.
+    pub damping_ratio: [f64; 3],
     pub span_length: f64,
 }
 
@@ -27,6 +36,7 @@ impl TowerParams {
             ("M", self.mass),
             ("f_x", self.frequency[0]),
             ("f_y", self.frequency[1]),
+            ("f_z", self.frequency[2]),
             ("span_length", self.span_length),
         ] {
             if !(v.is_finite() && v > 0.0) {
@@ -36,6 +46,7 @@ impl TowerParams {
         for (name, v) in [
             ("zeta_x", self.damping_ratio[0]),
             ("zeta_y", self.damping_ratio[1]),
+            ("zeta_z", self.damping_ratio[2]),
         ] {
             if !(v.is_finite() && v >= 0.0) {
                 return Err(format!("{name} = {v} is invalid: must be finite and >= 0").into());
@@ -44,16 +55,30 @@ impl TowerParams {
         Ok(())
     }
 
-    /// ṡ for s = (x, y, ẋ, ẏ) under the constant reaction `r` per unit length.
-    pub fn derivative(&self, s: &[f64; 4], r: [f64; 2]) -> [f64; 4] {
+    /// Acceleration along direction `i` (0 = x, 1 = y, 2 = z) at displacement `u`, velocity `v`
+    /// under the total force `force` [N].
+    fn acceleration(&self, i: usize, u: f64, v: f64, force: f64) -> f64 {
+        let w = TAU * self.frequency[i];
+        force / self.mass - 2.0 * self.damping_ratio[i] * w * v - w * w * u
+    }
+
+    /// Total horizontal force [N]: span_length · R + F along x and y.
+    pub fn horizontal_force(&self, r: [f64; 2], f: [f64; 3]) -> [f64; 2] {
+        [0, 1].map(|i| self.span_length * r[i] + f[i])
+    }
+
+    /// ṡ for s = (x, y, ẋ, ẏ) under the constant horizontal force `force` [N].
+    pub fn derivative(&self, s: &[f64; 4], force: [f64; 2]) -> [f64; 4] {
         let mut ds = [s[2], s[3], 0.0, 0.0];
         for i in 0..2 {
-            let w = TAU * self.frequency[i];
-            ds[2 + i] = self.span_length * r[i] / self.mass
-                - 2.0 * self.damping_ratio[i] * w * s[2 + i]
-                - w * w * s[i];
+            ds[2 + i] = self.acceleration(i, s[i], s[2 + i], force[i]);
         }
         ds
+    }
+
+    /// ṡ for s = (z, ż) under the constant vertical force `force` [N].
+    pub fn derivative_z(&self, s: &[f64; 2], force: f64) -> [f64; 2] {
+        [s[1], self.acceleration(2, s[0], s[1], force)]
     }
 }
 
@@ -61,18 +86,26 @@ impl TowerParams {
 pub struct TowerModel {
     params: TowerParams,
     reaction: [f64; 2],
+    /// Direct force inputs F_x, F_y, F_z [N].
+    force: [f64; 3],
+    /// Initial and current (x, y, ẋ, ẏ).
     initial: [f64; 4],
     state: [f64; 4],
+    /// Initial and current (z, ż).
+    initial_z: [f64; 2],
+    state_z: [f64; 2],
     rel_tol: f64,
     tolerance_from_master: Option<f64>,
     start_time: f64,
     time: f64,
     solver: Dopri5<[f64; 4]>,
+    solver_z: Dopri5<[f64; 2]>,
     initialized: bool,
 }
 
 impl TowerModel {
-    const STATE_VERSION: u32 = 1;
+    /// 2: the z direction and the force inputs F_x, F_y, F_z (appended to the version 1 layout).
+    const STATE_VERSION: u32 = 2;
 
     fn rtol(&self) -> f64 {
         self.tolerance_from_master.unwrap_or(self.rel_tol)
@@ -83,6 +116,13 @@ impl TowerModel {
         let w = TAU * self.params.frequency[0].max(self.params.frequency[1]);
         let a = 1e-6 * rtol;
         Dopri5::new(rtol, [a, a, a * w, a * w])
+    }
+
+    fn new_solver_z(&self) -> Dopri5<[f64; 2]> {
+        let rtol = self.rtol();
+        let w = TAU * self.params.frequency[2];
+        let a = 1e-6 * rtol;
+        Dopri5::new(rtol, [a, a * w])
     }
 }
 
@@ -103,18 +143,22 @@ impl Model for TowerModel {
         Self {
             params: TowerParams {
                 mass: 500.0,
-                frequency: [2.0, 2.0],
-                damping_ratio: [0.02, 0.02],
+                frequency: [2.0, 2.0, 2.0],
+                damping_ratio: [0.02, 0.02, 0.02],
                 span_length: 100.0,
             },
             reaction: [0.0; 2],
+            force: [0.0; 3],
             initial: [0.0; 4],
             state: [0.0; 4],
+            initial_z: [0.0; 2],
+            state_z: [0.0; 2],
             rel_tol: 1e-8,
             tolerance_from_master: None,
             start_time: 0.0,
             time: 0.0,
             solver: Dopri5::new(1e-8, [0.0; 4]),
+            solver_z: Dopri5::new(1e-8, [0.0; 2]),
             initialized: false,
         }
     }
@@ -123,12 +167,17 @@ impl Model for TowerModel {
         let p = &self.params;
         Ok(match r {
             vr::R_X | vr::R_Y => self.reaction[(r - vr::R_X) as usize],
+            vr::FORCE_X..=vr::FORCE_Z => self.force[(r - vr::FORCE_X) as usize],
             vr::X..=vr::VY => self.state[(r - vr::X) as usize],
+            vr::Z | vr::VZ => self.state_z[(r - vr::Z) as usize],
             vr::MASS => p.mass,
             vr::F_X | vr::F_Y => p.frequency[(r - vr::F_X) as usize],
+            vr::F_Z => p.frequency[2],
             vr::ZETA_X | vr::ZETA_Y => p.damping_ratio[(r - vr::ZETA_X) as usize],
+            vr::ZETA_Z => p.damping_ratio[2],
             vr::SPAN => p.span_length,
             vr::X0..=vr::VY0 => self.initial[(r - vr::X0) as usize],
+            vr::Z0 | vr::VZ0 => self.initial_z[(r - vr::Z0) as usize],
             vr::REL_TOL => self.rel_tol,
             _ => return Err(format!("no Real variable with value reference {r}").into()),
         })
@@ -141,11 +190,21 @@ impl Model for TowerModel {
             .map_or("?", |x| x.name);
         match r {
             vr::R_X | vr::R_Y => self.reaction[(r - vr::R_X) as usize] = finite(name, v)?,
+            vr::FORCE_X..=vr::FORCE_Z => {
+                self.force[(r - vr::FORCE_X) as usize] = finite(name, v)?;
+            }
             vr::X0..=vr::VY0 => {
                 let i = (r - vr::X0) as usize;
                 self.initial[i] = finite(name, v)?;
                 if !self.initialized {
                     self.state[i] = self.initial[i];
+                }
+            }
+            vr::Z0 | vr::VZ0 => {
+                let i = (r - vr::Z0) as usize;
+                self.initial_z[i] = finite(name, v)?;
+                if !self.initialized {
+                    self.state_z[i] = self.initial_z[i];
                 }
             }
             vr::REL_TOL => self.rel_tol = check_rel_tol(v)?,
@@ -154,7 +213,9 @@ impl Model for TowerModel {
                 let slot = match r {
                     vr::MASS => &mut p.mass,
                     vr::F_X | vr::F_Y => &mut p.frequency[(r - vr::F_X) as usize],
+                    vr::F_Z => &mut p.frequency[2],
                     vr::ZETA_X | vr::ZETA_Y => &mut p.damping_ratio[(r - vr::ZETA_X) as usize],
+                    vr::ZETA_Z => &mut p.damping_ratio[2],
                     vr::SPAN => &mut p.span_length,
                     _ => return Err(format!("Real variable {r} ({name}) cannot be set").into()),
                 };
@@ -199,8 +260,10 @@ impl Model for TowerModel {
     fn exit_initialization(&mut self) -> Result<Vec<String>, ModelError> {
         self.params.validate()?;
         self.state = self.initial;
+        self.state_z = self.initial_z;
         self.time = self.start_time;
         self.solver = self.new_solver();
+        self.solver_z = self.new_solver_z();
         self.initialized = true;
         Ok(vec![format!(
             "initialised at t = {} with rtol = {:e}",
@@ -214,21 +277,31 @@ impl Model for TowerModel {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
-        let (p, r) = (self.params, self.reaction);
-        let mut solver = self.solver;
-        match solver.integrate(
-            |_, s| Some(p.derivative(s, r)),
+        let p = self.params;
+        let (force, force_z) = (p.horizontal_force(self.reaction, self.force), self.force[2]);
+        let (mut solver, mut solver_z) = (self.solver, self.solver_z);
+        let horizontal = solver.integrate(
+            |_, s| Some(p.derivative(s, force)),
             self.time,
             self.state,
             t + h,
-        ) {
-            Ok((state, _)) => {
+        );
+        let vertical = solver_z.integrate(
+            |_, s| Some(p.derivative_z(s, force_z)),
+            self.time,
+            self.state_z,
+            t + h,
+        );
+        match (horizontal, vertical) {
+            (Ok((state, _)), Ok((state_z, _))) => {
                 self.state = state;
+                self.state_z = state_z;
                 self.time = t + h;
                 self.solver = solver;
+                self.solver_z = solver_z;
                 Ok(())
             }
-            Err(e) => Err(StepError::Discard(format!(
+            (Err(e), _) | (_, Err(e)) => Err(StepError::Discard(format!(
                 "integration from t = {t} to {} failed: {e}; state kept at t = {t}",
                 t + h
             ))),
@@ -254,6 +327,17 @@ impl Model for TowerModel {
             .f64(self.time)
             .f64(self.solver.h_next)
             .bool(self.initialized);
+        // Version 2: the z direction and the force inputs.
+        w.f64(p.frequency[2]).f64(p.damping_ratio[2]);
+        for v in self
+            .force
+            .iter()
+            .chain(&self.initial_z)
+            .chain(&self.state_z)
+        {
+            w.f64(*v);
+        }
+        w.f64(self.solver_z.h_next);
         w.bytes
     }
 
@@ -277,10 +361,21 @@ impl Model for TowerModel {
         m.time = r.f64("time")?;
         let h_next = r.f64("solver step")?;
         m.initialized = r.bool("initialized")?;
+        m.params.frequency[2] = r.f64("f_z")?;
+        m.params.damping_ratio[2] = r.f64("zeta_z")?;
+        for v in m.force.iter_mut() {
+            *v = r.f64("force")?;
+        }
+        for v in m.initial_z.iter_mut().chain(m.state_z.iter_mut()) {
+            *v = r.f64("z state")?;
+        }
+        let h_next_z = r.f64("z solver step")?;
         r.finish()?;
         m.params.validate()?;
         m.solver = m.new_solver();
         m.solver.h_next = h_next;
+        m.solver_z = m.new_solver_z();
+        m.solver_z.h_next = h_next_z;
         *self = m;
         Ok(())
     }
@@ -322,15 +417,159 @@ mod tests {
     fn serialize_round_trip_and_bad_parameters() {
         let mut m = TowerModel::new(None);
         m.set_real(vr::R_Y, -3.0).unwrap();
+        m.set_real(vr::FORCE_Z, -800.0).unwrap();
+        m.set_real(vr::ZETA_Z, 0.07).unwrap();
         m.exit_initialization().unwrap();
         m.do_step(0.0, 0.3).unwrap();
         let bytes = m.serialize();
         let mut n = TowerModel::new(None);
         n.deserialize(&bytes).unwrap();
         assert_eq!(n.serialize(), bytes);
+        // The restored instance continues exactly like the original.
+        m.do_step(0.3, 0.2).unwrap();
+        n.do_step(0.3, 0.2).unwrap();
+        for r in [vr::X, vr::Y, vr::Z, vr::VZ] {
+            assert_eq!(m.get_real(r).unwrap(), n.get_real(r).unwrap());
+        }
+        assert!(m.get_real(vr::Z).unwrap() < 0.0);
+        // A version-1 state (the two-direction tower) is refused with its version named.
+        let mut v1 = bytes.clone();
+        v1[..4].copy_from_slice(&1u32.to_le_bytes());
+        assert!(n.deserialize(&v1).unwrap_err().0.contains("version"));
         assert!(n.deserialize(&bytes[..bytes.len() - 1]).is_err());
         let e = n.set_real(vr::MASS, 0.0).unwrap_err();
         assert!(e.0.starts_with("M = 0"), "{e}");
         assert!(n.set_real(vr::R_X, f64::NAN).unwrap_err().0.contains("R_x"));
+        for (r, v, prefix) in [
+            (vr::F_Z, 0.0, "f_z = 0"),
+            (vr::ZETA_Z, -0.1, "zeta_z = -0.1"),
+            (vr::FORCE_Z, f64::INFINITY, "F_z = inf"),
+            (vr::Z0, f64::NAN, "z0 = NaN"),
+        ] {
+            let e = n.set_real(r, v).unwrap_err();
+            assert!(e.0.starts_with(prefix), "{e}");
+        }
+        assert_eq!(
+            n.get_real(vr::F_Z).unwrap(),
+            2.0,
+            "a rejected value is not applied"
+        );
+    }
+
+    /// Runs `steps` steps of `h` and returns (t, x, y, z) after each.
+    fn run(m: &mut TowerModel, steps: usize, h: f64) -> Vec<[f64; 4]> {
+        let mut t = 0.0;
+        (0..steps)
+            .map(|_| {
+                m.do_step(t, h).unwrap();
+                t += h;
+                let g = |r| m.get_real(r).unwrap();
+                [t, g(vr::X), g(vr::Y), g(vr::Z)]
+            })
+            .collect()
+    }
+
+    #[test]
+    fn constant_vertical_force_gives_the_static_deflection() {
+        let mut m = TowerModel::new(None);
+        for (r, v) in [(vr::MASS, 2000.0), (vr::F_Z, 3.0), (vr::ZETA_Z, 0.5)] {
+            m.set_real(r, v).unwrap();
+        }
+        let weight = -1765.8;
+        m.set_real(vr::FORCE_Z, weight).unwrap();
+        m.exit_initialization().unwrap();
+        let w = TAU * 3.0;
+        let z_static = weight / (2000.0 * w * w);
+        let last = *run(&mut m, 1000, 0.01).last().unwrap();
+        // ζ = 0.5 at 3 Hz: the transient is e^{-94} after 10 s.
+        assert!(
+            (last[3] - z_static).abs() < 1e-9 * z_static.abs(),
+            "{last:?}"
+        );
+        assert!((z_static + 2.485e-3).abs() < 1e-6, "{z_static}");
+        assert_eq!((last[1], last[2]), (0.0, 0.0), "x and y stay at rest");
+        assert!(m.get_real(vr::VZ).unwrap().abs() < 1e-12);
+    }
+
+    #[test]
+    fn free_decay_in_z_has_the_damped_frequency_and_logarithmic_decrement() {
+        let mut m = TowerModel::new(None);
+        let (f, zeta) = (2.5, 0.03);
+        for (r, v) in [(vr::F_Z, f), (vr::ZETA_Z, zeta), (vr::Z0, 0.01)] {
+            m.set_real(r, v).unwrap();
+        }
+        m.exit_initialization().unwrap();
+        let h = 1e-3;
+        let z: Vec<[f64; 2]> = run(&mut m, 8000, h).iter().map(|r| [r[0], r[3]]).collect();
+        // Upward zero crossings (linear interpolation) give the damped period.
+        let crossings: Vec<f64> = z
+            .windows(2)
+            .filter(|w| w[0][1] < 0.0 && w[1][1] >= 0.0)
+            .map(|w| w[0][0] + h * w[0][1] / (w[0][1] - w[1][1]))
+            .collect();
+        let n = crossings.len() - 1;
+        let period = (crossings[n] - crossings[0]) / n as f64;
+        let wd = TAU * f * (1.0 - zeta * zeta).sqrt();
+        assert!((TAU / period - wd).abs() < 1e-5 * wd, "{period}");
+        // Successive maxima: ln(z_k / z_{k+1}) = 2πζ/√(1−ζ²).
+        let peaks: Vec<f64> = z
+            .windows(3)
+            .filter(|w| w[1][1] > w[0][1] && w[1][1] >= w[2][1])
+            .map(|w| w[1][1])
+            .collect();
+        let decrement = (peaks[0] / peaks[peaks.len() - 1]).ln() / (peaks.len() - 1) as f64;
+        let expected = TAU * zeta / (1.0 - zeta * zeta).sqrt();
+        assert!(
+            (decrement - expected).abs() < 1e-3 * expected,
+            "{decrement}"
+        );
+        assert!(peaks.len() > 15);
+    }
+
+    #[test]
+    fn direct_forces_add_to_the_reaction_and_z_does_not_touch_x_y() {
+        let base = |m: &mut TowerModel| {
+            m.set_real(vr::R_X, 10.0).unwrap();
+            m.set_real(vr::R_Y, -4.0).unwrap();
+        };
+        let mut a = TowerModel::new(None);
+        base(&mut a);
+        a.exit_initialization().unwrap();
+        let ra = run(&mut a, 200, 0.01);
+        // A vertical force, a vertical initial condition and another f_z leave x, y bit for bit.
+        let mut b = TowerModel::new(None);
+        base(&mut b);
+        for (r, v) in [(vr::FORCE_Z, -900.0), (vr::Z0, 0.02), (vr::F_Z, 7.0)] {
+            b.set_real(r, v).unwrap();
+        }
+        b.exit_initialization().unwrap();
+        let rb = run(&mut b, 200, 0.01);
+        for (p, q) in ra.iter().zip(&rb) {
+            assert_eq!((p[1], p[2]), (q[1], q[2]));
+            assert_eq!(p[3], 0.0);
+        }
+        assert!(rb.iter().any(|r| r[3] != 0.0));
+        // F_x = span_length * R_x drives x like the reaction does (100 m * 10 N/m = 1000 N).
+        let mut c = TowerModel::new(None);
+        c.set_real(vr::FORCE_X, 1000.0).unwrap();
+        c.set_real(vr::FORCE_Y, -400.0).unwrap();
+        c.exit_initialization().unwrap();
+        let rc = run(&mut c, 200, 0.01);
+        for (p, q) in ra.iter().zip(&rc) {
+            assert_eq!((p[1], p[2]), (q[1], q[2]));
+        }
+        // Both together: the sum (100 m * 5 N/m + 500 N, 100 m * (-2 N/m) - 200 N, both exact).
+        let mut d = TowerModel::new(None);
+        for (r, v) in [
+            (vr::R_X, 5.0),
+            (vr::FORCE_X, 500.0),
+            (vr::R_Y, -2.0),
+            (vr::FORCE_Y, -200.0),
+        ] {
+            d.set_real(r, v).unwrap();
+        }
+        d.exit_initialization().unwrap();
+        let rd = run(&mut d, 200, 0.01);
+        assert_eq!(ra, rd);
     }
 }
