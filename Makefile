@@ -1,7 +1,7 @@
 # Two commands on a fresh machine (see README.md):
 #   make run    build the section FMU and simulate the default case (CSV + plot in out/)
 #   make test   every test: lint, Rust unit/integration tests, fmpy/libcosim tests
-#   make cosim  the tower-cable SSP example in libcosim and fmpy (CSV + plot in out/)
+#   make cosim  the SSP examples (tower-cable, tower-line) in libcosim and fmpy (CSV + plot in out/)
 SHELL := /bin/bash
 CARGO ?= cargo
 PY := .venv/bin/python
@@ -31,7 +31,7 @@ run: fmu
 	$(PY) scripts/simulate_default.py $(FMU) out
 
 cosim: fmu
-	$(PY) examples/tower_cable/cosim.py out out
+	$(PY) examples/cosim.py out out
 
 lint: setup
 	$(CARGO) fmt --all -- --check
