@@ -185,3 +185,11 @@ def test_the_span_gallops_between_the_towers(fmu_dir, tmp_path):
     rigid = ex.run_reference(fmu_dir, stop=40.0,
                              without=[("tower_A", "span"), ("tower_B", "span")])
     assert cosim.max_difference(run, rigid, "span.q_in_1") > 0.01
+
+
+def test_every_connector_unit_is_defined_in_the_ssd(example):
+    # SSP 1.0: a connector's unit must name an ssd:Unit of the file (the XSD does not check it).
+    root = cosim.ET.parse(example.folder / "SystemStructure.ssd").getroot()
+    defined = {u.get("name") for u in root.iterfind("ssd:Units/ssc:Unit", cosim.NS)}
+    used = {r.get("unit") for r in root.iterfind(".//ssd:Connector/ssc:Real", cosim.NS)}
+    assert used and used <= defined, used - defined
