@@ -1,7 +1,7 @@
 # Two commands on a fresh machine (see README.md):
 #   make run    build the section FMU and simulate the default case (CSV + plot in out/)
 #   make test   every test: lint, Rust unit/integration tests, fmpy/libcosim tests
-#   make cosim  the tower-cable SSP example in libcosim and fmpy (CSV + plot in out/)
+#   make cosim  the SSP examples (tower-cable, tower-line) in libcosim and fmpy (CSV + plot in out/)
 SHELL := /bin/bash
 CARGO ?= cargo
 PY := .venv/bin/python
@@ -37,7 +37,7 @@ run: fmu
 	$(PY) scripts/simulate_default.py $(FMU) out
 
 cosim: fmu
-	$(PY) examples/tower_cable/cosim.py out out
+	$(PY) examples/cosim.py out out
 
 # Seed 002's studies of the span (docs/span.md): CSV + PNG/SVG in out/span_study.
 span-study: setup

@@ -50,6 +50,7 @@ fn documented_variable_tables_are_up_to_date() {
         "section",
         &icedsection::section::variables::INFO,
     );
+    assert_doc_table("README.md", "tower", &icedsection::tower::variables::INFO);
     assert_doc_table("docs/wind.md", "wind", &icedsection::wind::variables::INFO);
     assert_doc_table("docs/span.md", "span", &icedsection::span::variables::INFO);
     assert_doc_table(
