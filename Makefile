@@ -2,6 +2,7 @@
 #   make run    build the section FMU and simulate the default case (CSV + plot in out/)
 #   make test   every test: lint, Rust unit/integration tests, fmpy/libcosim tests
 #   make cosim  the tower-cable SSP example in libcosim and fmpy (CSV + plot in out/)
+#   make study  the example galloping study (336 runs, 2 Dask workers; Parquet + plots in out/)
 SHELL := /bin/bash
 CARGO ?= cargo
 PY := .venv/bin/python
@@ -9,7 +10,7 @@ FMU := out/IcedSection.fmu
 TOWER_FMU := out/SupportTower.fmu
 WIND_FMU := out/WindSource.fmu
 
-.PHONY: setup fmu run cosim test test-rust test-python lint bench clean
+.PHONY: setup fmu run cosim study bench-study test test-rust test-python lint bench clean
 
 setup:
 	@scripts/setup.sh
@@ -28,6 +29,12 @@ run: fmu
 
 cosim: fmu
 	$(PY) examples/tower_cable/cosim.py out out
+
+study: fmu
+	.venv/bin/gallop-study run examples/studies/section_wind.toml --workers 2
+
+bench-study: fmu
+	$(PY) scripts/bench_study.py $(FMU)
 
 lint: setup
 	$(CARGO) fmt --all -- --check

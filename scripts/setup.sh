@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what a fresh Debian machine lacks to build and test the FMUs:
 #  - libclang + clang headers for bindgen in fmi-sys (Debian packages),
-#  - a Python venv in .venv with the pinned test requirements (fmpy, numpy, pytest, matplotlib).
+#  - a Python venv in .venv with the pinned test requirements (fmpy, numpy, pytest, matplotlib),
+#  - the gallop-study package (python/gallop_study, editable) with its pinned requirements
+#    (requirements-study.txt: dask, distributed, pyarrow, scipy, tqdm).
 # Idempotent: does nothing that is already done.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,4 +32,14 @@ if [ ! -f "$stamp" ] || ! cmp -s requirements-test.txt "$stamp"; then
   .venv/bin/pip install -q --upgrade pip >/dev/null
   .venv/bin/pip install -q -r requirements-test.txt
   cp requirements-test.txt "$stamp"
+fi
+
+# The study package: reinstalled when its requirements or its pyproject.toml change.
+study_stamp=.venv/.study-installed
+study_inputs() { cat requirements-study.txt python/gallop_study/pyproject.toml; }
+if [ ! -f "$study_stamp" ] || ! study_inputs | cmp -s - "$study_stamp"; then
+  echo "setup: installing gallop-study (python/gallop_study) and requirements-study.txt"
+  .venv/bin/pip install -q -r requirements-study.txt
+  .venv/bin/pip install -q --no-build-isolation -e python/gallop_study
+  study_inputs > "$study_stamp"
 fi

@@ -1,0 +1,116 @@
+"""gallop-study: run a galloping study of the IcedSection FMU (serially or on Dask) and plot it.
+
+    gallop-study check study.toml            validate and expand; print the number of runs
+    gallop-study run study.toml [--serial | --workers N | --scheduler ADDRESS]
+    gallop-study plot study.toml             figures from the results written so far
+
+Without --scheduler the address is taken from Dask's configuration (DASK_SCHEDULER_ADDRESS); with
+neither, a LocalCluster of --workers processes is started. A bad study file gives one line on
+stderr and exit status 2, before anything runs.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+
+from .study import StudyError, load
+
+
+def _parser():
+    p = argparse.ArgumentParser(prog="gallop-study", description=__doc__.split("\n")[0])
+    sub = p.add_subparsers(dest="command", required=True)
+
+    def common(sp):
+        sp.add_argument("study", help="study file (TOML)")
+        sp.add_argument("--fmu", help="section FMU (overrides the study file's fmu)")
+        sp.add_argument("--out", help="results directory (overrides the study file's results)")
+
+    common(sub.add_parser("check", help="validate the study file and count its runs"))
+    r = sub.add_parser("run", help="run the study (resumes: runs already in the results are "
+                                   "skipped)")
+    common(r)
+    how = r.add_mutually_exclusive_group()
+    how.add_argument("--serial", action="store_true", help="run in this process, without Dask")
+    how.add_argument("--scheduler", metavar="ADDRESS",
+                     help="address of a running Dask scheduler (default: DASK_SCHEDULER_ADDRESS)")
+    r.add_argument("--workers", type=int, default=None,
+                   help="worker processes of the LocalCluster (default: Dask's choice)")
+    r.add_argument("--batch-size", type=int, default=None, help="runs per Dask task")
+    r.add_argument("--no-progress", action="store_true", help="no progress bar")
+    r.add_argument("--no-plot", action="store_true", help="do not write the figures at the end")
+    pl = sub.add_parser("plot", help="write the figures from the results")
+    common(pl)
+    pl.add_argument("--metric", default=None, help="column for the heat map (default: the "
+                                                   "steady-state amplitude)")
+    pl.add_argument("--x", default=None, help="parameter on the x axis")
+    pl.add_argument("--y", default=None, help="parameter on the y axis")
+    return p
+
+
+def _plot(study, metric=None, x=None, y=None):
+    from . import plots, store
+
+    table = store.read(study.results, {r.run_id for r in study.runs})
+    metric = metric or f"amplitude_{study.metrics.gallop_variable}"
+    if metric not in table.column_names:
+        raise StudyError(f"--metric: no column '{metric}' in the results")
+    for name in (x, y):
+        if name is not None and name not in study.varied:
+            raise StudyError(f"--x/--y: '{name}' is not a varied parameter of {study.path.name}")
+    x = x or study.plot.get("x")
+    y = y or study.plot.get("y")
+    if len([n for n in study.varied if study.variables[n].type in ("Real", "Integer")]) < 2:
+        raise StudyError("a heat map needs two numeric varied parameters")
+    study.results.mkdir(parents=True, exist_ok=True)
+    heat = study.results / f"{metric}.png"
+    hist = study.results / "amplitude_histogram.png"
+    x, y = plots.heat_map(study, table, metric, heat, x, y)
+    plots.amplitude_histogram(study, table, hist)
+    print(f"wrote {heat} ({metric} over {x} and {y}) and {hist}")
+
+
+def main(argv=None) -> int:
+    args = _parser().parse_args(argv)
+    try:
+        study = load(args.study, fmu=args.fmu, results=args.out)
+        if args.command == "check":
+            print(f"{study.path.name}: {len(study.runs)} runs of {study.fmu.name}, "
+                  f"{study.stop_time:g} s each, varied: {', '.join(study.varied) or 'nothing'}")
+            return 0
+        if args.command == "plot":
+            _plot(study, args.metric, args.x, args.y)
+            return 0
+        if args.workers is not None and args.workers < 1:
+            raise StudyError("--workers must be >= 1")
+        if args.batch_size is not None and args.batch_size < 1:
+            raise StudyError("--batch-size must be >= 1")
+    except (StudyError, FileNotFoundError) as e:
+        print(f"gallop-study: error: {e}", file=sys.stderr)
+        return 2
+
+    from .execute import execute
+    from .store import Store, read
+
+    try:
+        s = execute(study, serial=args.serial, scheduler=args.scheduler, workers=args.workers,
+                    batch_size=args.batch_size, progress=not args.no_progress)
+    except KeyboardInterrupt:
+        ids = {r.run_id for r in study.runs}
+        n = len(Store(study.results, None).done_ids() & ids)
+        print(f"gallop-study: interrupted: {n} of {len(study.runs)} runs saved in "
+              f"{study.results}; run again to resume", file=sys.stderr)
+        return 130
+    table = read(study.results, {r.run_id for r in study.runs})
+    gallop = sum(table.column("galloping").to_pylist())
+    print(f"{study.name}: {s.total} runs ({s.skipped} already done, {s.ran} run now, "
+          f"{s.failed} failed); {gallop} gallop; results in {study.results / 'runs'}")
+    if not args.no_plot:
+        try:
+            _plot(study)
+        except StudyError as e:
+            print(f"gallop-study: no figures: {e}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

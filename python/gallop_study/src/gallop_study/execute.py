@@ -1,0 +1,134 @@
+"""Running a study: serially in this process, or on dask.distributed (a LocalCluster by default,
+an existing scheduler by address).
+
+The client expands the study, skips the runs whose ids are already in the results (resume), cuts
+the rest into batches of ``batch_size`` runs (one Dask task each, so the scheduling overhead is
+paid per batch, not per run) and writes each finished batch as one Parquet part. The FMUs travel
+to the workers once, as a worker plugin holding their bytes: every worker — including one that
+replaces a killed worker — extracts them once in its setup, and each worker thread then reuses one
+instance per FMU. A task lost with its worker is rescheduled by Dask; since the client writes a
+part only for a completed task, every run appears once.
+"""
+from __future__ import annotations
+
+import dataclasses
+import pathlib
+
+from tqdm import tqdm
+
+from . import runner
+from .store import Store, schema
+
+
+def config(study) -> runner.RunConfig:
+    def ref(p):
+        return None if p is None else runner.FmuRef(
+            runner.digest(pathlib.Path(p).read_bytes()), str(p))
+    return runner.RunConfig(
+        section=ref(study.fmu), wind=ref(study.wind_fmu), stop_time=study.stop_time,
+        output_interval=study.output_interval, tolerance=study.tolerance, metrics=study.metrics,
+        columns=tuple((n, v.fmu, v.vr, v.type) for n, v in study.variables.items()))
+
+
+def batches(runs, size: int) -> list:
+    return [[(r.index, r.run_id, r.params) for r in runs[i:i + size]]
+            for i in range(0, len(runs), size)]
+
+
+@dataclasses.dataclass
+class Summary:
+    total: int
+    skipped: int     # already in the results when the study started (resume)
+    ran: int
+    failed: int      # ran now with status discard/error
+
+
+def _plugin_class():
+    from distributed.diagnostics.plugin import WorkerPlugin
+
+    class FmuPlugin(WorkerPlugin):
+        """Delivers the FMU bytes to every worker (also to workers that join later)."""
+
+        idempotent = True
+
+        def __init__(self, blobs):
+            self.blobs = blobs
+
+        def setup(self, worker):
+            for b in self.blobs:
+                runner.install(b)
+
+        def teardown(self, worker):
+            runner.uninstall_all()
+
+    return FmuPlugin
+
+
+def _open_client(scheduler, workers):
+    import dask
+    from distributed import Client, LocalCluster
+
+    address = scheduler or dask.config.get("scheduler-address", None)
+    if address:
+        return Client(address), None
+    cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                           dashboard_address=None)
+    return Client(cluster), cluster
+
+
+def execute(study, *, serial=False, client=None, scheduler=None, workers=None, batch_size=None,
+            progress=True, on_batch=None) -> Summary:
+    """Run every run of ``study`` not yet in its results. ``on_batch(store, n_written)`` is
+    called after each part is written (tests use it to interrupt or to kill a worker)."""
+    store = Store(study.results, schema(study))
+    done = store.done_ids()
+    todo = [r for r in study.runs if r.run_id not in done]
+    cfg = config(study)
+    work = batches(todo, batch_size or study.batch_size)
+    summary = Summary(total=len(study.runs), skipped=len(study.runs) - len(todo), ran=0, failed=0)
+    bar = tqdm(total=summary.total, initial=summary.skipped, unit="run", disable=not progress,
+               desc=study.name, dynamic_ncols=True)
+
+    def finished(rows):
+        store.write(rows)
+        summary.ran += len(rows)
+        summary.failed += sum(r["status"] != "ok" for r in rows)
+        bar.update(len(rows))
+        if on_batch is not None:
+            on_batch(store, summary.ran)
+
+    try:
+        if serial:
+            for b in work:
+                finished(runner.run_batch(cfg, b))
+        elif work:
+            _run_dask(study, cfg, work, finished, client, scheduler, workers)
+    finally:
+        bar.close()
+    return summary
+
+
+def _run_dask(study, cfg, work, finished, client, scheduler, workers):
+    from distributed import as_completed
+
+    own = client is None
+    cluster = None
+    if own:
+        client, cluster = _open_client(scheduler, workers)
+    try:
+        blobs = [pathlib.Path(p).read_bytes() for p in (study.fmu, study.wind_fmu) if p]
+        name = "gallop-study-fmus-" + "-".join(runner.digest(b)[:12] for b in blobs)
+        client.register_plugin(_plugin_class()(blobs), name=name)
+        futures = [client.submit(runner.run_batch, cfg, b, key=f"gallop-batch-{b[0][1]}",
+                                 pure=False) for b in work]
+        try:
+            for fut in as_completed(futures):
+                finished(fut.result())
+        except BaseException:
+            client.cancel(futures)
+            raise
+    finally:
+        if own:
+            client.close()
+            if cluster is not None:
+                cluster.close()

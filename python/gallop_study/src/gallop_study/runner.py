@@ -1,0 +1,242 @@
+"""One run of the section FMU (optionally driven by the WindSource FMU), on whatever process runs it.
+
+Each process extracts an FMU once (keyed by the SHA-256 of its bytes) and each thread keeps one
+instantiated ``fmpy.fmi2.FMU2Slave`` per FMU, which it resets (``fmi2Reset``) between runs. A run
+is a pure function of its parameters: the same values give bit-identical samples and metrics in
+a fresh instance, a reset one, serially or on any Dask worker.
+"""
+from __future__ import annotations
+
+import ctypes
+import dataclasses
+import hashlib
+import math
+import shutil
+import tempfile
+import threading
+import time
+
+import numpy as np
+from fmpy import extract, read_model_description
+from fmpy.fmi1 import FMICallException
+from fmpy.fmi2 import (FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE, fmi2Real,
+                       fmi2True, fmi2ValueReference)
+
+from . import metrics as M
+
+_extracted: dict[str, str] = {}       # FMU digest -> unzip directory (per process)
+_extract_lock = threading.Lock()
+_local = threading.local()            # per thread: digest -> _Instance
+
+
+def digest(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+@dataclasses.dataclass(frozen=True)
+class FmuRef:
+    """An FMU as the workers see it: its digest and a path to fall back on when no plugin has
+    delivered its bytes to this process (serial runs, a shared file system)."""
+    digest: str
+    path: str
+
+
+@dataclasses.dataclass(frozen=True)
+class RunConfig:
+    """Everything a worker needs besides the run's parameters (small, picklable)."""
+    section: FmuRef
+    wind: FmuRef | None
+    stop_time: float
+    output_interval: float
+    tolerance: float | None
+    metrics: M.MetricSettings
+    columns: tuple      # (study name, fmu "section"/"wind", value reference, type) per parameter
+
+
+def install(data: bytes) -> str:
+    """Extract FMU bytes once in this process; returns its digest."""
+    d = digest(data)
+    with _extract_lock:
+        if d not in _extracted:
+            tmp = tempfile.mkdtemp(prefix="gallop-fmu-")
+            path = f"{tmp}/model.fmu"
+            with open(path, "wb") as f:
+                f.write(data)
+            _extracted[d] = str(extract(path, unzipdir=f"{tmp}/unzipped"))
+    return d
+
+
+def uninstall_all():
+    with _extract_lock:
+        for d in list(_extracted):
+            shutil.rmtree(_extracted.pop(d).rsplit("/", 1)[0], ignore_errors=True)
+
+
+def _unzipdir(ref: FmuRef) -> str:
+    if ref.digest not in _extracted:
+        with open(ref.path, "rb") as f:
+            data = f.read()
+        if digest(data) != ref.digest:
+            raise RuntimeError(f"{ref.path} changed since the study was expanded")
+        install(data)
+    return _extracted[ref.digest]
+
+
+class _Instance:
+    """An instantiated co-simulation slave that collects its log messages."""
+
+    def __init__(self, ref: FmuRef):
+        unzip = _unzipdir(ref)
+        md = read_model_description(unzip)
+        self.vr = {v.name: v.valueReference for v in md.modelVariables}
+        self.messages: list[str] = []
+        self.callbacks = fmi2CallbackFunctions()
+        self.callbacks.logger = fmi2CallbackLoggerTYPE(self._log)
+        self.slave = FMU2Slave(guid=md.guid, unzipDirectory=unzip,
+                               modelIdentifier=md.coSimulation.modelIdentifier,
+                               instanceName="gallop-study")
+        self.slave.instantiate(callbacks=self.callbacks, loggingOn=False)
+        self.fresh = True
+
+    def _log(self, env, name, status, category, message):
+        self.messages.append(message.decode(errors="replace"))
+
+    def prepare(self):
+        """A clean instance for the next run: reset unless just instantiated."""
+        self.messages.clear()
+        if not self.fresh:
+            self.slave.reset()
+        self.fresh = False
+
+
+def _instance(ref: FmuRef) -> _Instance:
+    cache = getattr(_local, "instances", None)
+    if cache is None:
+        cache = _local.instances = {}
+    if ref.digest not in cache:
+        cache[ref.digest] = _Instance(ref)
+    return cache[ref.digest]
+
+
+def _drop(ref: FmuRef):
+    """Forget an instance that failed to reset (a new one is instantiated for the next run)."""
+    inst = _local.instances.pop(ref.digest, None)
+    if inst is not None:
+        try:
+            inst.slave.freeInstance()
+        except Exception:  # noqa: BLE001 - the instance is discarded either way
+            pass
+
+
+def _set(inst: _Instance, vr: int, kind: str, value):
+    s = inst.slave
+    {"Real": s.setReal, "Integer": s.setInteger, "Boolean": s.setBoolean,
+     "String": s.setString}[kind]([vr], [value])
+
+
+def _simulate(cfg: RunConfig, params: dict):
+    """Time and output arrays of one run; raises FMICallException (with the slave's messages
+    collected) on fmi2Error / fmi2Discard."""
+    sec = _instance(cfg.section)
+    sec.prepare()
+    wind = None
+    if cfg.wind is not None:
+        wind = _instance(cfg.wind)
+        wind.prepare()
+    n = int(round(cfg.stop_time / cfg.output_interval))
+    h = cfg.output_interval
+    for inst in (sec, wind):
+        if inst is not None:
+            inst.slave.setupExperiment(tolerance=cfg.tolerance, startTime=0.0,
+                                       stopTime=cfg.stop_time)
+    for name, which, vr, kind in cfg.columns:
+        _set(wind if which == "wind" else sec, vr, kind, params[name])
+    for inst in (sec, wind):
+        if inst is not None:
+            inst.slave.enterInitializationMode()
+    for inst in (wind, sec):
+        if inst is not None:
+            inst.slave.exitInitializationMode()
+
+    names = cfg.metrics.variables()
+    nv = len(names)
+    vrs = (fmi2ValueReference * nv)(*[sec.vr[v] for v in names])
+    buf = (fmi2Real * nv)()
+    view = np.ctypeslib.as_array(buf)
+    out = np.empty((n + 1, nv))
+    get, step, comp = sec.slave.fmi2GetReal, sec.slave.fmi2DoStep, sec.slave.component
+    if wind is not None:
+        wvr = (fmi2ValueReference * 2)(wind.vr["U"], wind.vr["psi"])
+        svr = (fmi2ValueReference * 2)(sec.vr["U"], sec.vr["psi"])
+        wbuf = (fmi2Real * 2)()
+        wget, wstep, wcomp = wind.slave.fmi2GetReal, wind.slave.fmi2DoStep, wind.slave.component
+        sset = sec.slave.fmi2SetReal
+    t = np.arange(n + 1) * h
+    for k in range(n + 1):
+        get(comp, vrs, nv, buf)
+        out[k] = view
+        if k == n:
+            break
+        tk = float(t[k])
+        if wind is not None:
+            wget(wcomp, wvr, 2, wbuf)
+            sset(comp, svr, 2, wbuf)
+            wstep(wcomp, tk, h, fmi2True)
+        step(comp, tk, h, fmi2True)
+    return t, {v: out[:, j] for j, v in enumerate(names)}
+
+
+def run_one(cfg: RunConfig, params: dict) -> dict:
+    """Status, message, end time and metrics of one run (never raises for an FMU failure)."""
+    row = {"status": "ok", "message": "", "t_end": cfg.stop_time}
+    try:
+        t, signals = _simulate(cfg, params)
+    except FMICallException as e:
+        inst = _local.instances.get(cfg.section.digest)
+        msgs = list(inst.messages) if inst else []
+        if cfg.wind is not None and cfg.wind.digest in _local.instances:
+            msgs += _local.instances[cfg.wind.digest].messages
+        row["status"] = {2: "discard"}.get(e.status, "error")
+        row["message"] = "; ".join(msgs) or str(e)
+        row["t_end"] = math.nan
+        if inst is not None and e.status == 2:
+            lst = ctypes.c_double()
+            try:
+                inst.slave.fmi2GetRealStatus(inst.slave.component, 2, ctypes.byref(lst))
+                row["t_end"] = lst.value  # fmi2LastSuccessfulTime
+            except FMICallException:
+                pass
+        for ref in (cfg.section, cfg.wind):
+            if ref is not None and ref.digest in _local.instances:
+                try:
+                    _local.instances[ref.digest].slave.reset()
+                    _local.instances[ref.digest].fresh = True
+                except FMICallException:
+                    _drop(ref)
+        row.update({c: math.nan for c in cfg.metrics.columns()})
+        row["galloping"] = False
+        return row
+    if not all(np.all(np.isfinite(v)) for v in signals.values()):
+        row["status"] = "error"
+        row["message"] = "non-finite output"
+    row.update(M.extract(t, signals, cfg.metrics))
+    return row
+
+
+def run_batch(cfg: RunConfig, batch: list) -> list:
+    """Rows of a batch of runs [(index, run_id, params)], in order."""
+    rows = []
+    for index, rid, params in batch:
+        rows.append({"run_id": rid, "index": index, **params, **run_one(cfg, params)})
+    return rows
+
+
+def bare_run_seconds(cfg: RunConfig, params: dict, repeat: int = 5) -> float:
+    """Median wall time of one run in this process, instance already warm (for the benchmark)."""
+    run_one(cfg, params)
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        run_one(cfg, params)
+        times.append(time.perf_counter() - t0)
+    return float(np.median(times))

@@ -1,0 +1,78 @@
+"""The results of a study: a Parquet dataset of one file per finished batch.
+
+``<results>/runs/part-<first index>-<batch hash>.parquet``, each written to a temporary name and
+renamed (atomic on POSIX), so an interrupted study leaves only complete parts. The reader takes the
+union of the parts, keeps one row per ``run_id`` (the first part in name order) and sorts by the
+run index; a resumed study runs only the ids not yet present.
+"""
+from __future__ import annotations
+
+import hashlib
+import os
+import pathlib
+
+import pyarrow as pa
+import pyarrow.parquet as pq
+
+_ARROW = {"Real": pa.float64(), "Integer": pa.int64(), "Boolean": pa.bool_(),
+          "String": pa.string()}
+
+
+def schema(study) -> pa.Schema:
+    """One row per run: id, index, every parameter (fixed and varied), status, message, end time,
+    the metrics, galloping yes/no."""
+    fields = [pa.field("run_id", pa.string()), pa.field("index", pa.int64())]
+    for name, var in study.variables.items():
+        fields.append(pa.field(name, _ARROW[var.type]))
+    fields += [pa.field("status", pa.string()), pa.field("message", pa.string()),
+               pa.field("t_end", pa.float64())]
+    fields += [pa.field(c, pa.float64()) for c in study.metrics.columns()]
+    fields.append(pa.field("galloping", pa.bool_()))
+    return pa.schema(fields)
+
+
+class Store:
+    def __init__(self, root, schema: pa.Schema):
+        self.root = pathlib.Path(root)
+        self.parts = self.root / "runs"
+        self.schema = schema
+
+    def write(self, rows: list) -> pathlib.Path:
+        """Write one batch's rows as a new part; returns its path."""
+        self.parts.mkdir(parents=True, exist_ok=True)
+        ids = "".join(r["run_id"] for r in rows)
+        name = f"part-{min(r['index'] for r in rows):07d}-{hashlib.sha1(ids.encode()).hexdigest()[:10]}"
+        table = pa.Table.from_pylist(rows, schema=self.schema)
+        tmp = self.parts / f".{name}.{os.getpid()}.tmp"
+        pq.write_table(table, tmp)
+        final = self.parts / f"{name}.parquet"
+        os.replace(tmp, final)
+        return final
+
+    def done_ids(self) -> set:
+        if not self.parts.is_dir():
+            return set()
+        ids = set()
+        for f in sorted(self.parts.glob("part-*.parquet")):
+            ids.update(pq.read_table(f, columns=["run_id"]).column(0).to_pylist())
+        return ids
+
+    def read(self, ids=None) -> pa.Table:
+        return read(self.root, ids)
+
+
+def read(root, ids=None) -> pa.Table:
+    """All rows of a results directory, one per run_id (only those in ``ids`` when given: the
+    runs of the current study file), sorted by run index."""
+    parts = sorted((pathlib.Path(root) / "runs").glob("part-*.parquet"))
+    if not parts:
+        raise FileNotFoundError(f"no results in {root}")
+    tables = [pq.read_table(f) for f in parts]
+    table = pa.concat_tables(tables, promote_options="none")
+    seen, keep = set(), []
+    for i, rid in enumerate(table.column("run_id").to_pylist()):
+        if rid not in seen and (ids is None or rid in ids):
+            seen.add(rid)
+            keep.append(i)
+    table = table.take(keep)
+    return table.sort_by("index")

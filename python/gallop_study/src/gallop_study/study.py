@@ -1,0 +1,399 @@
+"""Study files: reading, validation against the FMUs' modelDescription, expansion into runs.
+
+Everything here runs on the client before any simulation: a bad study file raises one
+``StudyError`` whose message names the file, the entry and what is wrong. Monte Carlo / Latin
+hypercube samples are drawn here, once, from the study's seed (never on the workers), so the list
+of runs — and every run's id — is a pure function of the study file.
+"""
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import hashlib
+import itertools
+import json
+import math
+import pathlib
+import tomllib
+
+import numpy as np
+from fmpy import read_model_description
+from scipy import stats
+from scipy.stats import qmc
+
+from .metrics import MetricSettings, parse_metric
+
+WIND_PREFIX = "wind."
+# Section inputs the wind source drives when [wind] source = "fmu".
+WIND_DRIVEN = {"U": "U", "psi": "psi"}
+_TOP_KEYS = {"name", "fmu", "results", "stop_time", "output_interval", "tolerance", "batch_size",
+             "wind", "fixed", "vary", "sampling", "metrics", "plot"}
+_DISTRIBUTIONS = {"uniform": ("low", "high"), "normal": ("mean", "std"),
+                  "lognormal": ("median", "sigma")}
+
+
+class StudyError(Exception):
+    """A study file that cannot run; the message is the one line the CLI prints."""
+
+
+@dataclasses.dataclass(frozen=True)
+class Variable:
+    """What the study needs to know about one FMU variable."""
+    name: str
+    fmu: str          # "section" or "wind"
+    vr: int
+    type: str         # Real, Integer, Boolean, String
+    causality: str
+    min: float | None
+    max: float | None
+    unit: str | None
+    display: dict     # display unit name -> (factor, offset), value_display = factor*v + offset
+
+
+@dataclasses.dataclass(frozen=True)
+class Run:
+    index: int
+    run_id: str
+    params: dict      # study name ("m", "wind.U_mean", ...) -> value in the FMU's units
+
+
+@dataclasses.dataclass
+class Study:
+    path: pathlib.Path
+    name: str
+    fmu: pathlib.Path
+    wind_fmu: pathlib.Path | None
+    results: pathlib.Path
+    stop_time: float
+    output_interval: float
+    tolerance: float | None
+    batch_size: int
+    metrics: MetricSettings
+    variables: dict          # study name -> Variable (every name used in fixed/vary)
+    fixed: dict              # name -> value (FMU units)
+    varied: list             # names, in file order
+    units: dict              # name -> unit the file gives values in (for labels)
+    runs: list
+    plot: dict
+
+    @property
+    def steps(self) -> int:
+        return int(round(self.stop_time / self.output_interval))
+
+
+def _fail(path, where, what):
+    raise StudyError(f"{path.name}: {where}: {what}")
+
+
+def _variables(fmu_path: pathlib.Path, which: str) -> dict:
+    md = read_model_description(str(fmu_path))
+    units = {u.name: {d.name: (d.factor, d.offset) for d in u.displayUnits}
+             for u in md.unitDefinitions}
+    out = {}
+    for v in md.modelVariables:
+        out[v.name] = Variable(
+            name=v.name, fmu=which, vr=v.valueReference, type=v.type, causality=v.causality,
+            min=None if v.min is None else float(v.min),
+            max=None if v.max is None else float(v.max),
+            unit=v.unit, display=units.get(v.unit, {}))
+    return out, md
+
+
+def _check_value(path, where, var: Variable, value):
+    t = var.type
+    ok = {"Real": isinstance(value, (int, float)) and not isinstance(value, bool),
+          "Integer": isinstance(value, int) and not isinstance(value, bool),
+          "Boolean": isinstance(value, bool),
+          "String": isinstance(value, str)}.get(t, False)
+    if not ok:
+        _fail(path, where, f"{value!r} is not a {t} value for {var.name}")
+    if t == "Real":
+        value = float(value)
+        if not math.isfinite(value):
+            _fail(path, where, f"{value} is not finite")
+    if t in ("Real", "Integer"):
+        if var.min is not None and value < var.min:
+            _fail(path, where, f"value {value:g} is below the minimum {var.min:g} of {var.name}")
+        if var.max is not None and value > var.max:
+            _fail(path, where, f"value {value:g} is above the maximum {var.max:g} of {var.name}")
+    return value
+
+
+def _to_fmu_units(path, where, var: Variable, unit, values):
+    """Values given in ``unit`` (the variable's unit or one of its display units) -> FMU units."""
+    if unit is None or unit == var.unit:
+        return values
+    if unit not in var.display:
+        known = ", ".join([var.unit or "-"] + list(var.display))
+        _fail(path, where, f"unit '{unit}' is not one of {known} for {var.name}")
+    factor, offset = var.display[unit]
+    return [(float(v) - offset) / factor for v in values]
+
+
+def _lookup(path, where, name, section_vars, wind_vars, wind_source):
+    if name.startswith(WIND_PREFIX):
+        if wind_vars is None:
+            _fail(path, where, f"'{name}' names a wind-source parameter but [wind] source is "
+                               "not \"fmu\"")
+        table, short, fmu_name = wind_vars, name[len(WIND_PREFIX):], "WindSource"
+    else:
+        table, short, fmu_name = section_vars, name, "the section FMU"
+    if short not in table:
+        close = difflib.get_close_matches(short, list(table), n=1)
+        hint = f" (did you mean '{close[0]}'?)" if close else ""
+        _fail(path, where, f"no variable '{short}' in {fmu_name}{hint}")
+    var = table[short]
+    allowed = {"parameter"} | ({"input"} if var.fmu == "section" else set())
+    if var.causality not in allowed:
+        _fail(path, where, f"{short} is an {var.causality} of {fmu_name}: only parameters"
+                           + (" and inputs" if var.fmu == "section" else "") + " can be set")
+    if var.fmu == "section" and wind_source == "fmu" and short in WIND_DRIVEN:
+        _fail(path, where, f"{short} is driven by the wind-source FMU ([wind] source = \"fmu\"): "
+                           f"set wind.* parameters instead")
+    return var
+
+
+def _resolve(base: pathlib.Path, p: str) -> pathlib.Path:
+    q = pathlib.Path(p).expanduser()
+    return q if q.is_absolute() else (base / q).resolve()
+
+
+def _number(path, where, x, positive=True):
+    if isinstance(x, bool) or not isinstance(x, (int, float)) or not math.isfinite(x) \
+            or (positive and x <= 0):
+        _fail(path, where, f"{x!r} must be a finite number" + (" > 0" if positive else ""))
+    return float(x)
+
+
+def _grid_values(path, where, spec):
+    g = spec["grid"]
+    if not (isinstance(g, list) and len(g) == 3 and isinstance(g[2], int) and g[2] >= 1):
+        _fail(path, where, "grid must be [start, stop, count] with an integer count >= 1")
+    a, b = (_number(path, where, x, positive=False) for x in g[:2])
+    return [float(v) for v in np.linspace(a, b, g[2])]
+
+
+def _sample(path, sampling, dists, names):
+    """Unit-cube samples (LHS, Sobol or plain Monte Carlo, from the seed) mapped through each
+    distribution's inverse CDF."""
+    method = sampling.get("method", "lhs")
+    n = sampling.get("samples")
+    seed = sampling.get("seed", 0)
+    if not isinstance(n, int) or isinstance(n, bool) or n < 1:
+        _fail(path, "sampling.samples", f"{n!r} must be an integer >= 1 (distributions are used)")
+    if not isinstance(seed, int) or isinstance(seed, bool):
+        _fail(path, "sampling.seed", f"{seed!r} must be an integer")
+    d = len(names)
+    if method == "lhs":
+        u = qmc.LatinHypercube(d=d, seed=np.random.default_rng(seed)).random(n)
+    elif method == "sobol":
+        u = qmc.Sobol(d=d, scramble=True, seed=np.random.default_rng(seed)).random(n)
+    elif method == "random":
+        u = np.random.default_rng(seed).random((n, d))
+    else:
+        _fail(path, "sampling.method", f"'{method}' is not one of lhs, sobol, random")
+    cols = []
+    for j, name in enumerate(names):
+        kind, a, b = dists[name]
+        if kind == "uniform":
+            dist = stats.uniform(loc=a, scale=b - a)
+        elif kind == "normal":
+            dist = stats.norm(loc=a, scale=b)
+        else:
+            dist = stats.lognorm(s=b, scale=a)
+        cols.append([float(x) for x in dist.ppf(u[:, j])])
+    return [dict(zip(names, row)) for row in zip(*cols)]
+
+
+def _canon(v):
+    return v.hex() if isinstance(v, float) else v
+
+
+def run_id(params: dict, settings: dict) -> str:
+    """A stable id of one run: a hash of its parameter values (floats exactly, as hex) and of the
+    settings that change its result (times, tolerance, wind source, metric settings)."""
+    blob = json.dumps({"p": sorted((k, _canon(v)) for k, v in params.items()),
+                       "s": sorted((k, _canon(v)) for k, v in settings.items())},
+                      sort_keys=True, default=str)
+    return hashlib.sha256(blob.encode()).hexdigest()[:20]
+
+
+def load(path, fmu=None, results=None) -> Study:
+    """Read, validate and expand a study file; ``fmu``/``results`` override the file's paths."""
+    path = pathlib.Path(path)
+    if not path.is_file():
+        raise StudyError(f"{path}: study file not found")
+    try:
+        doc = tomllib.loads(path.read_text())
+    except tomllib.TOMLDecodeError as e:
+        raise StudyError(f"{path.name}: not valid TOML: {e}") from None
+    base = path.resolve().parent
+    unknown = set(doc) - _TOP_KEYS
+    if unknown:
+        _fail(path, sorted(unknown)[0], f"unknown key (known: {', '.join(sorted(_TOP_KEYS))})")
+
+    if fmu is None and "fmu" not in doc:
+        _fail(path, "fmu", "missing: the path of the section FMU")
+    fmu_path = pathlib.Path(fmu).resolve() if fmu else _resolve(base, doc["fmu"])
+    if not fmu_path.is_file():
+        _fail(path, "fmu", f"{fmu_path} not found (build it with `make fmu`)")
+    section_vars, md = _variables(fmu_path, "section")
+    if md.coSimulation is None:
+        _fail(path, "fmu", f"{fmu_path.name} does not support co-simulation")
+
+    wind = doc.get("wind", {})
+    source = wind.get("source", "constant")
+    if source not in ("constant", "fmu"):
+        _fail(path, "wind.source", f"'{source}' is not one of constant, fmu")
+    wind_path = wind_vars = None
+    if source == "fmu":
+        if "fmu" not in wind:
+            _fail(path, "wind.fmu", "missing: the path of WindSource.fmu (source = \"fmu\")")
+        wind_path = _resolve(base, wind["fmu"])
+        if not wind_path.is_file():
+            _fail(path, "wind.fmu", f"{wind_path} not found (build it with `make fmu`)")
+        wind_vars, _ = _variables(wind_path, "wind")
+        for out in WIND_DRIVEN.values():
+            if out not in wind_vars or wind_vars[out].causality != "output":
+                _fail(path, "wind.fmu", f"{wind_path.name} has no output '{out}'")
+
+    stop_time = _number(path, "stop_time", doc.get("stop_time", 60.0))
+    h = _number(path, "output_interval", doc.get("output_interval", 0.01))
+    steps = stop_time / h
+    if abs(steps - round(steps)) > 1e-9 * steps or round(steps) < 2:
+        _fail(path, "output_interval", f"{h:g} s does not divide stop_time {stop_time:g} s into "
+                                       "at least 2 steps")
+    tol = doc.get("tolerance")
+    if tol is not None:
+        tol = _number(path, "tolerance", tol)
+    batch = doc.get("batch_size", 8)
+    if not isinstance(batch, int) or isinstance(batch, bool) or batch < 1:
+        _fail(path, "batch_size", f"{batch!r} must be an integer >= 1")
+
+    m = doc.get("metrics", {})
+    fields = {f.name for f in dataclasses.fields(MetricSettings)}
+    for k in m:
+        if k not in fields:
+            _fail(path, f"metrics.{k}", f"unknown key (known: {', '.join(sorted(fields))})")
+    try:
+        ms = MetricSettings(**{**m, "extract": tuple(m.get("extract", MetricSettings.extract))})
+        ms.parsed()
+    except ValueError as e:
+        _fail(path, "metrics.extract", str(e))
+    for k in ("window", "gallop_amplitude", "sustain"):
+        _number(path, f"metrics.{k}", getattr(ms, k))
+    for k in ("tail", "onset_fraction"):
+        x = _number(path, f"metrics.{k}", getattr(ms, k))
+        if x > 1:
+            _fail(path, f"metrics.{k}", f"{x:g} must be in (0, 1]")
+    for var in ms.variables():
+        if var not in section_vars or section_vars[var].causality != "output" \
+                or section_vars[var].type != "Real":
+            _fail(path, "metrics", f"'{var}' is not a Real output of {fmu_path.name}")
+
+    variables, fixed, units = {}, {}, {}
+    for name, spec in doc.get("fixed", {}).items():
+        where = f"fixed.{name}"
+        var = _lookup(path, where, name, section_vars, wind_vars, source)
+        unit = None
+        if isinstance(spec, dict):
+            unknown = set(spec) - {"value", "unit"}
+            if unknown or "value" not in spec:
+                _fail(path, where, "give a value, or a table {value = ..., unit = \"...\"}")
+            unit, spec = spec.get("unit"), spec["value"]
+        value = _check_value(path, where, var, spec)
+        if unit is not None:
+            value = _check_value(path, where, var, _to_fmu_units(path, where, var, unit, [value])[0])
+        variables[name], fixed[name], units[name] = var, value, unit or var.unit
+
+    grids, dists = {}, {}
+    vary = doc.get("vary", {})
+    for name, spec in vary.items():
+        where = f"vary.{name}"
+        if name in fixed:
+            _fail(path, where, "is also in [fixed]")
+        var = _lookup(path, where, name, section_vars, wind_vars, source)
+        if not isinstance(spec, dict):
+            _fail(path, where, "give a table: {values = [...]}, {grid = [start, stop, count]} or "
+                               "{distribution = \"uniform\", low = .., high = ..}")
+        kinds = [k for k in ("values", "grid", "distribution") if k in spec]
+        if len(kinds) != 1:
+            _fail(path, where, "give exactly one of values, grid, distribution")
+        unit = spec.get("unit")
+        if kinds[0] == "distribution":
+            kind = spec["distribution"]
+            if kind not in _DISTRIBUTIONS:
+                _fail(path, where, f"distribution '{kind}' is not one of "
+                                   f"{', '.join(_DISTRIBUTIONS)}")
+            if var.type != "Real":
+                _fail(path, where, f"{var.name} is {var.type}: use values = [...]")
+            keys = _DISTRIBUTIONS[kind]
+            extra = set(spec) - {"distribution", "unit", *keys}
+            if extra or any(k not in spec for k in keys):
+                _fail(path, where, f"a {kind} distribution takes {' and '.join(keys)}")
+            a, b = (_number(path, where, spec[k], positive=(k in ("std", "sigma", "median")))
+                    for k in keys)
+            if kind == "uniform" and b <= a:
+                _fail(path, where, f"high {b:g} must be > low {a:g}")
+            if kind == "uniform":
+                # the support is bounded: check its ends against the variable's range now
+                for x in _to_fmu_units(path, where, var, unit, [a, b]):
+                    _check_value(path, where, var, x)
+            dists[name] = (kind, a, b)
+        else:
+            extra = set(spec) - {kinds[0], "unit"}
+            if extra:
+                _fail(path, where, f"unknown key '{sorted(extra)[0]}'")
+            if kinds[0] == "values":
+                vals = spec["values"]
+                if not isinstance(vals, list) or not vals:
+                    _fail(path, where, "values must be a non-empty list")
+            else:
+                vals = _grid_values(path, where, spec)
+            vals = [_check_value(path, where, var, v) for v in vals]
+            vals = [_check_value(path, where, var, v)
+                    for v in _to_fmu_units(path, where, var, unit, vals)]
+            grids[name] = vals
+        variables[name], units[name] = var, unit or var.unit
+    if "sampling" in doc and not dists:
+        _fail(path, "sampling", "given, but no [vary] entry has a distribution")
+    dist_names = list(dists)
+
+    samples = [{}]
+    if dists:
+        sampling = doc.get("sampling", {})
+        unknown = set(sampling) - {"method", "samples", "seed"}
+        if unknown:
+            _fail(path, f"sampling.{sorted(unknown)[0]}", "unknown key (known: method, samples, "
+                                                          "seed)")
+        raw = _sample(path, sampling, dists, dist_names)
+        samples = []
+        for row in raw:
+            conv = {}
+            for name in dist_names:
+                var = variables[name]
+                x = _to_fmu_units(path, f"vary.{name}", var, units[name] if units[name] != var.unit
+                                  else None, [row[name]])[0]
+                conv[name] = _check_value(path, f"vary.{name} (sample {x:g})", var, x)
+            samples.append(conv)
+
+    settings = {"stop_time": stop_time, "output_interval": h, "tolerance": tol,
+                "wind": source, "metrics": repr(ms)}
+    runs = []
+    grid_names = list(grids)
+    for combo in itertools.product(*(grids[n] for n in grid_names)):
+        for sample in samples:
+            params = {**fixed, **dict(zip(grid_names, combo)), **sample}
+            runs.append(Run(index=len(runs), run_id=run_id(params, settings), params=params))
+    ids = {r.run_id for r in runs}
+    if len(ids) != len(runs):
+        _fail(path, "vary", "two runs have identical parameters (repeated values?)")
+
+    name = doc.get("name", path.stem)
+    res = pathlib.Path(results).resolve() if results else _resolve(
+        base, doc.get("results", f"results/{name}"))
+    plot = doc.get("plot", {})
+    return Study(path=path, name=name, fmu=fmu_path, wind_fmu=wind_path, results=res,
+                 stop_time=stop_time, output_interval=h, tolerance=tol, batch_size=batch,
+                 metrics=ms, variables=variables, fixed=fixed, varied=list(vary), units=units,
+                 runs=runs, plot=plot)
