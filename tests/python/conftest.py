@@ -6,12 +6,21 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 
+def _built_fmu(env, name):
+    path = pathlib.Path(os.environ.get(env, ROOT / "out" / name))
+    if not path.exists():
+        pytest.fail(f"{path} not found: build it with `make fmu` (or set {env})")
+    return str(path)
+
+
 @pytest.fixture(scope="session")
 def fmu_path():
-    path = pathlib.Path(os.environ.get("ICEDSECTION_FMU", ROOT / "out" / "IcedSection.fmu"))
-    if not path.exists():
-        pytest.fail(f"{path} not found: build it with `make fmu` (or set ICEDSECTION_FMU)")
-    return str(path)
+    return _built_fmu("ICEDSECTION_FMU", "IcedSection.fmu")
+
+
+@pytest.fixture(scope="session")
+def wind_fmu():
+    return _built_fmu("WINDSOURCE_FMU", "WindSource.fmu")
 
 
 def write_table(path, cd, cl, cm=lambda a: 0.0, step_deg=1.0):

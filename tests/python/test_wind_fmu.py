@@ -1,5 +1,4 @@
 """External validation of the WindSource FMU with fmpy (an FMI master nobody here wrote)."""
-import os
 import pathlib
 
 import numpy as np
@@ -20,14 +19,6 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 TURB = {"mode": "turbulence", "U_mean": 12.0, "turbulence_intensity": 0.2, "length_scale": 80.0,
         "seed": 17, "f_max": 2.0, "period": 600.0}
-
-
-@pytest.fixture(scope="session")
-def wind_fmu():
-    path = pathlib.Path(os.environ.get("WINDSOURCE_FMU", ROOT / "out" / "WindSource.fmu"))
-    if not path.exists():
-        pytest.fail(f"{path} not found: build it with `make fmu` (or set WINDSOURCE_FMU)")
-    return str(path)
 
 
 @pytest.fixture(scope="module")

@@ -72,14 +72,15 @@ def _open_client(scheduler, workers):
     if address:
         return Client(address), None
     cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                           dashboard_address=None)
+                           dashboard_address=":0")
     return Client(cluster), cluster
 
 
 def execute(study, *, serial=False, client=None, scheduler=None, workers=None, batch_size=None,
-            progress=True, on_batch=None) -> Summary:
+            progress=True, on_batch=None, timeout=None) -> Summary:
     """Run every run of ``study`` not yet in its results. ``on_batch(store, n_written)`` is
-    called after each part is written (tests use it to interrupt or to kill a worker)."""
+    called after each part is written (tests use it to interrupt or to kill a worker);
+    ``timeout`` [s] bounds the wait for the Dask tasks (TimeoutError beyond)."""
     store = Store(study.results, schema(study))
     done = store.done_ids()
     todo = [r for r in study.runs if r.run_id not in done]
@@ -102,13 +103,13 @@ def execute(study, *, serial=False, client=None, scheduler=None, workers=None, b
             for b in work:
                 finished(runner.run_batch(cfg, b))
         elif work:
-            _run_dask(study, cfg, work, finished, client, scheduler, workers)
+            _run_dask(study, cfg, work, finished, client, scheduler, workers, timeout)
     finally:
         bar.close()
     return summary
 
 
-def _run_dask(study, cfg, work, finished, client, scheduler, workers):
+def _run_dask(study, cfg, work, finished, client, scheduler, workers, timeout):
     from distributed import as_completed
 
     own = client is None
@@ -122,7 +123,7 @@ def _run_dask(study, cfg, work, finished, client, scheduler, workers):
         futures = [client.submit(runner.run_batch, cfg, b, key=f"gallop-batch-{b[0][1]}",
                                  pure=False) for b in work]
         try:
-            for fut in as_completed(futures):
+            for fut in as_completed(futures, timeout=timeout):
                 finished(fut.result())
         except BaseException:
             client.cancel(futures)

@@ -24,6 +24,8 @@ from fmpy.fmi2 import (FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE,
 
 from . import metrics as M
 
+WIND_DRIVEN = ("U", "psi")   # WindSource outputs -> the section inputs of the same names
+
 _extracted: dict[str, str] = {}       # FMU digest -> unzip directory (per process)
 _extract_lock = threading.Lock()
 _local = threading.local()            # per thread: digest -> _Instance
@@ -154,9 +156,12 @@ def _simulate(cfg: RunConfig, params: dict):
     for inst in (sec, wind):
         if inst is not None:
             inst.slave.enterInitializationMode()
-    for inst in (wind, sec):
-        if inst is not None:
-            inst.slave.exitInitializationMode()
+    if wind is not None:
+        wind.slave.exitInitializationMode()
+        # the section starts with the wind source's values at t = 0
+        sec.slave.setReal([sec.vr[v] for v in WIND_DRIVEN],
+                          wind.slave.getReal([wind.vr[v] for v in WIND_DRIVEN]))
+    sec.slave.exitInitializationMode()
 
     names = cfg.metrics.variables()
     nv = len(names)
@@ -166,8 +171,8 @@ def _simulate(cfg: RunConfig, params: dict):
     out = np.empty((n + 1, nv))
     get, step, comp = sec.slave.fmi2GetReal, sec.slave.fmi2DoStep, sec.slave.component
     if wind is not None:
-        wvr = (fmi2ValueReference * 2)(wind.vr["U"], wind.vr["psi"])
-        svr = (fmi2ValueReference * 2)(sec.vr["U"], sec.vr["psi"])
+        wvr = (fmi2ValueReference * 2)(*[wind.vr[v] for v in WIND_DRIVEN])
+        svr = (fmi2ValueReference * 2)(*[sec.vr[v] for v in WIND_DRIVEN])
         wbuf = (fmi2Real * 2)()
         wget, wstep, wcomp = wind.slave.fmi2GetReal, wind.slave.fmi2DoStep, wind.slave.component
         sset = sec.slave.fmi2SetReal

@@ -21,11 +21,12 @@ from fmpy import read_model_description
 from scipy import stats
 from scipy.stats import qmc
 
-from .metrics import MetricSettings, parse_metric
+from . import runner
+from .metrics import MetricSettings
 
 WIND_PREFIX = "wind."
 # Section inputs the wind source drives when [wind] source = "fmu".
-WIND_DRIVEN = {"U": "U", "psi": "psi"}
+WIND_DRIVEN = runner.WIND_DRIVEN
 _TOP_KEYS = {"name", "fmu", "results", "stop_time", "output_interval", "tolerance", "batch_size",
              "wind", "fixed", "vary", "sampling", "metrics", "plot"}
 _DISTRIBUTIONS = {"uniform": ("low", "high"), "normal": ("mean", "std"),
@@ -242,6 +243,9 @@ def load(path, fmu=None, results=None) -> Study:
         _fail(path, "fmu", f"{fmu_path.name} does not support co-simulation")
 
     wind = doc.get("wind", {})
+    for k in wind:
+        if k not in ("source", "fmu"):
+            _fail(path, f"wind.{k}", "unknown key (known: source, fmu)")
     source = wind.get("source", "constant")
     if source not in ("constant", "fmu"):
         _fail(path, "wind.source", f"'{source}' is not one of constant, fmu")
@@ -253,7 +257,7 @@ def load(path, fmu=None, results=None) -> Study:
         if not wind_path.is_file():
             _fail(path, "wind.fmu", f"{wind_path} not found (build it with `make fmu`)")
         wind_vars, _ = _variables(wind_path, "wind")
-        for out in WIND_DRIVEN.values():
+        for out in WIND_DRIVEN:
             if out not in wind_vars or wind_vars[out].causality != "output":
                 _fail(path, "wind.fmu", f"{wind_path.name} has no output '{out}'")
 

@@ -1,0 +1,266 @@
+"""gallop-study on the packaged FMUs: validation before anything runs, expansion, failing runs,
+and bit-identical rows serially, on a 2-worker LocalCluster, resumed, and with a killed worker."""
+import math
+import os
+import signal
+import time
+
+import pyarrow.parquet as pq
+import pytest
+
+from gallop_study import cli, execute, runner, store
+from gallop_study.study import StudyError, load
+
+TIMEOUT = 120  # s: bound on every Dask study (each takes a few seconds)
+
+
+def write_study(tmp_path, fmu, body, name="tiny"):
+    path = tmp_path / f"{name}.toml"
+    path.write_text(f'name = "{name}"\nfmu = "{fmu}"\nresults = "{tmp_path / "res" / name}"\n'
+                    + body)
+    return path
+
+
+# 12 runs of 6 s, one of them failing (m = 0 is rejected by fmi2SetReal)
+TINY = """
+stop_time = 6.0
+output_interval = 0.01
+batch_size = 2
+[fixed]
+y0 = 0.01
+[vary]
+U = { values = [8.0, 15.0] }
+psi = { grid = [30.0, 50.0, 3], unit = "deg" }
+m = { values = [1.8, 0.0] }
+[metrics]
+extract = ["amplitude(y)", "amplitude(theta)", "peak(R_y)", "rms(R_y)"]
+window = 1.0
+"""
+
+
+def exact(table):
+    """Rows with every float as its hex form: equal lists mean bit-identical values (NaN too)."""
+    return [{k: (v.hex() if isinstance(v, float) else v) for k, v in r.items()}
+            for r in table.to_pylist()]
+
+
+@pytest.fixture(scope="module")
+def cluster():
+    from distributed import Client, LocalCluster
+
+    c = LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0")
+    client = Client(c)
+    yield client
+    client.close()
+    c.close()
+
+
+@pytest.fixture(scope="module")
+def reference(fmu_path, tmp_path_factory):
+    """The tiny study run serially: the rows every other schedule must reproduce."""
+    tmp = tmp_path_factory.mktemp("reference")
+    s = load(write_study(tmp, fmu_path, TINY))
+    summary = execute.execute(s, serial=True, progress=False)
+    assert (summary.total, summary.ran, summary.failed) == (12, 12, 6)
+    return exact(store.read(s.results))
+
+
+def test_study_expands_grid_units_and_fixed_values(fmu_path, tmp_path):
+    s = load(write_study(tmp_path, fmu_path, TINY))
+    assert len(s.runs) == 12
+    assert [r.index for r in s.runs] == list(range(12))
+    psis = sorted({r.params["psi"] for r in s.runs})
+    assert psis == pytest.approx([math.radians(a) for a in (30, 40, 50)], rel=1e-15)
+    assert all(r.params["y0"] == 0.01 for r in s.runs)
+    # run ids are stable across loads and change with anything that changes the result
+    again = load(write_study(tmp_path, fmu_path, TINY))
+    assert [r.run_id for r in again.runs] == [r.run_id for r in s.runs]
+    longer = load(write_study(tmp_path, fmu_path, TINY.replace("stop_time = 6.0",
+                                                               "stop_time = 8.0")))
+    assert not {r.run_id for r in longer.runs} & {r.run_id for r in s.runs}
+
+
+def test_latin_hypercube_is_drawn_once_from_the_seed(fmu_path, tmp_path):
+    body = """
+stop_time = 2.0
+[vary]
+U = { distribution = "uniform", low = 5.0, high = 25.0 }
+zeta_y = { distribution = "lognormal", median = 0.005, sigma = 0.5 }
+[sampling]
+method = "lhs"
+samples = 20
+seed = 7
+"""
+    a = load(write_study(tmp_path, fmu_path, body))
+    b = load(write_study(tmp_path, fmu_path, body))
+    c = load(write_study(tmp_path, fmu_path, body.replace("seed = 7", "seed = 8")))
+    us = [r.params["U"] for r in a.runs]
+    assert us == [r.params["U"] for r in b.runs]
+    assert us != [r.params["U"] for r in c.runs]
+    # Latin hypercube: exactly one sample in each of the 20 equal strata of [5, 25]
+    assert sorted(int((u - 5.0) // 1.0) for u in us) == list(range(20))
+    assert all(z > 0 for z in (r.params["zeta_y"] for r in a.runs))
+
+
+@pytest.mark.parametrize("body, message", [
+    ("[vary]\nUu = { values = [1.0] }\n", "vary.Uu: no variable 'Uu' in the section FMU "
+                                          "(did you mean 'U'?)"),
+    ("[vary]\nU = { grid = [-5.0, 10.0, 4] }\n", "vary.U: value -5 is below the minimum 0 of U"),
+    ("[fixed]\nmax_steps = 0\n", "fixed.max_steps: value 0 is below the minimum 1 of max_steps"),
+    ("[fixed]\ny = 0.1\n", "fixed.y: y is an output of the section FMU"),
+    ("[fixed]\nlock_y = 1\n", "fixed.lock_y: 1 is not a Boolean value for lock_y"),
+    ("[fixed]\npsi = { value = 30, unit = \"grad\" }\n", "unit 'grad' is not one of rad, deg"),
+    ("[fixed]\n\"wind.U_mean\" = 10.0\n", "names a wind-source parameter but [wind] source"),
+    ("[metrics]\nextract = [\"amplitude(m)\"]\n", "metrics: 'm' is not a Real output"),
+    ("stop_time = 1.0\noutput_interval = 0.3\n", "output_interval: 0.3 s does not divide"),
+    ("[vary]\nU = { distribution = \"uniform\", low = 1.0, high = 2.0 }\n",
+     "sampling.samples: None must be an integer"),
+    ("speed = 3\n", "speed: unknown key"),
+    ("[wind]\nsource = \"constant\"\nstop_time = 3.0\n", "wind.stop_time: unknown key"),
+])
+def test_bad_study_file_is_one_clear_error_before_anything_runs(fmu_path, tmp_path, capsys,
+                                                                 body, message):
+    path = write_study(tmp_path, fmu_path, body)
+    assert cli.main(["run", str(path), "--serial", "--no-progress"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.startswith(f"gallop-study: error: {path.name}: ")
+    assert message in err
+    assert len(err.splitlines()) == 1
+    assert not (tmp_path / "res").exists()
+
+
+def test_missing_fmu_is_reported_before_anything_runs(tmp_path, capsys):
+    path = write_study(tmp_path, tmp_path / "nowhere.fmu", "[vary]\nU = { values = [1.0] }\n")
+    assert cli.main(["check", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert f"fmu: {tmp_path / 'nowhere.fmu'} not found" in err
+
+
+def test_failing_runs_are_recorded_with_the_fmu_message(fmu_path, tmp_path):
+    body = """
+stop_time = 2.0
+[vary]
+m = { values = [0.0, 1.8] }
+max_steps = { values = [1, 100000] }
+"""
+    s = load(write_study(tmp_path, fmu_path, body))
+    execute.execute(s, serial=True, progress=False)
+    rows = {(r["m"], r["max_steps"]): r for r in store.read(s.results).to_pylist()}
+    bad = rows[(0.0, 100000)]
+    assert bad["status"] == "error"
+    assert "m = 0 is invalid" in bad["message"]
+    assert math.isnan(bad["amplitude_y"]) and bad["galloping"] is False
+    discard = rows[(1.8, 1)]
+    assert discard["status"] == "discard"
+    assert "more than 1 internal steps" in discard["message"]
+    assert discard["t_end"] == 0.0     # fmi2LastSuccessfulTime: the first step failed
+    ok = rows[(1.8, 100000)]
+    assert ok["status"] == "ok" and ok["message"] == "" and ok["t_end"] == 2.0
+    # the run after the failures, on the reset instance, equals a fresh process's run
+    fresh = runner.run_one(execute.config(s), s.runs[3].params)
+    assert fresh["amplitude_y"].hex() == ok["amplitude_y"].hex()
+
+
+def test_two_workers_reproduce_the_serial_rows_bit_for_bit(fmu_path, tmp_path, cluster,
+                                                           reference):
+    s = load(write_study(tmp_path, fmu_path, TINY))
+    summary = execute.execute(s, client=cluster, progress=False, timeout=TIMEOUT)
+    assert (summary.ran, summary.failed) == (12, 6)
+    assert exact(store.read(s.results)) == reference
+    # every worker extracted the FMU exactly once (the plugin), whatever number of runs it did
+    assert set(cluster.run(lambda: len(runner._extracted)).values()) == {1}
+
+
+def test_a_resumed_study_skips_what_is_done_and_gives_the_same_rows(fmu_path, tmp_path, cluster,
+                                                                    reference):
+    s = load(write_study(tmp_path, fmu_path, TINY))
+
+    def interrupt(st, n):
+        if n >= 6:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        execute.execute(s, serial=True, progress=False, on_batch=interrupt)
+    assert len(store.read(s.results)) == 6
+    summary = execute.execute(s, client=cluster, progress=False, timeout=TIMEOUT)
+    assert (summary.skipped, summary.ran) == (6, 6)
+    assert exact(store.read(s.results)) == reference
+    # nothing left to do: a third run runs nothing
+    assert execute.execute(s, serial=True, progress=False).ran == 0
+
+
+def test_a_killed_worker_does_not_lose_or_duplicate_runs(fmu_path, tmp_path):
+    from distributed import Client, LocalCluster
+
+    # 12 runs of ~0.2 s each, one per task, so that the killed worker is busy with one
+    body = TINY.replace("output_interval = 0.01", "output_interval = 0.0005") \
+        .replace("batch_size = 2", "batch_size = 1")
+    s = load(write_study(tmp_path, fmu_path, body))
+    killed = []
+    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
+                      dashboard_address=":0") as c, Client(c) as client:
+        pids = client.run(os.getpid)
+
+        def kill_one(st, n):
+            if killed:
+                return
+            busy = [w for w, keys in client.processing().items() if keys] or list(pids)
+            victim = pids[busy[0]]
+            os.kill(victim, signal.SIGKILL)
+            killed.append(victim)
+
+        summary = execute.execute(s, client=client, progress=False, on_batch=kill_one,
+                                  timeout=TIMEOUT)
+        # the nanny replaced the worker: two workers again, none of them the killed process
+        deadline = time.monotonic() + 30
+        while len(client.scheduler_info()["workers"]) < 2 and time.monotonic() < deadline:
+            time.sleep(0.2)
+        assert killed and killed[0] not in client.run(os.getpid).values()
+    assert summary.ran == 12
+    ids = [i for f in sorted((s.results / "runs").glob("part-*.parquet"))
+           for i in pq.read_table(f, columns=["run_id"]).column(0).to_pylist()]
+    assert sorted(ids) == sorted(r.run_id for r in s.runs)   # every run, once
+    serial_dir = tmp_path / "serial"
+    ref = load(write_study(tmp_path, fmu_path, body), results=serial_dir)
+    execute.execute(ref, serial=True, progress=False)
+    assert exact(store.read(s.results)) == exact(store.read(serial_dir))
+
+
+def test_wind_source_fmu_in_constant_mode_equals_constant_inputs(fmu_path, wind_fmu, tmp_path):
+    common = "stop_time = 5.0\n"
+    wind_table = f'[wind]\nsource = "fmu"\nfmu = "{wind_fmu}"\n'
+    const = load(write_study(tmp_path, fmu_path, common + "[fixed]\ny0 = 0.01\nU = 15.0\n"
+                             "psi = 0.7\n", "const"))
+    wind = load(write_study(tmp_path, fmu_path, common + wind_table + '[fixed]\ny0 = 0.01\n'
+                            '"wind.U_mean" = 15.0\n"wind.psi_mean" = 0.7\n'
+                            '"wind.mode" = "constant"\n', "wind"))
+    a = runner.run_one(execute.config(const), const.runs[0].params)
+    b = runner.run_one(execute.config(wind), wind.runs[0].params)
+    assert a["status"] == b["status"] == "ok"
+    assert a["amplitude_y"] > 0
+    assert {k: repr(v) for k, v in a.items()} == {k: repr(v) for k, v in b.items()}
+    with pytest.raises(StudyError, match="U is driven by the wind-source FMU"):
+        load(write_study(tmp_path, fmu_path, wind_table + "[fixed]\nU = 3.0\n", "both"))
+
+
+def test_cli_runs_on_the_configured_scheduler_and_writes_results_and_figures(
+        fmu_path, tmp_path, cluster, reference, capsys, monkeypatch):
+    import dask
+    import distributed
+
+    def no_local_cluster(*a, **k):
+        raise AssertionError("a LocalCluster was started although a scheduler is configured")
+
+    monkeypatch.setattr(distributed, "LocalCluster", no_local_cluster)
+    path = write_study(tmp_path, fmu_path, TINY)
+    with dask.config.set({"scheduler-address": cluster.scheduler.address}):
+        assert cli.main(["run", str(path), "--no-progress"]) == 0
+    out = capsys.readouterr().out
+    gallop = sum(r["galloping"] for r in reference)
+    assert gallop > 0
+    assert f"tiny: 12 runs (0 already done, 12 run now, 6 failed); {gallop} gallop" in out
+    res = tmp_path / "res" / "tiny"
+    assert (res / "amplitude_y.png").stat().st_size > 10_000
+    assert (res / "amplitude_histogram.png").stat().st_size > 10_000
+    assert cli.main(["run", str(path), "--serial", "--no-progress", "--no-plot"]) == 0
+    assert "12 already done, 0 run now" in capsys.readouterr().out
