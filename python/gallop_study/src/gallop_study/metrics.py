@@ -50,7 +50,7 @@ class MetricSettings:
     window: float = 2.0
     gallop_variable: str = "y"
     gallop_amplitude: float = 0.005
-    sustain: float = 0.9
+    sustain: float = 0.8
     onset_fraction: float = 0.5
 
     def parsed(self) -> list[tuple[str, str]]:

@@ -98,7 +98,21 @@ class _Instance:
                                modelIdentifier=md.coSimulation.modelIdentifier,
                                instanceName="gallop-study")
         self.slave.instantiate(callbacks=self.callbacks, loggingOn=False)
+        self._pydll = ctypes.PyDLL(self.slave.dll._name)
+        self._fast = {}
         self.fresh = True
+
+    def fast(self, name):
+        """The FMI function ``name`` called without releasing the GIL (ctypes.PyDLL on the same,
+        already loaded library). fmpy's wrappers go through ctypes.CDLL, which releases and
+        re-takes the GIL on every call: inside a Dask worker, whose event-loop thread competes
+        for it, a run of thousands of doStep/getReal calls then takes up to twice as long."""
+        if name not in self._fast:
+            f = getattr(self._pydll, name)
+            f.argtypes = self.slave._functions[name].argtypes
+            f.restype = ctypes.c_int
+            self._fast[name] = f
+        return self._fast[name]
 
     def _log(self, env, name, status, category, message):
         self.messages.append(message.decode(errors="replace"))
@@ -169,25 +183,28 @@ def _simulate(cfg: RunConfig, params: dict):
     buf = (fmi2Real * nv)()
     view = np.ctypeslib.as_array(buf)
     out = np.empty((n + 1, nv))
-    get, step, comp = sec.slave.fmi2GetReal, sec.slave.fmi2DoStep, sec.slave.component
+    get, step, sset = sec.fast("fmi2GetReal"), sec.fast("fmi2DoStep"), sec.fast("fmi2SetReal")
+    comp = sec.slave.component
     if wind is not None:
         wvr = (fmi2ValueReference * 2)(*[wind.vr[v] for v in WIND_DRIVEN])
         svr = (fmi2ValueReference * 2)(*[sec.vr[v] for v in WIND_DRIVEN])
         wbuf = (fmi2Real * 2)()
-        wget, wstep, wcomp = wind.slave.fmi2GetReal, wind.slave.fmi2DoStep, wind.slave.component
-        sset = sec.slave.fmi2SetReal
+        wget, wstep, wcomp = wind.fast("fmi2GetReal"), wind.fast("fmi2DoStep"), wind.slave.component
     t = np.arange(n + 1) * h
     for k in range(n + 1):
-        get(comp, vrs, nv, buf)
+        if get(comp, vrs, nv, buf) > 1:
+            raise FMICallException("fmi2GetReal", 3)
         out[k] = view
         if k == n:
             break
         tk = float(t[k])
         if wind is not None:
-            wget(wcomp, wvr, 2, wbuf)
-            sset(comp, svr, 2, wbuf)
-            wstep(wcomp, tk, h, fmi2True)
-        step(comp, tk, h, fmi2True)
+            if wget(wcomp, wvr, 2, wbuf) > 1 or sset(comp, svr, 2, wbuf) > 1 \
+                    or wstep(wcomp, tk, h, fmi2True) > 1:
+                raise FMICallException("wind source", 3)
+        status = step(comp, tk, h, fmi2True)
+        if status > 1:
+            raise FMICallException("fmi2DoStep", status)
     return t, {v: out[:, j] for j, v in enumerate(names)}
 
 
@@ -236,12 +253,13 @@ def run_batch(cfg: RunConfig, batch: list) -> list:
     return rows
 
 
-def bare_run_seconds(cfg: RunConfig, params: dict, repeat: int = 5) -> float:
-    """Median wall time of one run in this process, instance already warm (for the benchmark)."""
+def bare_run_seconds(cfg: RunConfig, params: dict, repeat: int = 5) -> tuple[float, float]:
+    """Minimum and median wall time of one run in this process, instance already warm (for the
+    benchmark; the minimum is the least disturbed by other load on the machine)."""
     run_one(cfg, params)
     times = []
     for _ in range(repeat):
         t0 = time.perf_counter()
         run_one(cfg, params)
         times.append(time.perf_counter() - t0)
-    return float(np.median(times))
+    return float(np.min(times)), float(np.median(times))
