@@ -2,18 +2,20 @@
 """Benchmark of gallop-study (a script, not a test): runs per second serially and on a 2-worker
 LocalCluster, the speed-up, and the per-run overhead against the bare run time.
 
-    .venv/bin/python scripts/bench_study.py out/IcedSection.fmu [--runs 384] [--stop-time 60]
+    .venv/bin/python scripts/bench_study.py out/IcedSection.fmu [--runs 256] [--rounds 3] [--stop-time 60]
 
-* bare run: ``runner.run_one`` in this process on a warm instance (min of 15) (reset, set parameters, step
-  the FMU through fmpy's ctypes calls, extract the metrics) — what one run costs anywhere;
+* bare run: ``runner.run_one`` in this process on a warm instance, min of 15 (reset, set
+  parameters, 6000 x doStep + getReal through ctypes, extract the metrics): one run's cost;
 * fmpy.simulate_fmu: the same case through fmpy's own driver (extracts and instantiates per
   call), for comparison;
 * serial study: ``execute(serial=True)``, including the Parquet parts;
-* ceiling: the same runs split over 2 plain processes (multiprocessing, no Dask, no Parquet), the
-  parallel speed-up this shared 2-core machine offers at that moment;
-* Dask: a 2-worker LocalCluster (processes, 1 thread each) started before the clock, with
-  batch sizes 1 and 8, then the cluster start-up itself.
-Per-run overhead = wall time per run x workers - bare run time.
+* 2 plain processes: the same runs split over a multiprocessing pool (no Dask, no Parquet), the
+  parallel ceiling this shared 2-core machine offers under its current load;
+* 2 Dask workers: a LocalCluster (processes, 1 thread each, started before the clock) with
+  batch sizes 1, 8 and 32; then the cluster's start-up time.
+The serial, plain and Dask measurements alternate over ``--rounds`` rounds (the machine is shared
+and its load drifts); each line gives the median and every round.
+Per-run overhead = workers / (runs per second) - bare run time.
 """
 import argparse
 import math
@@ -59,11 +61,22 @@ def timed(fn):
     return time.perf_counter() - t0, out
 
 
+def report(label, rates, serial, bare, workers):
+    rate = statistics.median(rates)
+    over = workers / rate - bare
+    line = f"{label:22s} {rate:6.1f} runs/s (rounds: {', '.join(f'{r:.1f}' for r in rates)})"
+    if serial is not None:
+        line += f", speed-up {rate / serial:4.2f}x"
+    print(line + f", overhead {over * 1e3:6.2f} ms/run ({over / bare:+.0%} of a bare run)")
+    return rate
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("fmu")
-    ap.add_argument("--runs", type=int, default=384)
+    ap.add_argument("--runs", type=int, default=256)
     ap.add_argument("--stop-time", type=float, default=60.0)
+    ap.add_argument("--rounds", type=int, default=3)
     args = ap.parse_args()
     fmu = pathlib.Path(args.fmu).resolve()
     from distributed import Client, LocalCluster
@@ -79,41 +92,42 @@ def main():
             start_values={"U": case["U"], "psi": case["psi"], "y0": 0.01},
             output=["y", "theta", "R_y"]))[0] for _ in range(5))
         print(f"{n} runs of {args.stop_time:g} s simulated, output interval 10 ms "
-              f"({int(round(args.stop_time / 0.01))} communication steps per run)")
-        print(f"bare run (warm instance, metrics): {bare * 1e3:8.1f} ms (min of 15; median "
-              f"{bare_median * 1e3:.1f} ms) = {1 / bare:6.1f} runs/s per core")
-        print(f"fmpy.simulate_fmu, same case:      {sim * 1e3:8.1f} ms")
+              f"({int(round(args.stop_time / 0.01))} communication steps per run), "
+              f"{args.rounds} rounds, median")
+        print(f"bare run (warm instance, metrics): {bare * 1e3:6.1f} ms (min of 15; median "
+              f"{bare_median * 1e3:.1f} ms) = {1 / bare:5.1f} runs/s per core")
+        print(f"fmpy.simulate_fmu, same case:      {sim * 1e3:6.1f} ms")
 
-        wall, _ = timed(lambda: execute.execute(s, serial=True, progress=False))
-        serial_rate = n / wall
-        print(f"serial study:       {serial_rate:6.1f} runs/s, overhead "
-              f"{(wall / n - bare) * 1e3:6.2f} ms/run ({(wall / n - bare) / bare:+.1%} of a run)")
-
+        rates = {k: [] for k in ("serial", "plain", 1, 8, 32)}
         ctx = multiprocessing.get_context("spawn")
-        with ctx.Pool(2) as pool:
-            pool.map(_half, [(cfg, [case])] * 2)              # start-up and FMU extraction
-            params = [r.params for r in s.runs]
-            wall, _ = timed(lambda: pool.map(_half, [(cfg, params[0::2]), (cfg, params[1::2])]))
-        print(f"2 plain processes:  {n / wall:6.1f} runs/s, speed-up {n / wall / serial_rate:4.2f}x "
-              "over serial (the machine's ceiling now)")
-
+        params = [r.params for r in s.runs]
         t0 = time.perf_counter()
         with LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                          dashboard_address=":0") as cluster, Client(cluster) as client:
+                          dashboard_address=":0") as cluster, Client(cluster) as client, \
+                ctx.Pool(2) as pool:
             startup = time.perf_counter() - t0
-            for batch in (1, 8, 32):
-                sb = load(study_file(tmp, fmu, args.runs, args.stop_time, batch))
-                # first contact: plugin registration and FMU extraction on the workers
-                execute.execute(load(study_file(tmp, fmu, 8, 2.0, batch)), client=client,
-                                progress=False)
-                wall, _ = timed(lambda: execute.execute(sb, client=client, progress=False))
-                rate = n / wall
-                over = wall * 2 / n - bare
-                print(f"2 workers, batch {batch}: {rate:6.1f} runs/s, speed-up "
-                      f"{rate / serial_rate:4.2f}x over serial, overhead {over * 1e3:6.2f} "
-                      f"ms/run ({over / bare:+.1%} of a run)")
+            pool.map(_half, [(cfg, [case])] * 2)              # start-up and FMU extraction
+            # first contact: plugin registration and FMU extraction on the workers
+            execute.execute(load(study_file(tmp, fmu, 8, 2.0, 8)), client=client, progress=False)
+            for _ in range(args.rounds):
+                ss = load(study_file(tmp, fmu, args.runs, args.stop_time, 8))
+                wall, _ = timed(lambda: execute.execute(ss, serial=True, progress=False))
+                rates["serial"].append(n / wall)
+                wall, _ = timed(lambda: pool.map(_half, [(cfg, params[0::2]),
+                                                         (cfg, params[1::2])]))
+                rates["plain"].append(n / wall)
+                for batch in (1, 8, 32):
+                    sb = load(study_file(tmp, fmu, args.runs, args.stop_time, batch))
+                    wall, _ = timed(lambda: execute.execute(sb, client=client, progress=False))
+                    rates[batch].append(n / wall)
+        serial = report("serial study", rates["serial"], None, bare, 1)
+        report("2 plain processes", rates["plain"], serial, bare, 2)
+        for batch in (1, 8, 32):
+            report(f"2 Dask workers, batch {batch}", rates[batch], serial, bare, 2)
+        print("(2 plain processes: the same runs split over a multiprocessing pool, no Dask, no "
+              "Parquet: the parallel ceiling of this machine under its current load)")
         print(f"LocalCluster start-up (2 worker processes): {startup:.2f} s "
-              f"(= {math.ceil(startup * serial_rate)} serial runs)")
+              f"(= {math.ceil(startup * serial)} serial runs)")
 
 
 if __name__ == "__main__":

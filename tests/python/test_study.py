@@ -2,8 +2,10 @@
 and bit-identical rows serially, on a 2-worker LocalCluster, resumed, and with a killed worker."""
 import math
 import os
+import shutil
 import signal
 import time
+import zipfile
 
 import pyarrow.parquet as pq
 import pytest
@@ -78,6 +80,15 @@ def test_study_expands_grid_units_and_fixed_values(fmu_path, tmp_path):
     longer = load(write_study(tmp_path, fmu_path, TINY.replace("stop_time = 6.0",
                                                                "stop_time = 8.0")))
     assert not {r.run_id for r in longer.runs} & {r.run_id for r in s.runs}
+    # ... and with the model: a copy of the FMU keeps the ids, an FMU with other bytes does not
+    copy = tmp_path / "copy.fmu"
+    shutil.copy(fmu_path, copy)
+    same = load(write_study(tmp_path, copy, TINY))
+    assert [r.run_id for r in same.runs] == [r.run_id for r in s.runs]
+    with zipfile.ZipFile(copy, "a") as z:
+        z.writestr("documentation/note.txt", "changed")
+    other = load(write_study(tmp_path, copy, TINY))
+    assert not {r.run_id for r in other.runs} & {r.run_id for r in s.runs}
 
 
 def test_latin_hypercube_is_drawn_once_from_the_seed(fmu_path, tmp_path):

@@ -212,7 +212,8 @@ def _canon(v):
 
 def run_id(params: dict, settings: dict) -> str:
     """A stable id of one run: a hash of its parameter values (floats exactly, as hex) and of the
-    settings that change its result (times, tolerance, wind source, metric settings)."""
+    settings that change its result (times, tolerance, wind source, metric settings, the FMUs'
+    SHA-256)."""
     blob = json.dumps({"p": sorted((k, _canon(v)) for k, v in params.items()),
                        "s": sorted((k, _canon(v)) for k, v in settings.items())},
                       sort_keys=True, default=str)
@@ -382,7 +383,11 @@ def load(path, fmu=None, results=None) -> Study:
             samples.append(conv)
 
     settings = {"stop_time": stop_time, "output_interval": h, "tolerance": tol,
-                "wind": source, "metrics": repr(ms)}
+                "wind": source, "metrics": repr(ms),
+                # the models themselves: a changed FMU gives new runs (fmu-pack is deterministic,
+                # so rebuilding an unchanged model keeps the ids)
+                "fmu": runner.digest(fmu_path.read_bytes()),
+                "wind_fmu": wind_path and runner.digest(wind_path.read_bytes())}
     runs = []
     grid_names = list(grids)
     for combo in itertools.product(*(grids[n] for n in grid_names)):
