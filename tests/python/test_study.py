@@ -91,6 +91,17 @@ def test_study_expands_grid_units_and_fixed_values(fmu_path, tmp_path):
     assert not {r.run_id for r in other.runs} & {r.run_id for r in s.runs}
 
 
+def test_batches_keep_the_run_order_and_default_to_about_eight_tasks_per_worker(fmu_path,
+                                                                                tmp_path):
+    s = load(write_study(tmp_path, fmu_path, TINY))
+    work = execute.batches(s.runs, 5)
+    assert [len(b) for b in work] == [5, 5, 2]
+    assert [index for b in work for index, _, _ in b] == list(range(12))
+    assert execute.auto_batch_size(336, 2) == 21
+    assert execute.auto_batch_size(5, 2) == 1
+    assert execute.auto_batch_size(100_000, 4) == 64
+
+
 def test_latin_hypercube_is_drawn_once_from_the_seed(fmu_path, tmp_path):
     body = """
 stop_time = 2.0

@@ -35,7 +35,9 @@ def _parser():
                      help="address of a running Dask scheduler (default: DASK_SCHEDULER_ADDRESS)")
     r.add_argument("--workers", type=int, default=None,
                    help="worker processes of the LocalCluster (default: Dask's choice)")
-    r.add_argument("--batch-size", type=int, default=None, help="runs per Dask task")
+    r.add_argument("--batch-size", type=int, default=None,
+                   help="runs per Dask task (default: the study's batch_size, else about 8 tasks "
+                        "per worker, at most 64 runs)")
     r.add_argument("--no-progress", action="store_true", help="no progress bar")
     r.add_argument("--no-plot", action="store_true", help="do not write the figures at the end")
     pl = sub.add_parser("plot", help="write the figures from the results")

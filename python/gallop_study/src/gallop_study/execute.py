@@ -3,7 +3,7 @@ an existing scheduler by address).
 
 The client expands the study, skips the runs whose ids are already in the results (resume), cuts
 the rest into batches of ``batch_size`` runs (one Dask task each, so the scheduling overhead is
-paid per batch, not per run) and writes each finished batch as one Parquet part. The FMUs travel
+paid per batch, not per run; by default about 8 tasks per worker, at most 64 runs each) and writes each finished batch as one Parquet part. The FMUs travel
 to the workers once, as a worker plugin holding their bytes: every worker — including one that
 replaces a killed worker — extracts them once in its setup, and each worker thread then reuses one
 instance per FMU. A task lost with its worker is rescheduled by Dask; since the client writes a
@@ -12,7 +12,9 @@ part only for a completed task, every run appears once.
 from __future__ import annotations
 
 import dataclasses
+import math
 import pathlib
+import uuid
 
 from tqdm import tqdm
 
@@ -28,6 +30,16 @@ def config(study) -> runner.RunConfig:
         section=ref(study.fmu), wind=ref(study.wind_fmu), stop_time=study.stop_time,
         output_interval=study.output_interval, tolerance=study.tolerance, metrics=study.metrics,
         columns=tuple((n, v.fmu, v.vr, v.type) for n, v in study.variables.items()))
+
+
+MAX_AUTO_BATCH = 64
+SERIAL_BATCH = 8
+
+
+def auto_batch_size(pending: int, workers: int) -> int:
+    """Runs per task when the study does not say: about 8 tasks per worker (load balance, and a
+    killed worker loses little), at most 64 runs (a part every few seconds, for resume)."""
+    return max(1, min(MAX_AUTO_BATCH, math.ceil(pending / (8 * max(1, workers)))))
 
 
 def batches(runs, size: int) -> list:
@@ -85,7 +97,7 @@ def execute(study, *, serial=False, client=None, scheduler=None, workers=None, b
     done = store.done_ids()
     todo = [r for r in study.runs if r.run_id not in done]
     cfg = config(study)
-    work = batches(todo, batch_size or study.batch_size)
+    size = batch_size or study.batch_size
     summary = Summary(total=len(study.runs), skipped=len(study.runs) - len(todo), ran=0, failed=0)
     bar = tqdm(total=summary.total, initial=summary.skipped, unit="run", disable=not progress,
                desc=study.name, dynamic_ncols=True)
@@ -100,16 +112,16 @@ def execute(study, *, serial=False, client=None, scheduler=None, workers=None, b
 
     try:
         if serial:
-            for b in work:
+            for b in batches(todo, size or SERIAL_BATCH):
                 finished(runner.run_batch(cfg, b))
-        elif work:
-            _run_dask(study, cfg, work, finished, client, scheduler, workers, timeout)
+        elif todo:
+            _run_dask(study, cfg, todo, size, finished, client, scheduler, workers, timeout)
     finally:
         bar.close()
     return summary
 
 
-def _run_dask(study, cfg, work, finished, client, scheduler, workers, timeout):
+def _run_dask(study, cfg, todo, size, finished, client, scheduler, workers, timeout):
     from distributed import as_completed
 
     own = client is None
@@ -120,8 +132,11 @@ def _run_dask(study, cfg, work, finished, client, scheduler, workers, timeout):
         blobs = [pathlib.Path(p).read_bytes() for p in (study.fmu, study.wind_fmu) if p]
         name = "gallop-study-fmus-" + "-".join(runner.digest(b)[:12] for b in blobs)
         client.register_plugin(_plugin_class()(blobs), name=name)
-        futures = [client.submit(runner.run_batch, cfg, b, key=f"gallop-batch-{b[0][1]}",
-                                 pure=False) for b in work]
+        if size is None:
+            size = auto_batch_size(len(todo), len(client.scheduler_info()["workers"]))
+        token = uuid.uuid4().hex[:8]     # fresh keys: no clash with an earlier, cancelled study
+        futures = [client.submit(runner.run_batch, cfg, b, key=f"gallop-{token}-{b[0][1]}")
+                   for b in batches(todo, size)]
         try:
             for fut in as_completed(futures, timeout=timeout):
                 finished(fut.result())

@@ -7,6 +7,7 @@ a fresh instance, a reset one, serially or on any Dask worker.
 """
 from __future__ import annotations
 
+import atexit
 import ctypes
 import dataclasses
 import hashlib
@@ -72,6 +73,9 @@ def uninstall_all():
     with _extract_lock:
         for d in list(_extracted):
             shutil.rmtree(_extracted.pop(d).rsplit("/", 1)[0], ignore_errors=True)
+
+
+atexit.register(uninstall_all)
 
 
 def _unzipdir(ref: FmuRef) -> str:

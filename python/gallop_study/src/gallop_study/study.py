@@ -68,7 +68,7 @@ class Study:
     stop_time: float
     output_interval: float
     tolerance: float | None
-    batch_size: int
+    batch_size: int | None   # None: chosen from the number of runs and workers
     metrics: MetricSettings
     variables: dict          # study name -> Variable (every name used in fixed/vary)
     fixed: dict              # name -> value (FMU units)
@@ -271,8 +271,8 @@ def load(path, fmu=None, results=None) -> Study:
     tol = doc.get("tolerance")
     if tol is not None:
         tol = _number(path, "tolerance", tol)
-    batch = doc.get("batch_size", 8)
-    if not isinstance(batch, int) or isinstance(batch, bool) or batch < 1:
+    batch = doc.get("batch_size")
+    if batch is not None and (not isinstance(batch, int) or isinstance(batch, bool) or batch < 1):
         _fail(path, "batch_size", f"{batch!r} must be an integer >= 1")
 
     m = doc.get("metrics", {})
