@@ -183,6 +183,20 @@ max_steps = { values = [1, 100000] }
     assert fresh["amplitude_y"].hex() == ok["amplitude_y"].hex()
 
 
+def test_a_changed_study_reruns_into_the_same_directory_and_reads_only_its_own_rows(fmu_path,
+                                                                                    tmp_path):
+    old = load(write_study(tmp_path, fmu_path, TINY.replace(
+        'extract = ["amplitude(y)", "amplitude(theta)", "peak(R_y)", "rms(R_y)"]',
+        'extract = ["amplitude(y)"]')))
+    execute.execute(old, serial=True, progress=False)
+    new = load(write_study(tmp_path, fmu_path, TINY))
+    assert execute.execute(new, serial=True, progress=False).skipped == 0  # other metrics: new ids
+    table = store.read(new.results, {r.run_id for r in new.runs})
+    assert table.column("run_id").to_pylist() == [r.run_id for r in new.runs]
+    assert "peak_R_y" in table.column_names
+    assert len(store.read(new.results)) == 24   # without ids: both versions, old ones null-padded
+
+
 def test_two_workers_reproduce_the_serial_rows_bit_for_bit(fmu_path, tmp_path, cluster,
                                                            reference):
     s = load(write_study(tmp_path, fmu_path, TINY))

@@ -71,3 +71,23 @@ def test_metric_specs_are_parsed_strictly():
     for bad in ("max(y)", "amplitude", "amplitude(y", "amplitude(y, theta)"):
         with pytest.raises(ValueError, match="is not one of"):
             parse_metric(bad)
+
+
+def test_buffeting_a_randomly_modulated_response_is_not_galloping():
+    """A lightly damped 1 Hz oscillator driven by white noise (the buffeting response to
+    turbulence): sustained and large, but its envelope varies randomly — not a limit cycle."""
+    from scipy.signal import lfilter
+
+    t = np.arange(0, 600 + DT / 2, DT)
+    r, w = math.exp(-0.02 * 2 * math.pi * DT), 2 * math.pi * DT
+    noise = np.random.default_rng(1).standard_normal(len(t))
+    y = lfilter([1.0], [1.0, -2 * r * math.cos(w), r * r], noise)
+    y *= 0.05 / np.std(y)
+    m = extract(t, {"y": y}, SETTINGS)
+    assert m["amplitude_y"] > 5 * SETTINGS.gallop_amplitude
+    assert m["tail_ratio_y"] >= SETTINGS.sustain     # with this seed it happens to end high:
+    assert m["envelope_cv_y"] > 2 * SETTINGS.steadiness   # only the envelope's variation tells
+    assert m["galloping"] is False
+    # the same amplitude as a limit cycle: steady envelope, galloping
+    steady = extract(t, {"y": 0.05 * np.sin(2 * math.pi * t)}, SETTINGS)
+    assert steady["envelope_cv_y"] < 1e-9 and steady["galloping"] is True

@@ -9,9 +9,13 @@ any process, which is what makes a study's rows independent of how the runs were
   seconds (at least one period of the slowest mode), i.e. the local oscillation amplitude;
 * tail ratio: the envelope at the end of the run over the envelope one window into the tail —
   below 1 the oscillation is still decaying, about 1 it holds a limit cycle, above 1 it grows;
-* galloping: the steady-state amplitude is at least ``gallop_amplitude`` AND the tail ratio is at
-  least ``sustain`` — an aerodynamically unstable section (negative total damping) grows any
-  perturbation into a sustained limit cycle, a stable one lets it decay exponentially;
+* envelope steadiness: the coefficient of variation (std / mean) of the envelope over the tail —
+  about 0 for a limit cycle, large for the randomly modulated buffeting response to turbulence;
+* galloping: the steady-state amplitude is at least ``gallop_amplitude``, the tail ratio at least
+  ``sustain`` AND the envelope's coefficient of variation at most ``steadiness`` — an
+  aerodynamically unstable section (negative total damping) grows any perturbation into a
+  sustained limit cycle of steady amplitude; a stable one lets it decay exponentially, or, in
+  turbulence, responds with a randomly varying envelope (buffeting);
 * onset time: for a galloping run, the time from which the envelope stays at or above
   ``onset_fraction`` of the steady-state amplitude (the last upward crossing of that threshold;
   the end of the first window if it never drops below); NaN for a run that does not gallop;
@@ -51,6 +55,7 @@ class MetricSettings:
     gallop_variable: str = "y"
     gallop_amplitude: float = 0.005
     sustain: float = 0.8
+    steadiness: float = 0.15
     onset_fraction: float = 0.5
 
     def parsed(self) -> list[tuple[str, str]]:
@@ -72,7 +77,7 @@ class MetricSettings:
 
     def columns(self) -> list[str]:
         return [column_name(k, v) for k, v in self.parsed()] + [
-            f"tail_ratio_{self.gallop_variable}", "onset_time"]
+            f"tail_ratio_{self.gallop_variable}", f"envelope_cv_{self.gallop_variable}", "onset_time"]
 
 
 def tail_start(n: int, tail: float) -> int:
@@ -129,8 +134,13 @@ def extract(t: np.ndarray, signals: dict[str, np.ndarray], s: MetricSettings) ->
     env = envelope(g, width)
     first_in_tail = min(len(env) - 1, start)   # window ending one window into the tail
     ratio = float(env[-1] / env[first_in_tail]) if env[first_in_tail] > 0 else math.nan
-    gallops = bool(np.isfinite(a_ss) and a_ss >= s.gallop_amplitude and ratio >= s.sustain)
+    tail_env = env[first_in_tail:]
+    mean_env = float(tail_env.mean())
+    cv = float(tail_env.std() / mean_env) if mean_env > 0 else math.nan
+    gallops = bool(np.isfinite(a_ss) and a_ss >= s.gallop_amplitude and ratio >= s.sustain
+                   and cv <= s.steadiness)
     out[f"tail_ratio_{s.gallop_variable}"] = ratio
+    out[f"envelope_cv_{s.gallop_variable}"] = cv
     out["onset_time"] = onset_time(t, env, width, s.onset_fraction * a_ss) if gallops else math.nan
     out["galloping"] = gallops
     return out

@@ -1,5 +1,6 @@
-"""Figures of a study's results: a metric over the two most important varied parameters (heat map
-with the galloping boundary) and the distribution of the steady-state amplitude."""
+"""Figures of a study's results: a metric over the two most important varied parameters (a heat
+map with the galloping boundary for grids, a scatter plot for sampled parameters) and the
+distribution of the steady-state amplitude."""
 from __future__ import annotations
 
 import numpy as np
@@ -78,26 +79,36 @@ def heat_map(study, table, metric, path, x=None, y=None):
 
     def edges(v):
         u = np.unique(v)
-        if len(u) > MAX_LEVELS:
-            return np.linspace(u[0], u[-1], 16)
         if len(u) == 1:
             return np.array([u[0] - 0.5, u[0] + 0.5])
         mid = 0.5 * (u[1:] + u[:-1])
         return np.concatenate([[2 * u[0] - mid[0]], mid, [2 * u[-1] - mid[-1]]])
 
-    ex, ey = edges(xs), edges(ys)
-    mean = binned_statistic_2d(xs, ys, ms, "mean", bins=[ex, ey]).statistic
-    frac = binned_statistic_2d(xs, ys, gs, "mean", bins=[ex, ey]).statistic
     fig, ax = plt.subplots(figsize=(7, 4.8))
-    mesh = ax.pcolormesh(ex, ey, mean.T, cmap="viridis", shading="flat")
-    fig.colorbar(mesh, ax=ax, label=metric)
-    cx, cy = 0.5 * (ex[1:] + ex[:-1]), 0.5 * (ey[1:] + ey[:-1])
-    if np.nanmax(frac) > 0 and np.nanmin(frac) < 1 and len(cx) > 1 and len(cy) > 1:
-        ax.contour(cx, cy, np.nan_to_num(frac.T), levels=[0.5], colors="w", linewidths=1.5)
+    n_g = int(gs.sum())
+    if max(len(np.unique(xs)), len(np.unique(ys))) > MAX_LEVELS:
+        # sampled parameters: one marker per run, galloping runs ringed
+        sc = ax.scatter(xs, ys, c=ms, cmap="viridis", s=22)
+        ax.scatter(xs[gs > 0], ys[gs > 0], facecolors="none", edgecolors="r", s=70,
+                   linewidths=1.2, label="galloping")
+        if n_g:
+            ax.legend(loc="best", fontsize=8)
+        fig.colorbar(sc, ax=ax, label=metric)
+        note = "red rings: galloping"
+    else:
+        # grid parameters: one cell per grid point, the galloping boundary in white
+        ex, ey = edges(xs), edges(ys)
+        mean = binned_statistic_2d(xs, ys, ms, "mean", bins=[ex, ey]).statistic
+        frac = binned_statistic_2d(xs, ys, gs, "mean", bins=[ex, ey]).statistic
+        mesh = ax.pcolormesh(ex, ey, mean.T, cmap="viridis", shading="flat")
+        fig.colorbar(mesh, ax=ax, label=metric)
+        cx, cy = 0.5 * (ex[1:] + ex[:-1]), 0.5 * (ey[1:] + ey[:-1])
+        if np.nanmax(frac) > 0 and np.nanmin(frac) < 1 and len(cx) > 1 and len(cy) > 1:
+            ax.contour(cx, cy, np.nan_to_num(frac.T), levels=[0.5], colors="w", linewidths=1.5)
+        note = "white: boundary"
     ax.set_xlabel(label(study, x))
     ax.set_ylabel(label(study, y))
-    n_g = int(gs.sum())
-    ax.set_title(f"{study.name}: {metric} ({n_g} of {len(rows)} runs gallop, white: boundary)",
+    ax.set_title(f"{study.name}: {metric} ({n_g} of {len(rows)} runs gallop, {note})",
                  fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)

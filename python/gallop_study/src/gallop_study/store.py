@@ -67,8 +67,15 @@ def read(root, ids=None) -> pa.Table:
     parts = sorted((pathlib.Path(root) / "runs").glob("part-*.parquet"))
     if not parts:
         raise FileNotFoundError(f"no results in {root}")
-    tables = [pq.read_table(f) for f in parts]
-    table = pa.concat_tables(tables, promote_options="none")
+    tables = []
+    for f in parts:
+        if ids is not None and not ids & set(
+                pq.read_table(f, columns=["run_id"]).column(0).to_pylist()):
+            continue   # a part of an earlier version of the study (its schema may differ)
+        tables.append(pq.read_table(f))
+    if not tables:
+        raise FileNotFoundError(f"no results of this study in {root}")
+    table = pa.concat_tables(tables, promote_options="permissive")
     seen, keep = set(), []
     for i, rid in enumerate(table.column("run_id").to_pylist()):
         if rid not in seen and (ids is None or rid in ids):

@@ -285,7 +285,7 @@ def load(path, fmu=None, results=None) -> Study:
         ms.parsed()
     except ValueError as e:
         _fail(path, "metrics.extract", str(e))
-    for k in ("window", "gallop_amplitude", "sustain"):
+    for k in ("window", "gallop_amplitude", "sustain", "steadiness"):
         _number(path, f"metrics.{k}", getattr(ms, k))
     for k in ("tail", "onset_fraction"):
         x = _number(path, f"metrics.{k}", getattr(ms, k))
