@@ -107,7 +107,8 @@ def _check_value(path, where, var: Variable, value):
           "Boolean": isinstance(value, bool),
           "String": isinstance(value, str)}.get(t, False)
     if not ok:
-        _fail(path, where, f"{value!r} is not a {t} value for {var.name}")
+        article = "an" if t == "Integer" else "a"
+        _fail(path, where, f"{value!r} is not {article} {t} value for {var.name}")
     if t == "Real":
         value = float(value)
         if not math.isfinite(value):
