@@ -2,6 +2,7 @@
 and bit-identical rows serially, on a 2-worker LocalCluster, resumed, and with a killed worker."""
 import math
 import os
+import pathlib
 import shutil
 import signal
 import time
@@ -122,6 +123,20 @@ seed = 7
     # Latin hypercube: exactly one sample in each of the 20 equal strata of [5, 25]
     assert sorted(int((u - 5.0) // 1.0) for u in us) == list(range(20))
     assert all(z > 0 for z in (r.params["zeta_y"] for r in a.runs))
+
+
+def test_the_study_file_of_the_docs_is_valid(fmu_path, wind_fmu, tmp_path):
+    doc = (pathlib.Path(__file__).resolve().parents[2] / "docs" / "studies.md").read_text()
+    block = doc.split("```toml\n", 1)[1].split("```", 1)[0]
+    block = block.replace("../../out/IcedSection.fmu", fmu_path) \
+        .replace("../../out/WindSource.fmu", wind_fmu)
+    path = tmp_path / "doc.toml"
+    path.write_text(block)
+    s = load(path)
+    assert len(s.runs) == 11 * 3 * 64
+    assert s.fixed["wind.psi_mean"] == pytest.approx(math.radians(42), rel=1e-15)
+    assert s.wind_fmu is not None and s.batch_size == 8
+    assert {r.params["zeta_y"] for r in s.runs} == {0.002, 0.005, 0.01}
 
 
 @pytest.mark.parametrize("body, message", [
