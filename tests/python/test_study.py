@@ -258,7 +258,7 @@ def test_a_killed_worker_does_not_lose_or_duplicate_runs(fmu_path, tmp_path):
             busy = [w for w, keys in client.processing().items() if keys] or list(pids)
             victim = pids[busy[0]]
             os.kill(victim, signal.SIGKILL)
-            killed.append(victim)
+            killed.append((victim, n))
 
         summary = execute.execute(s, client=client, progress=False, on_batch=kill_one,
                                   timeout=TIMEOUT)
@@ -266,7 +266,8 @@ def test_a_killed_worker_does_not_lose_or_duplicate_runs(fmu_path, tmp_path):
         deadline = time.monotonic() + 30
         while len(client.scheduler_info()["workers"]) < 2 and time.monotonic() < deadline:
             time.sleep(0.2)
-        assert killed and killed[0] not in client.run(os.getpid).values()
+        assert killed and killed[0][0] not in client.run(os.getpid).values()
+    assert killed[0][1] < 12                                  # killed mid-study
     assert summary.ran == 12
     ids = [i for f in sorted((s.results / "runs").glob("part-*.parquet"))
            for i in pq.read_table(f, columns=["run_id"]).column(0).to_pylist()]
@@ -315,3 +316,6 @@ def test_cli_runs_on_the_configured_scheduler_and_writes_results_and_figures(
     assert (res / "amplitude_histogram.png").stat().st_size > 10_000
     assert cli.main(["run", str(path), "--serial", "--no-progress", "--no-plot"]) == 0
     assert "12 already done, 0 run now" in capsys.readouterr().out
+    assert cli.main(["plot", str(path), "--metric", "peak_R_x"]) == 2
+    assert capsys.readouterr().err == "gallop-study: error: --metric: no column 'peak_R_x' in " \
+                                      "the results\n"
