@@ -2,7 +2,8 @@
 """Benchmark of gallop-study (a script, not a test): runs per second serially and on a 2-worker
 LocalCluster, the speed-up, and the per-run overhead against the bare run time.
 
-    .venv/bin/python scripts/bench_study.py out/IcedSection.fmu [--runs 256] [--rounds 3] [--stop-time 60]
+    .venv/bin/python scripts/bench_study.py out/IcedSection.fmu [--runs 256] [--rounds 3]
+        [--stop-time 60]
 
 * bare run: ``runner.run_one`` in this process on a warm instance, min of 15 (reset, set
   parameters, 6000 x doStep + getReal through ctypes, extract the metrics): one run's cost;

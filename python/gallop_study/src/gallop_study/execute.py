@@ -3,8 +3,8 @@ an existing scheduler by address).
 
 The client expands the study, skips the runs whose ids are already in the results (resume), cuts
 the rest into batches of ``batch_size`` runs (one Dask task each, so the scheduling overhead is
-paid per batch, not per run; by default about 8 tasks per worker, at most 64 runs each) and writes each finished batch as one Parquet part. The FMUs travel
-to the workers once, as a worker plugin holding their bytes: every worker — including one that
+paid per batch, not per run; by default about 8 tasks per worker, at most 64 runs each) and
+writes each finished batch as one Parquet part. The FMUs travel to the workers once, as a worker plugin holding their bytes: every worker — including one that
 replaces a killed worker — extracts them once in its setup, and each worker thread then reuses one
 instance per FMU. A task lost with its worker is rescheduled by Dask; since the client writes a
 part only for a completed task, every run appears once.

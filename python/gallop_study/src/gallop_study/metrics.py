@@ -77,7 +77,8 @@ class MetricSettings:
 
     def columns(self) -> list[str]:
         return [column_name(k, v) for k, v in self.parsed()] + [
-            f"tail_ratio_{self.gallop_variable}", f"envelope_cv_{self.gallop_variable}", "onset_time"]
+            f"tail_ratio_{self.gallop_variable}", f"envelope_cv_{self.gallop_variable}",
+            "onset_time"]
 
 
 def tail_start(n: int, tail: float) -> int:

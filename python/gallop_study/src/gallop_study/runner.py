@@ -1,4 +1,4 @@
-"""One run of the section FMU (optionally driven by the WindSource FMU), on whatever process runs it.
+"""One run of the section FMU (optionally driven by the WindSource FMU), in whatever process.
 
 Each process extracts an FMU once (keyed by the SHA-256 of its bytes) and each thread keeps one
 instantiated ``fmpy.fmi2.FMU2Slave`` per FMU, which it resets (``fmi2Reset``) between runs. A run

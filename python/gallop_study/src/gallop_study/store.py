@@ -41,7 +41,8 @@ class Store:
         """Write one batch's rows as a new part; returns its path."""
         self.parts.mkdir(parents=True, exist_ok=True)
         ids = "".join(r["run_id"] for r in rows)
-        name = f"part-{min(r['index'] for r in rows):07d}-{hashlib.sha1(ids.encode()).hexdigest()[:10]}"
+        digest = hashlib.sha1(ids.encode()).hexdigest()[:10]
+        name = f"part-{min(r['index'] for r in rows):07d}-{digest}"
         table = pa.Table.from_pylist(rows, schema=self.schema)
         tmp = self.parts / f".{name}.{os.getpid()}.tmp"
         pq.write_table(table, tmp)

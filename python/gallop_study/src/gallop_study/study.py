@@ -309,7 +309,8 @@ def load(path, fmu=None, results=None) -> Study:
             unit, spec = spec.get("unit"), spec["value"]
         value = _check_value(path, where, var, spec)
         if unit is not None:
-            value = _check_value(path, where, var, _to_fmu_units(path, where, var, unit, [value])[0])
+            value = _check_value(path, where, var,
+                                 _to_fmu_units(path, where, var, unit, [value])[0])
         variables[name], fixed[name], units[name] = var, value, unit or var.unit
 
     grids, dists = {}, {}
