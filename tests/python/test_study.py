@@ -218,8 +218,12 @@ def test_two_workers_reproduce_the_serial_rows_bit_for_bit(fmu_path, tmp_path, c
     summary = execute.execute(s, client=cluster, progress=False, timeout=TIMEOUT)
     assert (summary.ran, summary.failed) == (12, 6)
     assert exact(store.read(s.results)) == reference
-    # every worker extracted the FMU exactly once (the plugin), whatever number of runs it did
+    # every worker extracted the FMU exactly once (the plugin), whatever number of runs it did,
+    # and instantiated it at most once (one thread per worker; reset between runs, also after
+    # the fmi2Error of the m = 0 runs)
     assert set(cluster.run(lambda: len(runner._extracted)).values()) == {1}
+    made = cluster.run(lambda: runner.instantiations)
+    assert set(made.values()) <= {0, 1} and sum(made.values()) >= 1
 
 
 def test_a_resumed_study_skips_what_is_done_and_gives_the_same_rows(fmu_path, tmp_path, cluster,

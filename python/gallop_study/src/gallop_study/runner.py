@@ -30,6 +30,7 @@ WIND_DRIVEN = ("U", "psi")   # WindSource outputs -> the section inputs of the s
 _extracted: dict[str, str] = {}       # FMU digest -> unzip directory (per process)
 _extract_lock = threading.Lock()
 _local = threading.local()            # per thread: digest -> _Instance
+instantiations = 0                    # fmi2Instantiate calls in this process (tests, diagnostics)
 
 
 def digest(data: bytes) -> str:
@@ -92,6 +93,8 @@ class _Instance:
     """An instantiated co-simulation slave that collects its log messages."""
 
     def __init__(self, ref: FmuRef):
+        global instantiations
+        instantiations += 1
         unzip = _unzipdir(ref)
         md = read_model_description(unzip)
         self.vr = {v.name: v.valueReference for v in md.modelVariables}
