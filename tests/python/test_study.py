@@ -24,7 +24,7 @@ def write_study(tmp_path, fmu, body, name="tiny"):
     return path
 
 
-# 12 runs of 6 s, one of them failing (m = 0 is rejected by fmi2SetReal)
+# 12 runs of 6 s, the 6 with m = 0 failing (fmi2SetReal rejects it: recorded, not fatal)
 TINY = """
 stop_time = 6.0
 output_interval = 0.01
