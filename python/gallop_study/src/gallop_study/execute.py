@@ -19,7 +19,7 @@ import uuid
 from tqdm import tqdm
 
 from . import runner
-from .store import Store, schema
+from .store import Store, rows_table, schema
 
 
 def config(study) -> runner.RunConfig:
@@ -102,26 +102,33 @@ def execute(study, *, serial=False, client=None, scheduler=None, workers=None, b
     bar = tqdm(total=summary.total, initial=summary.skipped, unit="run", disable=not progress,
                desc=study.name, dynamic_ncols=True)
 
-    def finished(rows):
-        store.write(rows)
-        summary.ran += len(rows)
-        summary.failed += sum(r["status"] != "ok" for r in rows)
-        bar.update(len(rows))
+    def finished(table):
+        store.write(table)
+        summary.ran += table.num_rows
+        summary.failed += sum(s != "ok" for s in table.column("status").to_pylist())
+        bar.update(table.num_rows)
         if on_batch is not None:
             on_batch(store, summary.ran)
 
     try:
         if serial:
             for b in batches(todo, size or SERIAL_BATCH):
-                finished(runner.run_batch(cfg, b))
+                finished(batch_table(cfg, b, store.schema))
         elif todo:
-            _run_dask(study, cfg, todo, size, finished, client, scheduler, workers, timeout)
+            _run_dask(study, cfg, todo, size, store.schema, finished, client, scheduler, workers,
+                      timeout)
     finally:
         bar.close()
     return summary
 
 
-def _run_dask(study, cfg, todo, size, finished, client, scheduler, workers, timeout):
+def batch_table(cfg, batch, arrow_schema):
+    """One task: the batch's runs as an Arrow table, built on the worker so that the client only
+    writes it (the client's work per run limits how many workers it can keep busy)."""
+    return rows_table(runner.run_batch(cfg, batch), arrow_schema)
+
+
+def _run_dask(study, cfg, todo, size, arrow_schema, finished, client, scheduler, workers, timeout):
     from distributed import as_completed
 
     own = client is None
@@ -135,7 +142,7 @@ def _run_dask(study, cfg, todo, size, finished, client, scheduler, workers, time
         if size is None:
             size = auto_batch_size(len(todo), len(client.scheduler_info()["workers"]))
         token = uuid.uuid4().hex[:8]     # fresh keys: no clash with an earlier, cancelled study
-        futures = [client.submit(runner.run_batch, cfg, b, key=f"gallop-{token}-{b[0][1]}")
+        futures = [client.submit(batch_table, cfg, b, arrow_schema, key=f"gallop-{token}-{b[0][1]}")
                    for b in batches(todo, size)]
         try:
             for fut in as_completed(futures, timeout=timeout):

@@ -31,19 +31,23 @@ def schema(study) -> pa.Schema:
     return pa.schema(fields)
 
 
+def rows_table(rows: list, schema: pa.Schema) -> pa.Table:
+    return pa.Table.from_pylist(rows, schema=schema)
+
+
 class Store:
     def __init__(self, root, schema: pa.Schema):
         self.root = pathlib.Path(root)
         self.parts = self.root / "runs"
         self.schema = schema
 
-    def write(self, rows: list) -> pathlib.Path:
-        """Write one batch's rows as a new part; returns its path."""
+    def write(self, table: pa.Table) -> pathlib.Path:
+        """Write one batch's rows (a table of ``schema``, see ``rows_table``) as a new part;
+        returns its path."""
         self.parts.mkdir(parents=True, exist_ok=True)
-        ids = "".join(r["run_id"] for r in rows)
-        digest = hashlib.sha1(ids.encode()).hexdigest()[:10]
-        name = f"part-{min(r['index'] for r in rows):07d}-{digest}"
-        table = pa.Table.from_pylist(rows, schema=self.schema)
+        ids = table.column("run_id").to_pylist()
+        digest = hashlib.sha1("".join(ids).encode()).hexdigest()[:10]
+        name = f"part-{min(table.column('index').to_pylist()):07d}-{digest}"
         tmp = self.parts / f".{name}.{os.getpid()}.tmp"
         pq.write_table(table, tmp)
         final = self.parts / f"{name}.parquet"
