@@ -323,3 +323,22 @@ def test_cli_runs_on_the_configured_scheduler_and_writes_results_and_figures(
     assert cli.main(["plot", str(path), "--metric", "peak_R_x"]) == 2
     assert capsys.readouterr().err == "gallop-study: error: --metric: no column 'peak_R_x' in " \
                                       "the results\n"
+
+
+def test_a_study_that_cannot_run_stops_with_one_line_and_keeps_what_is_saved(
+        fmu_path, tmp_path, capsys, monkeypatch):
+    path = write_study(tmp_path, fmu_path, TINY)
+    calls = []
+    real = execute.batch_table
+
+    def fail_third(cfg, batch, arrow_schema):
+        calls.append(1)
+        if len(calls) == 3:
+            raise RuntimeError("instantiation failed")
+        return real(cfg, batch, arrow_schema)
+
+    monkeypatch.setattr(execute, "batch_table", fail_third)
+    assert cli.main(["run", str(path), "--serial", "--no-progress"]) == 1
+    err = capsys.readouterr().err
+    assert err == (f"gallop-study: stopped: RuntimeError: instantiation failed: 4 of 12 runs "
+                   f"saved in {tmp_path / 'res' / 'tiny'}; run again to resume\n")

@@ -96,12 +96,16 @@ def main(argv=None) -> int:
     try:
         s = execute(study, serial=args.serial, scheduler=args.scheduler, workers=args.workers,
                     batch_size=args.batch_size, progress=not args.no_progress)
-    except KeyboardInterrupt:
+    except (KeyboardInterrupt, Exception) as e:
+        # a failing *run* is a row; this is the study itself stopping (Ctrl-C, a task that kept
+        # killing its workers, an FMU that cannot be instantiated, a lost scheduler)
         ids = {r.run_id for r in study.runs}
         n = len(Store(study.results, None).done_ids() & ids)
-        print(f"gallop-study: interrupted: {n} of {len(study.runs)} runs saved in "
-              f"{study.results}; run again to resume", file=sys.stderr)
-        return 130
+        why = "interrupted" if isinstance(e, KeyboardInterrupt) else \
+            f"stopped: {type(e).__name__}: {e}".rstrip(": ")
+        print(f"gallop-study: {why}: {n} of {len(study.runs)} runs saved in {study.results}; "
+              "run again to resume", file=sys.stderr)
+        return 130 if isinstance(e, KeyboardInterrupt) else 1
     table = read(study.results, {r.run_id for r in study.runs})
     gallop = sum(table.column("galloping").to_pylist())
     print(f"{study.name}: {s.total} runs ({s.skipped} already done, {s.ran} run now, "
