@@ -309,8 +309,14 @@ def test_cli_runs_on_the_configured_scheduler_and_writes_results_and_figures(
 
     monkeypatch.setattr(distributed, "LocalCluster", no_local_cluster)
     path = write_study(tmp_path, fmu_path, TINY)
-    with dask.config.set({"scheduler-address": cluster.scheduler.address}):
+    monkeypatch.setenv("DASK_SCHEDULER_ADDRESS", cluster.scheduler.address)
+    dask.config.refresh()          # Dask reads DASK_* variables into its configuration
+    try:
+        assert dask.config.get("scheduler-address") == cluster.scheduler.address
         assert cli.main(["run", str(path), "--no-progress"]) == 0
+    finally:
+        monkeypatch.delenv("DASK_SCHEDULER_ADDRESS")
+        dask.config.refresh()
     out = capsys.readouterr().out
     gallop = sum(r["galloping"] for r in reference)
     assert gallop > 0
