@@ -91,3 +91,18 @@ def test_buffeting_a_randomly_modulated_response_is_not_galloping():
     # the same amplitude as a limit cycle: steady envelope, galloping
     steady = extract(t, {"y": 0.05 * np.sin(2 * math.pi * t)}, SETTINGS)
     assert steady["envelope_cv_y"] < 1e-9 and steady["galloping"] is True
+
+
+def test_an_oscillation_still_growing_in_the_tail_gallops():
+    """e^(0.1 t): not yet at its limit cycle when the run ends, but plainly unstable. Its envelope
+    varies a lot, yet smoothly: about its trend it is steady (unlike buffeting)."""
+    y = 0.001 * np.exp(0.1 * T) * np.sin(2 * math.pi * T)
+    m = extract(T, {"y": y}, SETTINGS)
+    assert m["tail_ratio_y"] == pytest.approx(math.exp(0.1 * (T[-1] - 2.0 - T[tail_start(len(T),
+                                              SETTINGS.tail)])), rel=2e-2)
+    assert m["envelope_cv_y"] < SETTINGS.steadiness / 2
+    assert m["galloping"] is True
+    # the envelope stays above half the tail amplitude from where a(t) = 0.001 e^(0.1 t) reaches
+    # it; the windowed envelope (crest and trough before t) lags a(t) by less than one period
+    exact_onset = 10 * math.log(0.5 * m["amplitude_y"] / 0.001)
+    assert 0 <= m["onset_time"] - exact_onset <= 1.0

@@ -9,8 +9,9 @@ any process, which is what makes a study's rows independent of how the runs were
   seconds (at least one period of the slowest mode), i.e. the local oscillation amplitude;
 * tail ratio: the envelope at the end of the run over the envelope one window into the tail —
   below 1 the oscillation is still decaying, about 1 it holds a limit cycle, above 1 it grows;
-* envelope steadiness: the coefficient of variation (std / mean) of the envelope over the tail —
-  about 0 for a limit cycle, large for the randomly modulated buffeting response to turbulence;
+* envelope variation: the standard deviation of the envelope about its straight-line trend over
+  the tail, over its mean — about 0 for a limit cycle and for a smoothly growing oscillation,
+  large for the randomly modulated buffeting response to turbulence;
 * galloping: the steady-state amplitude is at least ``gallop_amplitude``, the tail ratio at least
   ``sustain`` AND the envelope's coefficient of variation at most ``steadiness`` — an
   aerodynamically unstable section (negative total damping) grows any perturbation into a
@@ -137,7 +138,11 @@ def extract(t: np.ndarray, signals: dict[str, np.ndarray], s: MetricSettings) ->
     ratio = float(env[-1] / env[first_in_tail]) if env[first_in_tail] > 0 else math.nan
     tail_env = env[first_in_tail:]
     mean_env = float(tail_env.mean())
-    cv = float(tail_env.std() / mean_env) if mean_env > 0 else math.nan
+    cv = math.nan
+    if mean_env > 0 and len(tail_env) > 2:
+        x = np.arange(len(tail_env), dtype=float)
+        trend = np.polyval(np.polyfit(x, tail_env, 1), x)
+        cv = float(np.std(tail_env - trend) / mean_env)
     gallops = bool(np.isfinite(a_ss) and a_ss >= s.gallop_amplitude and ratio >= s.sustain
                    and cv <= s.steadiness)
     out[f"tail_ratio_{s.gallop_variable}"] = ratio

@@ -85,7 +85,9 @@ def heat_map(study, table, metric, path, x=None, y=None):
         return np.concatenate([[2 * u[0] - mid[0]], mid, [2 * u[-1] - mid[-1]]])
 
     fig, ax = plt.subplots(figsize=(7, 4.8))
-    n_g = int(gs.sum())
+    ok = [r for r in table.to_pylist() if r["status"] == "ok"]
+    n_g = sum(r["galloping"] for r in ok)
+    notes = []
     if max(len(np.unique(xs)), len(np.unique(ys))) > MAX_LEVELS:
         # sampled parameters: one marker per run, galloping runs ringed
         sc = ax.scatter(xs, ys, c=ms, cmap="viridis", s=22)
@@ -94,7 +96,7 @@ def heat_map(study, table, metric, path, x=None, y=None):
         if n_g:
             ax.legend(loc="best", fontsize=8)
         fig.colorbar(sc, ax=ax, label=metric)
-        note = "red rings: galloping"
+        notes.append("red rings: galloping")
     else:
         # grid parameters: one cell per grid point, the galloping boundary in white
         ex, ey = edges(xs), edges(ys)
@@ -105,11 +107,13 @@ def heat_map(study, table, metric, path, x=None, y=None):
         cx, cy = 0.5 * (ex[1:] + ex[:-1]), 0.5 * (ey[1:] + ey[:-1])
         if np.nanmax(frac) > 0 and np.nanmin(frac) < 1 and len(cx) > 1 and len(cy) > 1:
             ax.contour(cx, cy, np.nan_to_num(frac.T), levels=[0.5], colors="w", linewidths=1.5)
-        note = "white: boundary"
+            notes.append("white: boundary")
+    if len(rows) < len(ok):
+        notes.append(f"{len(ok) - len(rows)} runs without a value")
     ax.set_xlabel(label(study, x))
     ax.set_ylabel(label(study, y))
-    ax.set_title(f"{study.name}: {metric} ({n_g} of {len(rows)} runs gallop, {note})",
-                 fontsize=10)
+    ax.set_title(f"{study.name}: {metric} ({n_g} of {len(ok)} runs gallop"
+                 + "".join(f"; {n}" for n in notes) + ")", fontsize=10)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -33,6 +33,10 @@ _DISTRIBUTIONS = {"uniform": ("low", "high"), "normal": ("mean", "std"),
                   "lognormal": ("median", "sigma")}
 
 
+CODE_DIGEST = runner.digest(b"".join(
+    (pathlib.Path(__file__).parent / f).read_bytes() for f in ("runner.py", "metrics.py")))
+
+
 class StudyError(Exception):
     """A study file that cannot run; the message is the one line the CLI prints."""
 
@@ -214,7 +218,7 @@ def _canon(v):
 def run_id(params: dict, settings: dict) -> str:
     """A stable id of one run: a hash of its parameter values (floats exactly, as hex) and of the
     settings that change its result (times, tolerance, wind source, metric settings, the FMUs'
-    SHA-256)."""
+    SHA-256, the SHA-256 of runner.py and metrics.py)."""
     blob = json.dumps({"p": sorted((k, _canon(v)) for k, v in params.items()),
                        "s": sorted((k, _canon(v)) for k, v in settings.items())},
                       sort_keys=True, default=str)
@@ -389,7 +393,10 @@ def load(path, fmu=None, results=None) -> Study:
                 # the models themselves: a changed FMU gives new runs (fmu-pack is deterministic,
                 # so rebuilding an unchanged model keeps the ids)
                 "fmu": runner.digest(fmu_path.read_bytes()),
-                "wind_fmu": wind_path and runner.digest(wind_path.read_bytes())}
+                "wind_fmu": wind_path and runner.digest(wind_path.read_bytes()),
+                # and the code that makes a row from them: results of an older simulation loop
+                # or metric definition are not taken for this one's
+                "code": CODE_DIGEST}
     runs = []
     grid_names = list(grids)
     for combo in itertools.product(*(grids[n] for n in grid_names)):
