@@ -13,7 +13,7 @@ any process, which is what makes a study's rows independent of how the runs were
   the tail, over its mean — about 0 for a limit cycle and for a smoothly growing oscillation,
   large for the randomly modulated buffeting response to turbulence;
 * galloping: the steady-state amplitude is at least ``gallop_amplitude``, the tail ratio at least
-  ``sustain`` AND the envelope's coefficient of variation at most ``steadiness`` — an
+  ``sustain`` AND the envelope variation at most ``steadiness`` — an
   aerodynamically unstable section (negative total damping) grows any perturbation into a
   sustained limit cycle of steady amplitude; a stable one lets it decay exponentially, or, in
   turbulence, responds with a randomly varying envelope (buffeting);
@@ -140,9 +140,12 @@ def extract(t: np.ndarray, signals: dict[str, np.ndarray], s: MetricSettings) ->
     mean_env = float(tail_env.mean())
     cv = math.nan
     if mean_env > 0 and len(tail_env) > 2:
+        # least-squares line in closed form (elementwise numpy only: no BLAS/LAPACK, whose
+        # threading could differ between the client and the workers and change the last bits)
         x = np.arange(len(tail_env), dtype=float)
-        trend = np.polyval(np.polyfit(x, tail_env, 1), x)
-        cv = float(np.std(tail_env - trend) / mean_env)
+        x -= x.mean()
+        slope = np.sum(x * (tail_env - mean_env)) / np.sum(x * x)
+        cv = float(np.std(tail_env - mean_env - slope * x) / mean_env)
     gallops = bool(np.isfinite(a_ss) and a_ss >= s.gallop_amplitude and ratio >= s.sustain
                    and cv <= s.steadiness)
     out[f"tail_ratio_{s.gallop_variable}"] = ratio
