@@ -2,6 +2,7 @@
 #   make run    build the section FMU and simulate the default case (CSV + plot in out/)
 #   make test   every test: lint, Rust unit/integration tests, fmpy/libcosim tests
 #   make cosim  the SSP examples (tower-cable, tower-line) in libcosim and fmpy (CSV + plot in out/)
+#   make study  the example galloping study (336 runs, 2 Dask workers; Parquet + plots in out/)
 SHELL := /bin/bash
 CARGO ?= cargo
 PY := .venv/bin/python
@@ -14,7 +15,7 @@ ROTORCRAFT_FMU := out/TetheredRotorcraft.fmu
 FMU_PATHS := ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) \
     CABLESPAN_FMU=$(abspath $(SPAN_FMU)) ROTORCRAFT_FMU=$(abspath $(ROTORCRAFT_FMU))
 
-.PHONY: setup fmu run cosim span-study test test-rust test-python lint bench clean
+.PHONY: setup fmu run cosim span-study study bench-study test test-rust test-python lint bench clean
 
 setup:
 	@scripts/setup.sh
@@ -43,6 +44,12 @@ cosim: fmu
 span-study: setup
 	$(CARGO) run --release --quiet --bin cable-span -- wind --out out/span_study
 	$(CARGO) run --release --quiet --bin cable-span -- support --out out/span_study
+
+study: fmu
+	.venv/bin/gallop-study run examples/studies/section_wind.toml --workers 2
+
+bench-study: fmu
+	$(PY) scripts/bench_study.py $(FMU)
 
 lint: setup
 	$(CARGO) fmt --all -- --check

@@ -19,6 +19,11 @@ def fmu_path():
     return fmu_from_env("ICEDSECTION_FMU", "IcedSection.fmu")
 
 
+@pytest.fixture(scope="session")
+def wind_fmu():
+    return fmu_from_env("WINDSOURCE_FMU", "WindSource.fmu")
+
+
 def write_table(path, cd, cl, cm=lambda a: 0.0, step_deg=1.0):
     """Full-turn coefficient table from functions of alpha [rad]."""
     import math

@@ -1,7 +1,5 @@
 """External validation of the CableSpan FMU with fmpy."""
 import math
-import os
-import pathlib
 
 import numpy as np
 import pytest
@@ -9,7 +7,7 @@ from fmpy import extract, read_model_description, simulate_fmu
 from fmpy.fmi1 import FMICallException
 from fmpy.validation import validate_fmu
 
-from conftest import ROOT, Recorder, slave, write_table
+from conftest import Recorder, fmu_from_env, slave, write_table
 from test_fmu_fmpy import growth_rate
 
 M, G, L, T, EA, RHO, D = 1.8, 9.81, 200.0, 25_000.0, 2.9e7, 1.25, 0.0286  # FMU start values
@@ -17,10 +15,7 @@ M, G, L, T, EA, RHO, D = 1.8, 9.81, 200.0, 25_000.0, 2.9e7, 1.25, 0.0286  # FMU 
 
 @pytest.fixture(scope="session")
 def span_fmu():
-    path = pathlib.Path(os.environ.get("CABLESPAN_FMU", ROOT / "out" / "CableSpan.fmu"))
-    if not path.exists():
-        pytest.fail(f"{path} not found: build it with `make fmu` (or set CABLESPAN_FMU)")
-    return str(path)
+    return fmu_from_env("CABLESPAN_FMU", "CableSpan.fmu")
 
 
 def irvine_first_symmetric():

@@ -8,7 +8,7 @@ from fmpy.fmi1 import FMICallException
 from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
-from conftest import Recorder, fmu_from_env, slave
+from conftest import Recorder, slave
 
 
 def slave_wind(fmu_path, unzip_dir, recorder=None, logging=False):
@@ -19,11 +19,6 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 
 TURB = {"mode": "turbulence", "U_mean": 12.0, "turbulence_intensity": 0.2, "length_scale": 80.0,
         "seed": 17, "f_max": 2.0, "period": 600.0}
-
-
-@pytest.fixture(scope="session")
-def wind_fmu():
-    return fmu_from_env("WINDSOURCE_FMU", "WindSource.fmu")
 
 
 @pytest.fixture(scope="module")
