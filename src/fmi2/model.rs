@@ -144,6 +144,28 @@ impl Variable {
         Self::new(name, vr, kind, Start::String(start), None, description)
     }
 
+    /// The integrator's relative tolerance parameter `rel_tol` every integrating model has.
+    pub const fn rel_tol(vr: u32, start: f64) -> Self {
+        Self::parameter(
+            "rel_tol",
+            vr,
+            start,
+            "1",
+            "Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one",
+        )
+    }
+
+    /// The internal step budget parameter `max_steps`.
+    pub const fn max_steps(vr: u32, start: i32) -> Self {
+        Self::integer_parameter(
+            "max_steps",
+            vr,
+            start,
+            "Maximum internal integrator steps per communication step (fmi2Discard beyond)",
+        )
+        .with_min(1.0)
+    }
+
     /// A parameter the master may change between communication steps.
     pub const fn tunable(mut self) -> Self {
         self.variability = Variability::Tunable;

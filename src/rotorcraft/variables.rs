@@ -96,8 +96,7 @@ pub static VARIABLES: &[Variable] = &[
     V::parameter("alpha_c_start", vr::ALPHA_C_START, 0.0, "rad", "Initial alpha_c").with_display("deg"),
     V::parameter("omega_theta_start", vr::OMEGA_THETA_START, 0.0, "rad/s", "Initial d theta/dt"),
     V::parameter("omega_alpha_start", vr::OMEGA_ALPHA_START, 0.0, "rad/s", "Initial d alpha_c/dt"),
-    V::parameter("rel_tol", vr::REL_TOL, 1e-10, "1",
-        "Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one"),
+    V::rel_tol(vr::REL_TOL, 1e-10),
     V::boolean_parameter("standard_atmosphere", vr::STANDARD_ATMOSPHERE, false,
         "Density from the US Standard Atmosphere 1976 at altitude l_c R (seed Fig. 7) instead of rho"),
 ];

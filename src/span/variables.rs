@@ -231,11 +231,8 @@ pub static VARIABLES: &[Variable] = &[
     // --- data and numerics ---
     V::string_parameter("coefficient_table", vr::TABLE, "",
         "Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re]) as for IcedSection: absolute path or file URI; relative = in resources; empty = bundled illustrative table"),
-    V::parameter("rel_tol", vr::REL_TOL, DEFAULT_REL_TOL, "1",
-        "Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one"),
-    V::integer_parameter("max_steps", vr::MAX_STEPS, DEFAULT_MAX_STEPS,
-        "Maximum internal integrator steps per communication step (fmi2Discard beyond)")
-        .with_min(1.0),
+    V::rel_tol(vr::REL_TOL, DEFAULT_REL_TOL),
+    V::max_steps(vr::MAX_STEPS, DEFAULT_MAX_STEPS),
 ];
 
 pub static UNITS: &[UnitDef] = &[

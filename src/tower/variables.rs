@@ -65,8 +65,7 @@ pub static VARIABLES: &[Variable] = &[
     V::parameter("vy0", vr::VY0, 0.0, "m/s", "Initial dy/dt"),
     V::parameter("z0", vr::Z0, 0.0, "m", "Initial z"),
     V::parameter("vz0", vr::VZ0, 0.0, "m/s", "Initial dz/dt"),
-    V::parameter("rel_tol", vr::REL_TOL, 1e-8, "1",
-        "Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one"),
+    V::rel_tol(vr::REL_TOL, 1e-8),
 ];
 
 pub static UNITS: &[UnitDef] = &[
