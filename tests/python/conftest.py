@@ -11,7 +11,7 @@ def fmu_from_env(env, filename):
     path = pathlib.Path(os.environ.get(env, ROOT / "out" / filename))
     if not path.exists():
         pytest.fail(f"{path} not found: build it with `make fmu` (or set {env})")
-    return str(path)
+    return str(path.resolve())
 
 
 @pytest.fixture(scope="session")

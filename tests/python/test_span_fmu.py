@@ -129,3 +129,45 @@ def test_bad_parameters_are_rejected_with_the_variable_named(span_fmu, tmp_path)
         fmu.exitInitializationMode()
     assert any("sag = 30 is invalid" in m for _, _, m in rec.messages)
     fmu.freeInstance()
+
+
+def test_gallop_study_runs_the_span_and_agrees_with_a_direct_fmpy_run(span_fmu, tmp_path):
+    """The span in a gallop-study (seed 002's wind speed x eccentricity): the study's amplitude
+    metric equals the one computed here from fmpy.simulate_fmu of the same case."""
+    from gallop_study import execute, store
+    from gallop_study.study import load
+
+    path = tmp_path / "span.toml"
+    path.write_text(f'''name = "span"
+fmu = "{span_fmu}"
+results = "{tmp_path / 'res'}"
+stop_time = 40.0
+output_interval = 0.02
+[wind]
+source = "constant"
+[fixed]
+theta_ref = {{ value = -38.0, unit = "deg" }}
+q_in1_0 = 0.05
+[vary]
+U = {{ values = [1.0, 10.0] }}
+L_e = {{ values = [0.0, 0.008] }}
+[metrics]
+extract = ["amplitude(y_2)"]
+tail = 0.25
+window = 4.0
+gallop_variable = "y_2"
+gallop_amplitude = 0.05
+''')
+    study = load(path)
+    execute.execute(study, serial=True, progress=False)
+    rows = store.read(study.results).to_pylist()
+    assert len(rows) == 4 and all(r["status"] == "ok" for r in rows)
+    amp = {(r["U"], r["L_e"]): r["amplitude_y_2"] for r in rows}
+    # Below the onset the 5 cm seed decays; at 10 m/s the first in-plane mode gallops.
+    assert amp[(1.0, 0.0)] < 0.05 < amp[(10.0, 0.0)]
+    r = simulate_fmu(span_fmu, stop_time=40.0, output_interval=0.02,
+                     start_values={"U": 10.0, "L_e": 0.008, "theta_ref": math.radians(-38.0),
+                                   "q_in1_0": 0.05}, output=["y_2"])
+    tail = r["y_2"][r["time"] >= 30.0]
+    # The same case straight from fmpy (the tail's first sample may differ by one).
+    assert amp[(10.0, 0.008)] == pytest.approx(0.5 * (tail.max() - tail.min()), rel=1e-2)
