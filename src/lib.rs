@@ -20,6 +20,3 @@ pub mod stability;
 pub mod study;
 pub mod tower;
 pub mod wind;
-
-/// Re-exported for [`export_fmi2!`], which expands in the FMU crates.
-pub use fmi_sys;

@@ -8,7 +8,7 @@
 use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use fmi_sys::fmi2::{
+use super::sys::{
     fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Integer,
     fmi2Real, fmi2Status, fmi2StatusKind, fmi2StatusKind_fmi2LastSuccessfulTime,
     fmi2StatusKind_fmi2Terminated, fmi2Status_fmi2Error, fmi2String, fmi2Type,
@@ -661,7 +661,7 @@ macro_rules! export_fmi2 {
         mod fmi2_exports {
             use super::*;
             use $crate::fmi2::api;
-            use $crate::fmi_sys::fmi2::*;
+            use $crate::fmi2::sys::*;
             type M = $model;
 
             #[no_mangle]

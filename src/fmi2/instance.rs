@@ -3,7 +3,7 @@
 
 use std::ffi::CString;
 
-use fmi_sys::fmi2::{
+use super::sys::{
     fmi2CallbackFunctions, fmi2ComponentEnvironment, fmi2Status, fmi2Status_fmi2Discard,
     fmi2Status_fmi2Error, fmi2Status_fmi2OK, fmi2Status_fmi2Warning,
 };
@@ -98,7 +98,7 @@ impl Call {
 /// Callbacks given to `fmi2Instantiate`, copied (the caller's struct need not outlive the call).
 #[derive(Clone, Copy)]
 struct Callbacks {
-    logger: fmi_sys::fmi2::fmi2CallbackLogger,
+    logger: super::sys::fmi2CallbackLogger,
     env: fmi2ComponentEnvironment,
 }
 

@@ -11,6 +11,7 @@ pub mod instance;
 pub mod model;
 #[cfg(test)]
 pub mod state_tests;
+pub mod sys;
 pub mod uri;
 
 pub use model::{
