@@ -53,7 +53,21 @@ pub fn file_uri_to_path(uri: &str) -> Option<PathBuf> {
     if !path.starts_with('/') {
         return None;
     }
-    percent_decode(path).map(PathBuf::from)
+    let decoded = percent_decode(path)?;
+    if cfg!(windows) {
+        // file:///C:/dir is the path C:/dir on Windows, not /C:/dir.
+        if let Some(drive_path) = windows_drive_path(&decoded) {
+            return Some(PathBuf::from(drive_path));
+        }
+    }
+    Some(PathBuf::from(decoded))
+}
+
+/// `C:/dir` for the URI path `/C:/dir` (a drive letter after the leading slash), else `None`.
+fn windows_drive_path(path: &str) -> Option<&str> {
+    let b = path.as_bytes();
+    let drive = b.len() >= 3 && b[0] == b'/' && b[1].is_ascii_alphabetic() && b[2] == b':';
+    (drive && matches!(b.get(3), None | Some(b'/') | Some(b'\\'))).then(|| &path[1..])
 }
 
 fn percent_decode(s: &str) -> Option<String> {
@@ -87,6 +101,15 @@ mod tests {
         assert_eq!(p("file://remote/x"), None);
         assert_eq!(p("file:///bad%zz"), None);
         assert_eq!(p("file:relative"), None);
+    }
+
+    #[test]
+    fn windows_drive_letters_lose_the_leading_slash() {
+        assert_eq!(windows_drive_path("/C:/Users/x"), Some("C:/Users/x"));
+        assert_eq!(windows_drive_path("/z:"), Some("z:"));
+        assert_eq!(windows_drive_path("/tmp/x"), None);
+        assert_eq!(windows_drive_path("/C:x"), None);
+        assert_eq!(windows_drive_path("/1:/x"), None);
     }
 
     #[test]
