@@ -2,13 +2,15 @@
 //! what the models' variable tables generate (regenerate with `cargo run --bin fmu-pack --
 //! model-description <kind> --write` and `variables-md <kind>`).
 
+use std::path::Path;
+
 use icedsection::packaging::model_description::model_description_xml;
 use icedsection::packaging::{committed_model_description, fmu_kinds};
 
 #[test]
 fn committed_model_descriptions_are_up_to_date() {
     for kind in fmu_kinds() {
-        let path = committed_model_description(kind.info);
+        let path = committed_model_description(Path::new(env!("CARGO_MANIFEST_DIR")), kind.info);
         let committed = std::fs::read_to_string(&path)
             .unwrap_or_else(|e| panic!("cannot read {}: {e}", path.display()));
         let generated = model_description_xml(kind.info);

@@ -2,22 +2,29 @@
 //!
 //! ```text
 //! fmu-pack model-description <kind> [--write]   print (or write to modelDescription/) the XML
-//! fmu-pack package <kind> --lib <path.so> --out <file.fmu>
+//! fmu-pack package <kind> --lib [<platform>=]<library> ... --out <file.fmu>
+//!     one --lib per platform: linux64=<.so>, win64=<.dll>, aarch64-linux=<.so>;
+//!     a bare path is the linux64 library
 //! fmu-pack variables-md <kind>                 Markdown variable table (for README.md)
 //! fmu-pack list
 //! ```
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use icedsection::packaging::archive::{write_fmu, FmuSpec};
+use icedsection::packaging::archive::{write_fmu, FmuSpec, Platform};
 use icedsection::packaging::documentation::variables_markdown;
 use icedsection::packaging::model_description::model_description_xml;
-use icedsection::packaging::{committed_model_description, fmu_kinds, repo_root, FmuKind};
+use icedsection::packaging::{committed_model_description, fmu_kinds, FmuKind};
 
 const USAGE: &str =
     "usage: fmu-pack list | model-description <kind> [--write] | variables-md <kind> | \
-                     package <kind> --lib <path.so> --out <file.fmu>";
+                     package <kind> --lib [linux64|win64|aarch64-linux=]<library> ... --out <file.fmu>";
+
+/// The repository root (resources and committed modelDescription.xml files are found there).
+fn repo_root() -> &'static Path {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+}
 
 fn kind(key: Option<&String>) -> Result<FmuKind, String> {
     let key = key.ok_or_else(|| format!("missing FMU kind; {USAGE}"))?;
@@ -40,6 +47,31 @@ fn option(args: &[String], name: &str) -> Result<PathBuf, String> {
         .ok_or_else(|| format!("{name} needs a value"))
 }
 
+/// Every `--lib [<platform>=]<path>` of the command line.
+fn libraries(args: &[String]) -> Result<Vec<(Platform, PathBuf)>, String> {
+    let mut libs = Vec::new();
+    for (i, a) in args.iter().enumerate() {
+        if a != "--lib" {
+            continue;
+        }
+        let value = args.get(i + 1).ok_or("--lib needs a value")?;
+        libs.push(match value.split_once('=') {
+            Some((name, path)) => {
+                let platform = Platform::from_folder(name).ok_or_else(|| {
+                    let known: Vec<_> = Platform::ALL.iter().map(|p| p.folder()).collect();
+                    format!("unknown platform '{name}' (known: {})", known.join(", "))
+                })?;
+                (platform, PathBuf::from(path))
+            }
+            None => (Platform::Linux64, PathBuf::from(value)),
+        });
+    }
+    if libs.is_empty() {
+        return Err(format!("missing --lib; {USAGE}"));
+    }
+    Ok(libs)
+}
+
 fn run(args: &[String]) -> Result<(), String> {
     match args.first().map(String::as_str) {
         Some("list") => {
@@ -55,7 +87,7 @@ fn run(args: &[String]) -> Result<(), String> {
             let k = kind(args.get(1))?;
             let xml = model_description_xml(k.info);
             if args.iter().any(|a| a == "--write") {
-                let path = committed_model_description(k.info);
+                let path = committed_model_description(repo_root(), k.info);
                 std::fs::write(&path, xml)
                     .map_err(|e| format!("cannot write '{}': {e}", path.display()))?;
                 println!("wrote {}", path.display());
@@ -72,7 +104,7 @@ fn run(args: &[String]) -> Result<(), String> {
             let k = kind(args.get(1))?;
             let spec = FmuSpec {
                 info: k.info,
-                library: option(args, "--lib")?,
+                libraries: libraries(args)?,
                 resources: k.resources.iter().map(|r| repo_root().join(r)).collect(),
                 documentation_intro: k.documentation_intro.to_string(),
             };

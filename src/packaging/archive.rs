@@ -1,4 +1,5 @@
-//! Builds the `.fmu` archive: `modelDescription.xml`, `binaries/linux64/<id>.so`, `resources/`,
+//! Builds the `.fmu` archive: `modelDescription.xml`, one library per platform under `binaries/`
+//! (`linux64/<id>.so`, `win64/<id>.dll`, `aarch64-linux/<id>.so`), `resources/`,
 //! `documentation/index.html`.
 
 use std::fs;
@@ -12,11 +13,52 @@ use super::documentation::documentation_html;
 use super::model_description::model_description_xml;
 use crate::fmi2::model::ModelInfo;
 
+/// A platform an FMU carries a binary for. FMI 2.0 (section 2.3) names `win32`, `win64`,
+/// `linux32`, `linux64`, `darwin32`, `darwin64` and leaves other platforms' folder names open;
+/// for 64-bit ARM Linux we use `aarch64-linux`, the name fmpy and the FMI 3.0 platform tuple use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Platform {
+    Linux64,
+    Win64,
+    Aarch64Linux,
+}
+
+impl Platform {
+    pub const ALL: [Platform; 3] = [Platform::Linux64, Platform::Win64, Platform::Aarch64Linux];
+
+    /// The folder under `binaries/` (also the name on the `fmu-pack --lib` command line).
+    pub fn folder(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "linux64",
+            Platform::Win64 => "win64",
+            Platform::Aarch64Linux => "aarch64-linux",
+        }
+    }
+
+    /// The shared-library extension on that platform.
+    pub fn extension(self) -> &'static str {
+        match self {
+            Platform::Win64 => "dll",
+            Platform::Linux64 | Platform::Aarch64Linux => "so",
+        }
+    }
+
+    /// The platform whose folder is `name`.
+    pub fn from_folder(name: &str) -> Option<Platform> {
+        Platform::ALL.into_iter().find(|p| p.folder() == name)
+    }
+
+    /// Where the library of model `id` goes in the archive.
+    pub fn archive_path(self, id: &str) -> String {
+        format!("binaries/{}/{id}.{}", self.folder(), self.extension())
+    }
+}
+
 /// What goes into one FMU.
 pub struct FmuSpec<'a> {
     pub info: &'a ModelInfo,
-    /// The built cdylib (`lib<crate>.so`).
-    pub library: PathBuf,
+    /// The built cdylib for each platform (at least one, each platform at most once).
+    pub libraries: Vec<(Platform, PathBuf)>,
     /// Files copied into `resources/` (flat).
     pub resources: Vec<PathBuf>,
     /// Extra HTML for the documentation page (conventions, usage).
@@ -47,21 +89,29 @@ pub fn write_fmu(spec: &FmuSpec, out: &Path) -> Result<(), PackError> {
     if let Some(dir) = out.parent() {
         fs::create_dir_all(dir).map_err(io)?;
     }
-    let library = read(&spec.library)?;
-    let mut entries: Vec<(String, Vec<u8>)> = vec![
-        (
-            "modelDescription.xml".into(),
-            model_description_xml(spec.info).into_bytes(),
-        ),
-        (
-            format!("binaries/linux64/{}.so", spec.info.model_identifier),
-            library,
-        ),
-        (
-            "documentation/index.html".into(),
-            documentation_html(spec.info, &spec.documentation_intro).into_bytes(),
-        ),
-    ];
+    if spec.libraries.is_empty() {
+        return Err(PackError("no library given for any platform".into()));
+    }
+    let mut entries: Vec<(String, Vec<u8>)> = vec![(
+        "modelDescription.xml".into(),
+        model_description_xml(spec.info).into_bytes(),
+    )];
+    for (i, (platform, path)) in spec.libraries.iter().enumerate() {
+        if spec.libraries[..i].iter().any(|(p, _)| p == platform) {
+            return Err(PackError(format!(
+                "two libraries given for platform {}",
+                platform.folder()
+            )));
+        }
+        entries.push((
+            platform.archive_path(spec.info.model_identifier),
+            read(path)?,
+        ));
+    }
+    entries.push((
+        "documentation/index.html".into(),
+        documentation_html(spec.info, &spec.documentation_intro).into_bytes(),
+    ));
     for r in &spec.resources {
         let name = r
             .file_name()
@@ -79,4 +129,69 @@ pub fn write_fmu(spec: &FmuSpec, out: &Path) -> Result<(), PackError> {
     }
     zip.finish().map_err(zerr)?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec(libraries: Vec<(Platform, PathBuf)>) -> FmuSpec<'static> {
+        FmuSpec {
+            info: &crate::tower::variables::INFO,
+            libraries,
+            resources: vec![],
+            documentation_intro: String::new(),
+        }
+    }
+
+    fn entries(path: &Path) -> Vec<String> {
+        let zip = zip::ZipArchive::new(fs::File::open(path).unwrap()).unwrap();
+        let mut names: Vec<String> = zip.file_names().map(String::from).collect();
+        names.sort();
+        names
+    }
+
+    #[test]
+    fn one_library_per_platform_in_its_folder() {
+        let dir = std::env::temp_dir().join(format!("fmu-pack-test-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let libs: Vec<(Platform, PathBuf)> = Platform::ALL
+            .iter()
+            .map(|p| {
+                let f = dir.join(format!("lib-{}", p.folder()));
+                fs::write(&f, p.folder()).unwrap();
+                (*p, f)
+            })
+            .collect();
+        let out = dir.join("three.fmu");
+        write_fmu(&spec(libs), &out).unwrap();
+        let id = crate::tower::variables::INFO.model_identifier;
+        let names = entries(&out);
+        for want in [
+            format!("binaries/aarch64-linux/{id}.so"),
+            format!("binaries/linux64/{id}.so"),
+            format!("binaries/win64/{id}.dll"),
+        ] {
+            assert!(names.contains(&want), "{want} missing from {names:?}");
+        }
+        assert_eq!(
+            names.iter().filter(|n| n.starts_with("binaries/")).count(),
+            3
+        );
+        // The same platform twice and no library at all are refused.
+        let lib = dir.join("lib-linux64");
+        let twice = vec![(Platform::Linux64, lib.clone()), (Platform::Linux64, lib)];
+        assert!(write_fmu(&spec(twice), &out).is_err());
+        assert!(write_fmu(&spec(vec![]), &out).is_err());
+        fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn platform_folders_round_trip() {
+        for p in Platform::ALL {
+            assert_eq!(Platform::from_folder(p.folder()), Some(p));
+        }
+        assert_eq!(Platform::from_folder("darwin64"), None);
+        assert_eq!(Platform::Win64.archive_path("M"), "binaries/win64/M.dll");
+    }
 }

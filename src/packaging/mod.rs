@@ -96,14 +96,10 @@ pub fn fmu_kinds() -> Vec<FmuKind> {
     ]
 }
 
-/// Repository root (where Cargo.toml of this crate is).
-pub fn repo_root() -> &'static Path {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-}
-
-/// Path of the committed modelDescription.xml copy for a model.
-pub fn committed_model_description(info: &ModelInfo) -> PathBuf {
-    repo_root()
-        .join("modelDescription")
+/// Path of the committed modelDescription.xml copy for a model, in the repository at `root`
+/// (the caller's `env!("CARGO_MANIFEST_DIR")`: taking it here would put the build path into
+/// every FMU library, which links this module).
+pub fn committed_model_description(root: &Path, info: &ModelInfo) -> PathBuf {
+    root.join("modelDescription")
         .join(format!("{}.xml", info.model_identifier))
 }
