@@ -21,7 +21,13 @@ pub fn write_table(name: &str, f: impl Fn(f64) -> [f64; 3]) -> PathBuf {
         let c = f((i as f64).to_radians());
         s.push_str(&format!("{i},{:.15e},{:.15e},{:.15e}\n", c[0], c[1], c[2]));
     }
-    std::fs::write(&path, s).unwrap();
+    // Tests of one binary run in parallel and may write the same table: each writes its own file
+    // and renames it into place, so a reader never sees a half-written one.
+    static NEXT: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+    let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let partial = dir.join(format!("{name}.{n}.partial"));
+    std::fs::write(&partial, s).unwrap();
+    std::fs::rename(&partial, &path).unwrap();
     path
 }
 
