@@ -1,6 +1,7 @@
 # Two commands on a fresh machine (see README.md):
 #   make run    build the section FMU and simulate the default case (CSV + plot in out/)
-#   make test   every test: lint, Rust unit/integration tests, fmpy/libcosim tests
+#   make test   every test: lint, Rust unit/integration tests, fmpy/libcosim tests, the
+#               win64 (wine) and aarch64-linux (qemu) libraries against linux64
 #   make cosim  the SSP examples (tower-cable, tower-line) in libcosim and fmpy (CSV + plot in out/)
 #   make study  the example galloping study (336 runs, 2 Dask workers; Parquet + plots in out/)
 SHELL := /bin/bash
@@ -20,19 +21,11 @@ FMU_PATHS := ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_F
 setup:
 	@scripts/setup.sh
 
+# Every FMU with linux64 (glibc 2.17), win64 and aarch64-linux binaries and the C test driver for
+# each (scripts/build_fmus.sh); `make fmu PLATFORMS=linux64` builds only the given platforms.
+PLATFORMS ?= linux64 win64 aarch64-linux
 fmu: setup
-	$(CARGO) build --release -p icedsection-fmu -p icedsection-span-fmu -p icedsection-tower-fmu \
-	    -p icedsection-wind-fmu -p icedsection-rotorcraft-fmu
-	$(CARGO) run --release --quiet --bin fmu-pack -- package section \
-	    --lib target/release/libicedsection_fmu.so --out $(FMU)
-	$(CARGO) run --release --quiet --bin fmu-pack -- package span \
-	    --lib target/release/libicedsection_span_fmu.so --out $(SPAN_FMU)
-	$(CARGO) run --release --quiet --bin fmu-pack -- package tower \
-	    --lib target/release/libicedsection_tower_fmu.so --out $(TOWER_FMU)
-	$(CARGO) run --release --quiet --bin fmu-pack -- package wind \
-	    --lib target/release/libicedsection_wind_fmu.so --out $(WIND_FMU)
-	$(CARGO) run --release --quiet --bin fmu-pack -- package rotorcraft \
-	    --lib target/release/libicedsection_rotorcraft_fmu.so --out $(ROTORCRAFT_FMU)
+	PLATFORMS="$(PLATFORMS)" scripts/build_fmus.sh
 
 run: fmu
 	$(PY) scripts/simulate_default.py $(FMU) out

@@ -3,13 +3,19 @@
 #  - libclang + clang headers for bindgen in fmi-sys (Debian packages),
 #  - a Python venv in .venv with the pinned test requirements (fmpy, numpy, pytest, matplotlib),
 #  - the gallop-study package (python/gallop_study, editable) with its pinned requirements
-#    (requirements-study.txt: dask, distributed, pyarrow, scipy, tqdm).
+#    (requirements-study.txt: dask, distributed, pyarrow, scipy, tqdm),
+#  - for the cross builds (scripts/build_fmus.sh) and their tests: the Rust targets
+#    x86_64-pc-windows-gnu and aarch64-unknown-linux-gnu (rustup), cargo-zigbuild and zig
+#    (requirements-cross.txt, PyPI) in .venv, and the Debian packages wine + wine64 (runs the
+#    win64 libraries), qemu-user + libc6-arm64-cross + libgcc-s1-arm64-cross (runs the aarch64
+#    ones) and binutils (objdump, readelf).
 # Idempotent: does nothing that is already done.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 need_apt=()
-for pkg in libclang-dev clang; do
+for pkg in libclang-dev clang wine wine64 qemu-user libc6-arm64-cross libgcc-s1-arm64-cross \
+  binutils; do
   dpkg -s "$pkg" >/dev/null 2>&1 || need_apt+=("$pkg")
 done
 if [ ${#need_apt[@]} -gt 0 ]; then
@@ -17,13 +23,32 @@ if [ ${#need_apt[@]} -gt 0 ]; then
   SUDO=""
   [ "$(id -u)" -ne 0 ] && SUDO="sudo"
   $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${need_apt[@]}" >/dev/null
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${need_apt[@]}" >/dev/null || {
+    echo "setup: could not install the Debian packages ${need_apt[*]}: run" \
+      "'apt-get install ${need_apt[*]}' as root" >&2
+    exit 1
+  }
 fi
 
 if ! command -v cargo >/dev/null 2>&1; then
   echo "setup: cargo not found: install the Rust toolchain (rustup) first" >&2
   exit 1
 fi
+
+if ! command -v rustup >/dev/null 2>&1; then
+  echo "setup: rustup not found: the cross targets need a rustup toolchain (https://rustup.rs)" >&2
+  exit 1
+fi
+installed_targets=$(rustup target list --installed)
+for target in x86_64-pc-windows-gnu aarch64-unknown-linux-gnu; do
+  if ! grep -qx "$target" <<<"$installed_targets"; then
+    echo "setup: adding Rust target $target"
+    rustup target add "$target" >/dev/null || {
+      echo "setup: 'rustup target add $target' failed (needs access to static.rust-lang.org)" >&2
+      exit 1
+    }
+  fi
+done
 
 stamp=.venv/.requirements-installed
 if [ ! -f "$stamp" ] || ! cmp -s requirements-test.txt "$stamp"; then
@@ -42,4 +67,11 @@ if [ ! -f "$study_stamp" ] || ! study_inputs | cmp -s - "$study_stamp"; then
   .venv/bin/pip install -q -r requirements-study.txt
   .venv/bin/pip install -q --no-build-isolation -e python/gallop_study
   study_inputs > "$study_stamp"
+fi
+
+cross_stamp=.venv/.cross-installed
+if [ ! -f "$cross_stamp" ] || ! cmp -s requirements-cross.txt "$cross_stamp"; then
+  echo "setup: installing cargo-zigbuild and zig (requirements-cross.txt)"
+  .venv/bin/pip install -q -r requirements-cross.txt
+  cp requirements-cross.txt "$cross_stamp"
 fi

@@ -3,7 +3,7 @@
 //! ```text
 //! fmu-pack model-description <kind> [--write]   print (or write to modelDescription/) the XML
 //! fmu-pack package <kind> --lib [<platform>=]<library> ... --out <file.fmu>
-//!     one --lib per platform: linux64=<.so>, win64=<.dll>, aarch64-linux=<.so>;
+//!     one --lib per platform: linux64=<.so>, win64=<.dll>, aarch64-linux=<.so>, darwin64=<.dylib>;
 //!     a bare path is the linux64 library
 //! fmu-pack variables-md <kind>                 Markdown variable table (for README.md)
 //! fmu-pack list
@@ -19,7 +19,8 @@ use icedsection::packaging::{committed_model_description, fmu_kinds, FmuKind};
 
 const USAGE: &str =
     "usage: fmu-pack list | model-description <kind> [--write] | variables-md <kind> | \
-                     package <kind> --lib [linux64|win64|aarch64-linux=]<library> ... --out <file.fmu>";
+     package <kind> --lib [linux64|win64|aarch64-linux|darwin64=]<library> ... \
+     --out <file.fmu>";
 
 /// The repository root (resources and committed modelDescription.xml files are found there).
 fn repo_root() -> &'static Path {

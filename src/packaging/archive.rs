@@ -1,5 +1,6 @@
 //! Builds the `.fmu` archive: `modelDescription.xml`, one library per platform under `binaries/`
-//! (`linux64/<id>.so`, `win64/<id>.dll`, `aarch64-linux/<id>.so`), `resources/`,
+//! (`linux64/<id>.so`, `win64/<id>.dll`, `aarch64-linux/<id>.so`, `darwin64/<id>.dylib`),
+//! `resources/`,
 //! `documentation/index.html`.
 
 use std::fs;
@@ -21,10 +22,17 @@ pub enum Platform {
     Linux64,
     Win64,
     Aarch64Linux,
+    /// Built on a Mac only (not by scripts/build_fmus.sh, untested here).
+    Darwin64,
 }
 
 impl Platform {
-    pub const ALL: [Platform; 3] = [Platform::Linux64, Platform::Win64, Platform::Aarch64Linux];
+    pub const ALL: [Platform; 4] = [
+        Platform::Linux64,
+        Platform::Win64,
+        Platform::Aarch64Linux,
+        Platform::Darwin64,
+    ];
 
     /// The folder under `binaries/` (also the name on the `fmu-pack --lib` command line).
     pub fn folder(self) -> &'static str {
@@ -32,6 +40,7 @@ impl Platform {
             Platform::Linux64 => "linux64",
             Platform::Win64 => "win64",
             Platform::Aarch64Linux => "aarch64-linux",
+            Platform::Darwin64 => "darwin64",
         }
     }
 
@@ -39,6 +48,7 @@ impl Platform {
     pub fn extension(self) -> &'static str {
         match self {
             Platform::Win64 => "dll",
+            Platform::Darwin64 => "dylib",
             Platform::Linux64 | Platform::Aarch64Linux => "so",
         }
     }
@@ -171,12 +181,13 @@ mod tests {
             format!("binaries/aarch64-linux/{id}.so"),
             format!("binaries/linux64/{id}.so"),
             format!("binaries/win64/{id}.dll"),
+            format!("binaries/darwin64/{id}.dylib"),
         ] {
             assert!(names.contains(&want), "{want} missing from {names:?}");
         }
         assert_eq!(
             names.iter().filter(|n| n.starts_with("binaries/")).count(),
-            3
+            4
         );
         // The same platform twice and no library at all are refused.
         let lib = dir.join("lib-linux64");
@@ -191,7 +202,7 @@ mod tests {
         for p in Platform::ALL {
             assert_eq!(Platform::from_folder(p.folder()), Some(p));
         }
-        assert_eq!(Platform::from_folder("darwin64"), None);
+        assert_eq!(Platform::from_folder("linux32"), None);
         assert_eq!(Platform::Win64.archive_path("M"), "binaries/win64/M.dll");
     }
 }

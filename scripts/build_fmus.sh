@@ -1,0 +1,111 @@
+#!/usr/bin/env bash
+# Builds every FMU (out/*.fmu) with one library per platform:
+#   linux64        x86_64-unknown-linux-gnu, glibc 2.17 symbols   binaries/linux64/<id>.so
+#   win64          x86_64-pc-windows-gnu (PE32+ DLL)              binaries/win64/<id>.dll
+#   aarch64-linux  aarch64-unknown-linux-gnu, glibc 2.17 symbols  binaries/aarch64-linux/<id>.so
+# with `cargo zigbuild` (zig as linker and C compiler), one cargo invocation per platform for all
+# five cdylibs (they share one dependency build), stripped, with the build paths remapped.
+# Also builds the C test driver tests/driver/fmi2_driver.c for each platform (out/driver/).
+#
+#   PLATFORMS="linux64" scripts/build_fmus.sh     only some platforms (space-separated)
+#
+# A missing tool stops the build with one line naming it and how to get it (scripts/setup.sh
+# installs all of them).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root=$PWD
+PLATFORMS=${PLATFORMS:-linux64 win64 aarch64-linux}
+export PATH="$root/.venv/bin:$PATH"
+
+missing() {
+  echo "build_fmus: $1 is missing: $2 (or run scripts/setup.sh)" >&2
+  exit 1
+}
+
+triple() {
+  case $1 in
+    linux64) echo x86_64-unknown-linux-gnu ;;
+    win64) echo x86_64-pc-windows-gnu ;;
+    aarch64-linux) echo aarch64-unknown-linux-gnu ;;
+    *) echo "build_fmus: unknown platform '$1' (known: linux64 win64 aarch64-linux)" >&2; exit 1 ;;
+  esac
+}
+# The target cargo zigbuild links for: Linux with glibc 2.17 symbols.
+zig_target() {
+  case $1 in
+    win64) triple "$1" ;;
+    *) echo "$(triple "$1").2.17" ;;
+  esac
+}
+zig_cc_target() {
+  case $1 in
+    linux64) echo x86_64-linux-gnu.2.17 ;;
+    win64) echo x86_64-windows-gnu ;;
+    aarch64-linux) echo aarch64-linux-gnu.2.17 ;;
+  esac
+}
+lib_file() { # <platform> <crate lib name>
+  case $1 in
+    win64) echo "$2.dll" ;;
+    *) echo "lib$2.so" ;;
+  esac
+}
+
+command -v cargo-zigbuild >/dev/null 2>&1 ||
+  missing cargo-zigbuild "pip install -r requirements-cross.txt into .venv"
+python3 -m ziglang version >/dev/null 2>&1 ||
+  missing "zig (PyPI ziglang)" "pip install -r requirements-cross.txt into .venv"
+installed_targets=$(rustup target list --installed 2>/dev/null) ||
+  missing rustup "install the Rust toolchain with rustup (https://rustup.rs)"
+for p in $PLATFORMS; do
+  t=$(triple "$p")
+  grep -qx "$t" <<<"$installed_targets" || missing "Rust target $t" "rustup target add $t"
+done
+
+packages=(icedsection-fmu icedsection-span-fmu icedsection-tower-fmu icedsection-wind-fmu
+  icedsection-rotorcraft-fmu)
+pkg_args=()
+for p in "${packages[@]}"; do pkg_args+=(-p "$p"); done
+
+# Stripped, exporting only the FMI API (the Rust side exports nothing else), no absolute paths:
+# the sources of this repository, of the cargo registry and of the toolchain are remapped.
+cargo_home=${CARGO_HOME:-$HOME/.cargo}
+sysroot=$(rustc --print sysroot)
+flags="-C strip=symbols --remap-path-prefix=$root=/build --remap-path-prefix=$cargo_home=/cargo"
+flags+=" --remap-path-prefix=$sysroot=/rustc-sysroot"
+
+zcc() { python3 -m ziglang cc -target "$(zig_cc_target "$1")" -O2 -Wall -Werror "${@:2}"; }
+mkdir -p out/driver
+for p in $PLATFORMS; do
+  t=$(triple "$p")
+  var="CARGO_TARGET_$(tr 'a-z-' 'A-Z_' <<<"$t")_RUSTFLAGS"
+  platform_env=("$var=$flags")
+  if [ "$p" = win64 ]; then
+    # The DLLs export the FMI API only (fmu/fmi2-win64.def); with LTO the unused code goes, which
+    # zig's linker otherwise keeps in a DLL (5.5 MB instead of 0.55 MB for the section).
+    platform_env=("$var=$flags -C link-arg=$root/fmu/fmi2-win64.def" CARGO_PROFILE_RELEASE_LTO=true)
+  fi
+  echo "build_fmus: $p ($(zig_target "$p"))"
+  start=$SECONDS
+  env "${platform_env[@]}" cargo zigbuild --release --quiet --target "$(zig_target "$p")" \
+    "${pkg_args[@]}"
+  echo "build_fmus: $p built in $((SECONDS - start)) s"
+  if [ "$p" = win64 ]; then
+    zcc "$p" -std=c99 -Itests/driver -o out/driver/fmi2_driver-win64.exe tests/driver/fmi2_driver.c
+    # Wine 8.0 lacks bcryptprimitives.dll (Windows 10+ has it): a test-only shim next to the driver.
+    zcc "$p" -shared -o out/driver/bcryptprimitives.dll tests/driver/bcryptprimitives_shim.c -lbcrypt
+    rm -f out/driver/*.pdb out/driver/*.lib
+  else
+    zcc "$p" -std=c99 -Itests/driver -o "out/driver/fmi2_driver-$p" tests/driver/fmi2_driver.c -ldl
+  fi
+done
+
+cargo build --release --quiet --bin fmu-pack
+while IFS=$'\t' read -r key id package; do
+  crate=${package//-/_}
+  lib_args=()
+  for p in $PLATFORMS; do
+    lib_args+=(--lib "$p=target/$(triple "$p")/release/$(lib_file "$p" "$crate")")
+  done
+  target/release/fmu-pack package "$key" "${lib_args[@]}" --out "out/$id.fmu"
+done < <(target/release/fmu-pack list)
