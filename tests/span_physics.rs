@@ -288,6 +288,27 @@ fn simulate(
     (ts, ys)
 }
 
+/// Initial energy and largest relative energy change over `periods` periods of the lowest mode,
+/// without wind, ends at rest.
+fn energy_drift(s: &SpanSystem, x0: Vec<f64>, periods: f64) -> (f64, f64) {
+    let rest = EndMotion::default();
+    let e0 = s.evaluate(None, &rest, &x0).unwrap().energy;
+    let period = TAU / s.frequencies[0];
+    let (_, e) = simulate(
+        s,
+        None,
+        |_| rest,
+        x0,
+        (periods * period, period / 4.0),
+        1e-10,
+        |x, _| s.evaluate(None, &rest, x).unwrap().energy,
+    );
+    (
+        e0,
+        e.iter().map(|v| (v - e0).abs() / e0).fold(0.0, f64::max),
+    )
+}
+
 #[test]
 fn energy_is_conserved_without_wind_and_damping_over_100_periods() {
     let s = span([3, 3, 2], |p| {
@@ -304,19 +325,7 @@ fn energy_is_conserved_without_wind_and_damping_over_100_periods() {
     q0[o[OUT_OF_PLANE]] = 0.8;
     q0[o[TWIST]] = 0.3;
     let x0 = s.state_from(&EndMotion::default(), &q0, &vec![0.0; n]);
-    let rest = EndMotion::default();
-    let e0 = s.evaluate(None, &rest, &x0).unwrap().energy;
-    let period = TAU / s.frequencies[0];
-    let (_, e) = simulate(
-        &s,
-        None,
-        |_| rest,
-        x0,
-        (100.0 * period, period / 4.0),
-        1e-10,
-        |x, _| s.evaluate(None, &rest, x).unwrap().energy,
-    );
-    let drift = e.iter().map(|v| (v - e0).abs() / e0).fold(0.0, f64::max);
+    let (e0, drift) = energy_drift(&s, x0, 100.0);
     assert!(drift < 1e-6, "energy drift {drift:e} of {e0}");
     assert!(e0 > 100.0, "the motion must be large: E = {e0}");
 }
@@ -464,18 +473,7 @@ fn quasi_static_twist_conserves_energy_and_follows_the_light_section_limit() {
     });
     let rest = EndMotion::default();
     let x0 = s.state_from(&rest, &[0.6, 0.1, 0.4, 0.0], &[0.0; 4]);
-    let e0 = s.evaluate(None, &rest, &x0).unwrap().energy;
-    let period = TAU / s.frequencies[0];
-    let (_, e) = simulate(
-        &s,
-        None,
-        |_| rest,
-        x0,
-        (50.0 * period, period / 4.0),
-        1e-10,
-        |x, _| s.evaluate(None, &rest, x).unwrap().energy,
-    );
-    let drift = e.iter().map(|v| (v - e0).abs() / e0).fold(0.0, f64::max);
+    let (_, drift) = energy_drift(&s, x0, 50.0);
     assert!(drift < 1e-6, "energy drift {drift:e}");
 
     let moment_table = write_table("span_cm.csv", |a| [1.0, -3.0 * a.sin(), 0.2 * a.sin()]);

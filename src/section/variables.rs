@@ -87,6 +87,12 @@ pub const DEFAULT_TABLE_FILE: &str = "iced_conductor_illustrative.csv";
 
 type V = Variable;
 
+/// The `coefficient_table` parameter of every model with quasi-steady loads (section, span).
+pub const fn coefficient_table_parameter(vr: u32) -> Variable {
+    V::string_parameter("coefficient_table", vr, "",
+        "Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re]): absolute path or file URI; a relative path is resolved in the FMU's resources folder; empty = bundled illustrative table")
+}
+
 pub static VARIABLES: &[Variable] = &[
     // --- inputs (held constant over a communication step) ---
     V::input("U", vr::U, DEFAULT_U, "m/s",
@@ -181,8 +187,7 @@ pub static VARIABLES: &[Variable] = &[
     V::parameter("vy0", vr::VY0, 0.0, "m/s", "Initial dy/dt"),
     V::parameter("omega0", vr::OMEGA0, 0.0, "rad/s", "Initial dtheta/dt"),
     // --- data and numerics ---
-    V::string_parameter("coefficient_table", vr::TABLE, "",
-        "Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re]): absolute path or file URI; a relative path is resolved in the FMU's resources folder; empty = bundled illustrative table"),
+    coefficient_table_parameter(vr::TABLE),
     V::rel_tol(vr::REL_TOL, DEFAULT_REL_TOL),
     V::max_steps(vr::MAX_STEPS, DEFAULT_MAX_STEPS),
 ];

@@ -3,6 +3,7 @@
 
 use crate::fmi2::model::{units, ModelInfo, UnitDef, Variable};
 use crate::physics::span::MAX_MODES;
+use crate::section::variables::coefficient_table_parameter;
 
 /// Value references.
 pub mod vr {
@@ -229,8 +230,7 @@ pub static VARIABLES: &[Variable] = &[
     V::parameter("q_out1_0", vr::Q_OUT1_0, 0.0, "m", "Initial amplitude of out-of-plane mode 1"),
     V::parameter("q_tw1_0", vr::Q_TW1_0, 0.0, "rad", "Initial amplitude of twist mode 1").with_display("deg"),
     // --- data and numerics ---
-    V::string_parameter("coefficient_table", vr::TABLE, "",
-        "Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re]) as for IcedSection: absolute path or file URI; relative = in resources; empty = bundled illustrative table"),
+    coefficient_table_parameter(vr::TABLE),
     V::rel_tol(vr::REL_TOL, DEFAULT_REL_TOL),
     V::max_steps(vr::MAX_STEPS, DEFAULT_MAX_STEPS),
 ];
