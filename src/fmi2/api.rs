@@ -450,6 +450,9 @@ pub unsafe fn unsupported<M: Model>(c: fmi2Component, fname: &str, why: &str) ->
 pub unsafe fn get_status<M: Model>(c: fmi2Component, kind: fmi2StatusKind) -> fmi2Status {
     unsafe {
         with_instance::<M>(c, "fmi2GetStatus", |inst| {
+            if let Err(s) = inst.check(Call::GetStatus, "fmi2GetStatus") {
+                return s;
+            }
             inst.log(
                 Status::Discard,
                 "logStatusDiscard",
@@ -522,6 +525,9 @@ pub unsafe fn get_boolean_status<M: Model>(
 pub unsafe fn no_status<M: Model>(c: fmi2Component, fname: &str) -> fmi2Status {
     unsafe {
         with_instance::<M>(c, fname, |inst| {
+            if let Err(s) = inst.check(Call::GetStatus, fname) {
+                return s;
+            }
             inst.log(
                 Status::Discard,
                 "logStatusDiscard",

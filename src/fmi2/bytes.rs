@@ -40,6 +40,36 @@ impl ByteWriter {
     }
 }
 
+/// 64-bit FNV-1a hash of `bytes` (Fowler, Noll, Vo; the IETF draft "The FNV Non-Cryptographic Hash
+/// Algorithm"). Each byte step (xor, then multiply by an odd prime mod 2⁶⁴) is a bijection of the
+/// running hash, so any change confined to one byte, e.g. every single-bit flip, changes the hash.
+pub fn fnv1a64(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+/// Appends the checksum ([`fnv1a64`]) of everything before it.
+pub fn seal(mut bytes: Vec<u8>) -> Vec<u8> {
+    let sum = fnv1a64(&bytes);
+    bytes.extend_from_slice(&sum.to_le_bytes());
+    bytes
+}
+
+/// Inverse of [`seal`]: the bytes before the checksum, or an error when it does not match.
+pub fn unseal(bytes: &[u8]) -> Result<&[u8], String> {
+    let n = bytes
+        .len()
+        .checked_sub(8)
+        .ok_or("serialized state shorter than its checksum")?;
+    let (body, sum) = bytes.split_at(n);
+    if fnv1a64(body).to_le_bytes() == sum {
+        Ok(body)
+    } else {
+        Err("serialized state is corrupted (checksum mismatch)".into())
+    }
+}
+
 /// Reads fields back, failing with the name of the field that is missing or malformed.
 #[derive(Debug)]
 pub struct ByteReader<'a> {
@@ -149,5 +179,21 @@ mod tests {
         short.f64("a").unwrap();
         let e = short.u32("count").unwrap_err();
         assert!(e.contains("'count'"), "{e}");
+    }
+
+    /// Issue 13, defect 3: a sealed state detects every single-bit flip (FNV-1a test vectors from
+    /// the IETF draft: "" and "a").
+    #[test]
+    fn checksum_detects_every_single_bit_flip() {
+        assert_eq!(fnv1a64(b""), 0xcbf2_9ce4_8422_2325);
+        assert_eq!(fnv1a64(b"a"), 0xaf63_dc4c_8601_ec8c);
+        let sealed = seal((0..=255u8).cycle().take(300).collect());
+        assert_eq!(unseal(&sealed).unwrap().len(), 300);
+        for bit in 0..sealed.len() * 8 {
+            let mut b = sealed.clone();
+            b[bit / 8] ^= 1 << (bit % 8);
+            assert!(unseal(&b).is_err(), "flip of bit {bit} accepted");
+        }
+        assert!(unseal(&sealed[..5]).is_err());
     }
 }

@@ -4,7 +4,7 @@
 
 use super::bytes::{ByteReader, ByteWriter};
 use super::model::StepError;
-use crate::solver::{Dopri5, OdeState};
+use crate::solver::{check_rel_tol, check_tolerance, Dopri5, OdeState};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Clock {
@@ -93,14 +93,30 @@ impl Clock {
             .bool(self.initialized);
     }
 
-    /// Inverse of [`Clock::write`]: the clock and `h_next`.
+    /// Inverse of [`Clock::write`]: the clock and `h_next`. Every field passes the rule its setter
+    /// applies ([`check_rel_tol`], [`check_tolerance`] as in `fmi2SetupExperiment`, finite times
+    /// with time >= start time, a finite solver step >= 0).
     pub fn read(r: &mut ByteReader) -> Result<(Self, f64), String> {
-        let rel_tol = r.f64("rel_tol")?;
-        let tolerance_from_master = r.opt_f64("tolerance")?;
+        let bad = |e: String| format!("serialized state: {e}");
+        let rel_tol = check_rel_tol(r.f64("rel_tol")?).map_err(bad)?;
+        let tolerance_from_master = match r.opt_f64("tolerance")? {
+            Some(t) => Some(check_tolerance("tolerance", t).map_err(bad)?),
+            None => None,
+        };
         let start_time = r.f64("start time")?;
         let time = r.f64("time")?;
         let h_next = r.f64("solver step")?;
         let initialized = r.bool("initialized")?;
+        if !(start_time.is_finite() && time.is_finite() && time >= start_time) {
+            return Err(bad(format!(
+                "time = {time}, start time = {start_time}: must be finite with time >= start time"
+            )));
+        }
+        if !(h_next.is_finite() && h_next >= 0.0) {
+            return Err(bad(format!(
+                "solver step = {h_next} is invalid: must be finite and >= 0"
+            )));
+        }
         Ok((
             Self {
                 rel_tol,
@@ -131,5 +147,31 @@ mod tests {
         assert_eq!(Clock::read(&mut r).unwrap(), (c, 0.25));
         r.finish().unwrap();
         assert!(Clock::read(&mut ByteReader::new(&w.bytes[..10])).is_err());
+    }
+
+    /// Issue 13, defect 3: every field of a decoded clock passes its setter's rule (the old
+    /// decoder accepted all of these).
+    #[test]
+    fn decoded_fields_pass_the_setters_rules() {
+        type Corrupt = fn(&mut Clock, &mut f64);
+        let cases: [(&str, Corrupt); 9] = [
+            ("rel_tol", |c, _| c.rel_tol = -1.0),
+            ("rel_tol", |c, _| c.rel_tol = 1e300),
+            ("rel_tol", |c, _| c.rel_tol = f64::INFINITY),
+            ("tolerance", |c, _| c.tolerance_from_master = Some(f64::NAN)),
+            ("tolerance", |c, _| c.tolerance_from_master = Some(1e-300)),
+            ("time", |c, _| c.time = f64::NAN),
+            ("start time", |c, _| c.start_time = f64::INFINITY),
+            ("time", |c, _| c.time = -1.0),
+            ("solver step", |_, h| *h = -0.5),
+        ];
+        for (field, corrupt) in cases {
+            let (mut c, mut h) = (Clock::new(1e-8), 0.25);
+            corrupt(&mut c, &mut h);
+            let mut w = ByteWriter::default();
+            c.write(&mut w, h);
+            let e = Clock::read(&mut ByteReader::new(&w.bytes)).unwrap_err();
+            assert!(e.contains(field), "{field}: {e}");
+        }
     }
 }

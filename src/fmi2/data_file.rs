@@ -8,6 +8,40 @@ use std::path::{Path, PathBuf};
 use super::bytes::{ByteReader, ByteWriter};
 use super::uri::resolve_file_parameter;
 
+/// The largest data file read (64 MiB: a 1 Hz wind record of a year is 30 MB of text).
+pub const MAX_DATA_FILE_BYTES: u64 = 64 << 20;
+
+/// The text of `path` when it is a regular file (after symbolic links) of at most
+/// [`MAX_DATA_FILE_BYTES`]; a FIFO, device or directory is refused before it is opened, so that
+/// neither a FIFO without writer blocks nor `/dev/zero` fills the memory.
+pub fn read_regular_file(path: &Path) -> Result<String, String> {
+    use std::io::Read;
+    let shown = path.display();
+    let meta = std::fs::metadata(path).map_err(|e| format!("cannot read '{shown}': {e}"))?;
+    if !meta.is_file() {
+        return Err(format!(
+            "'{shown}' is not a regular file ({:?}): only regular files are read",
+            meta.file_type()
+        ));
+    }
+    let too_big = |n: u64| {
+        format!("'{shown}' has {n} bytes or more: data files are limited to {MAX_DATA_FILE_BYTES}")
+    };
+    if meta.len() > MAX_DATA_FILE_BYTES {
+        return Err(too_big(meta.len()));
+    }
+    let file = std::fs::File::open(path).map_err(|e| format!("cannot read '{shown}': {e}"))?;
+    let mut bytes = Vec::new();
+    // The limit holds even when the file grows after the check.
+    file.take(MAX_DATA_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("cannot read '{shown}': {e}"))?;
+    if bytes.len() as u64 > MAX_DATA_FILE_BYTES {
+        return Err(too_big(bytes.len() as u64));
+    }
+    String::from_utf8(bytes).map_err(|e| format!("cannot read '{shown}': not UTF-8 text ({e})"))
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct DataFile<T> {
     /// The parameter value it was loaded for.
@@ -28,8 +62,7 @@ impl<T> DataFile<T> {
         parse: impl Fn(&str, &Path) -> Result<T, E>,
     ) -> Result<Self, String> {
         let path = resolve_file_parameter(name, value, resources, default_file)?;
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| format!("{name}: cannot read '{}': {e}", path.display()))?;
+        let text = read_regular_file(&path).map_err(|e| format!("{name}: {e}"))?;
         let data = parse(&text, &path).map_err(|e| format!("{name}: {e}"))?;
         Ok(Self {
             requested: value.to_owned(),
@@ -93,5 +126,39 @@ mod tests {
         std::fs::write(dir.join("bad.txt"), "x").unwrap();
         let e = DataFile::load("count_file", "bad.txt", Some(&dir), "d.txt", parse).unwrap_err();
         assert_eq!(e, "count_file: 'x' is not a count");
+    }
+
+    /// Issue 13, defect 7: a FIFO without writer, a device and a directory are refused at once
+    /// (the old code blocked on the FIFO and read /dev/zero until out of memory); a file over
+    /// the size limit is refused.
+    #[cfg(unix)]
+    #[test]
+    fn only_regular_files_within_the_size_limit_are_read() {
+        let dir = std::env::temp_dir().join(format!("icedsection-special-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let fifo = dir.join("fifo.csv");
+        let _ = std::fs::remove_file(&fifo);
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        let mut specials = vec!["/dev/zero".to_string(), dir.display().to_string()];
+        if made.is_ok_and(|s| s.success()) {
+            specials.push(fifo.display().to_string());
+        }
+        for p in specials {
+            let e = DataFile::load("count_file", &p, None, "d.txt", parse).unwrap_err();
+            assert!(e.contains("is not a regular file") && e.contains(&p), "{e}");
+        }
+        let big = dir.join("big.txt");
+        let f = std::fs::File::create(&big).unwrap();
+        f.set_len(MAX_DATA_FILE_BYTES + 1).unwrap();
+        let e = DataFile::load(
+            "count_file",
+            &big.display().to_string(),
+            None,
+            "d.txt",
+            parse,
+        )
+        .unwrap_err();
+        assert!(e.contains("limited to"), "{e}");
+        std::fs::remove_file(&big).unwrap();
     }
 }

@@ -8,8 +8,19 @@ use super::sys::{
     fmi2Status_fmi2Error, fmi2Status_fmi2OK, fmi2Status_fmi2Warning,
 };
 
-use super::bytes::{ByteReader, ByteWriter};
-use super::model::{find_variable, Model, ModelError, Phase, StepError, VarType, LOG_CATEGORIES};
+use super::bytes::{seal, unseal, ByteReader, ByteWriter};
+use super::model::{
+    check_through_setters, find_variable, non_finite_outputs, Model, ModelError, Phase, StepError,
+    VarType, LOG_CATEGORIES,
+};
+use crate::solver::check_tolerance;
+
+/// The smallest communication step accepted at time `t`: 1024 ε max(|t|, 1), well above the
+/// integrator's own floor of 4 ε max(|t|, 1) (so that t + h is a distinct time and the step has room
+/// for rejected internal steps). Shorter steps are refused with fmi2Error, the instance usable.
+pub fn min_step(t: f64) -> f64 {
+    1024.0 * f64::EPSILON * t.abs().max(1.0)
+}
 
 /// Status codes, mirroring fmi2Status.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
@@ -88,6 +99,10 @@ impl Call {
             Call::Get => !matches!(s, Instantiated),
             Call::Set => matches!(s, Instantiated | InitializationMode | StepComplete),
             Call::DoStep => s == StepComplete,
+            // FMI 2.0 §2.1.3 (fmi2Error): a simulation may be restarted with fmi2SetFMUstate "if
+            // fmi2GetFMUstate was called before in non-erroneous state": a state taken in the
+            // Error state is not one to restart from, so it is refused there. (The Reference-FMUs
+            // seem to allow it only because they move to Terminated, not Error, on an error.)
             Call::GetFmuState => !matches!(s, Error),
             Call::SetFmuState => true,
             Call::GetStatus => matches!(s, StepComplete | StepFailed | Terminated),
@@ -278,10 +293,9 @@ impl<M: Model> Instance<M> {
         stop: Option<f64>,
     ) -> Status {
         if let Some(tol) = tolerance {
-            if !(tol.is_finite() && tol > 0.0) {
-                return self.fail(&format!(
-                    "fmi2SetupExperiment: tolerance = {tol} must be > 0"
-                ));
+            // The same rule as the parameter rel_tol.
+            if let Err(e) = check_tolerance("tolerance", tol) {
+                return self.fail(&format!("fmi2SetupExperiment: {e}"));
             }
         }
         if !start.is_finite() {
@@ -310,6 +324,13 @@ impl<M: Model> Instance<M> {
 
     pub fn exit_initialization(&mut self) -> Status {
         match self.model.exit_initialization() {
+            Ok(_) if non_finite_outputs(&self.model).is_some() => {
+                let bad = non_finite_outputs(&self.model).unwrap_or_default();
+                self.fail(&format!(
+                    "fmi2ExitInitializationMode: outputs {bad} are not finite: a parameter or \
+                     input is out of range (too large?)"
+                ))
+            }
             Ok(events) => {
                 for e in events {
                     self.log(Status::Ok, "logEvents", &e);
@@ -342,11 +363,20 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
-    /// Outputs are recomputed lazily, so that several setters cost one evaluation.
+    /// Outputs are recomputed lazily, so that several setters cost one evaluation. Outputs that
+    /// are not finite are never returned with fmi2OK.
     fn refresh(&mut self) -> Result<(), Status> {
         if self.outputs_stale && self.state != MachineState::Error {
             if let Err(e) = self.model.update_outputs() {
                 self.log(Status::Error, "logStatusError", &e.0);
+                return Err(Status::Error);
+            }
+            if let Some(bad) = non_finite_outputs(&self.model) {
+                self.log(
+                    Status::Error,
+                    "logStatusError",
+                    &format!("outputs {bad} are not finite: a parameter or input is out of range"),
+                );
                 return Err(Status::Error);
             }
             self.outputs_stale = false;
@@ -416,8 +446,32 @@ impl<M: Model> Instance<M> {
                 return self.fail(&format!("{fname}: {e}"));
             }
         }
+        // While stepping the outputs follow from the state: a value that makes them non-finite
+        // (e.g. a huge wind speed) is refused here, naming it, rather than returned later.
+        let fresh = phase == Phase::Stepping;
+        if fresh {
+            let set: Vec<String> = vrs
+                .iter()
+                .zip(values)
+                .map(|(&vr, v)| {
+                    format!(
+                        "{} = {v:?}",
+                        super::model::variable_name(M::info().variables, vr)
+                    )
+                })
+                .collect();
+            if let Err(e) = trial.update_outputs() {
+                return self.fail(&format!("{fname}: {}: {e}", set.join(", ")));
+            }
+            if let Some(bad) = non_finite_outputs(&trial) {
+                return self.fail(&format!(
+                    "{fname}: {} refused: it makes the outputs {bad} non-finite (out of range)",
+                    set.join(", ")
+                ));
+            }
+        }
         self.model = trial;
-        self.outputs_stale = true;
+        self.outputs_stale = !fresh;
         Status::Ok
     }
 
@@ -426,6 +480,19 @@ impl<M: Model> Instance<M> {
             return self.fail(&format!(
                 "fmi2DoStep: communicationStepSize = {h} must be finite and > 0 (at t = {t})"
             ));
+        }
+        if h < min_step(t) {
+            // The master's mistake, not a corrupted instance: state unchanged, still usable.
+            self.log(
+                Status::Error,
+                "logStatusError",
+                &format!(
+                    "fmi2DoStep: communicationStepSize = {h:e} is below the time resolution at \
+                     t = {t} (the smallest step there is {:e}); the instance is unchanged",
+                    min_step(t)
+                ),
+            );
+            return Status::Error;
         }
         let now = self.model.time();
         if (t - now).abs() > 1e-9 * now.abs().max(1.0) {
@@ -445,7 +512,23 @@ impl<M: Model> Instance<M> {
         if let Err(s) = self.refresh() {
             return s;
         }
+        let before = self.model.clone();
         match self.model.do_step(t, h) {
+            Ok(()) if non_finite_outputs(&self.model).is_some() => {
+                let bad = non_finite_outputs(&self.model).unwrap_or_default();
+                self.model = before;
+                self.log(
+                    Status::Discard,
+                    "logStatusDiscard",
+                    &format!(
+                        "fmi2DoStep: outputs {bad} would not be finite at t = {}; state kept at \
+                         t = {t}",
+                        t + h
+                    ),
+                );
+                self.state = MachineState::StepFailed;
+                Status::Discard
+            }
             Ok(()) => {
                 self.last_successful_time = self.model.time();
                 Status::Ok
@@ -492,7 +575,7 @@ impl<M: Model> Instance<M> {
 
     /// Header magic and format version of serialized states.
     const MAGIC: &'static [u8; 8] = b"FMI2SNAP";
-    const FORMAT_VERSION: u32 = 1;
+    const FORMAT_VERSION: u32 = 2;
 
     pub fn serialize(snapshot: &Snapshot<M>) -> Vec<u8> {
         let info = M::info();
@@ -503,10 +586,13 @@ impl<M: Model> Instance<M> {
             .u32(snapshot.state.code())
             .f64(snapshot.last_successful_time)
             .blob(&snapshot.model.serialize());
-        w.bytes
+        seal(w.bytes)
     }
 
+    /// Inverse of [`Instance::serialize`]: checksum, header, then a model that passes every
+    /// setter's rule ([`check_through_setters`]) with finite outputs.
     pub fn deserialize(&self, bytes: &[u8]) -> Result<Snapshot<M>, String> {
+        let bytes = unseal(bytes)?;
         let magic = bytes
             .get(..8)
             .ok_or("serialized state shorter than its header")?;
@@ -526,10 +612,19 @@ impl<M: Model> Instance<M> {
         let state = MachineState::from_code(code)
             .ok_or_else(|| format!("serialized state: unknown machine state {code}"))?;
         let last_successful_time = r.f64("last successful time")?;
+        if !last_successful_time.is_finite() {
+            return Err(format!(
+                "serialized state: last successful time = {last_successful_time} is not finite"
+            ));
+        }
         let payload = r.blob("model state")?;
         r.finish()?;
         let mut model = self.model.clone();
         model.deserialize(payload).map_err(|e| e.0)?;
+        check_through_setters(&model).map_err(|e| e.0)?;
+        if let Some(bad) = non_finite_outputs(&model) {
+            return Err(format!("serialized state: outputs {bad} are not finite"));
+        }
         Ok(Snapshot {
             model,
             state,

@@ -415,3 +415,39 @@ pub fn no_variable(ty: &str, vr: u32) -> ModelError {
 pub fn find_variable(info: &ModelInfo, vr: u32, ty: VarType) -> Option<&'static Variable> {
     info.variables.iter().find(|v| v.vr == vr && v.ty == ty)
 }
+
+/// The one rule a decoded (deserialized) model must pass: every parameter and input value it holds
+/// is given again to its own setter, on a copy. So a serialized state can never carry a value the
+/// setters refuse, and no model repeats its setters' rules in its decoder.
+pub fn check_through_setters<M: Model>(m: &M) -> Result<(), ModelError> {
+    let mut trial = m.clone();
+    for v in M::info()
+        .variables
+        .iter()
+        .filter(|v| v.causality != Causality::Output)
+    {
+        let r = match v.ty {
+            VarType::Real => m.get_real(v.vr).and_then(|x| trial.set_real(v.vr, x)),
+            VarType::Integer => m.get_integer(v.vr).and_then(|x| trial.set_integer(v.vr, x)),
+            VarType::Boolean => m.get_boolean(v.vr).and_then(|x| trial.set_boolean(v.vr, x)),
+            VarType::String => m.get_string(v.vr).and_then(|x| trial.set_string(v.vr, &x)),
+        };
+        r.map_err(|e| ModelError(format!("serialized state: {e}")))?;
+    }
+    Ok(())
+}
+
+/// The Real outputs of `m` that are not finite, as "name = value" (None when all are finite).
+pub fn non_finite_outputs<M: Model>(m: &M) -> Option<String> {
+    let bad: Vec<String> = M::info()
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
+        .filter_map(|v| match m.get_real(v.vr) {
+            Ok(x) if x.is_finite() => None,
+            Ok(x) => Some(format!("{} = {x}", v.name)),
+            Err(e) => Some(format!("{}: {e}", v.name)),
+        })
+        .collect();
+    (!bad.is_empty()).then(|| bad.join(", "))
+}

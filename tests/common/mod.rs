@@ -4,6 +4,7 @@
 
 pub mod cli;
 pub mod fmu;
+pub mod glue;
 
 use std::path::PathBuf;
 

@@ -1,0 +1,191 @@
+//! A model's FMI 2.0 C API driven in-process, as a C master calls it (the same entry points the
+//! `export_fmi2!` macro exports), with a logger that keeps the messages.
+
+use std::ffi::{c_void, CStr, CString};
+use std::marker::PhantomData;
+use std::sync::Mutex;
+
+use icedsection::fmi2::api;
+use icedsection::fmi2::sys::{
+    fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2FMUstate, fmi2Status, fmi2String,
+    fmi2Type_fmi2CoSimulation,
+};
+use icedsection::fmi2::Model;
+
+pub const OK: i32 = 0;
+pub const DISCARD: i32 = 2;
+pub const ERROR: i32 = 3;
+
+/// The FMI logger without its (unused: the glue passes none) variable arguments.
+unsafe extern "C" fn keep(
+    env: *mut c_void,
+    _name: fmi2String,
+    _status: fmi2Status,
+    _category: fmi2String,
+    message: fmi2String,
+) {
+    let log = unsafe { &*(env as *const Mutex<Vec<String>>) };
+    let text = unsafe { CStr::from_ptr(message) }.to_string_lossy();
+    log.lock().unwrap().push(text.into_owned());
+}
+
+pub struct Glue<M: Model> {
+    pub c: fmi2Component,
+    log: Box<Mutex<Vec<String>>>,
+    _model: PhantomData<M>,
+}
+
+fn status(s: fmi2Status) -> i32 {
+    s as i32
+}
+
+impl<M: Model> Glue<M> {
+    pub fn new() -> Self {
+        let log = Box::new(Mutex::new(Vec::new()));
+        type Plain =
+            unsafe extern "C" fn(*mut c_void, fmi2String, fmi2Status, fmi2String, fmi2String);
+        type Variadic =
+            unsafe extern "C" fn(*mut c_void, fmi2String, fmi2Status, fmi2String, fmi2String, ...);
+        // SAFETY: the glue calls the logger with no variable arguments, so the C variadic
+        // convention and the plain one agree on every argument passed (x86-64, aarch64 Linux).
+        let logger: fmi2CallbackLogger =
+            Some(unsafe { std::mem::transmute::<Plain, Variadic>(keep as Plain) });
+        let functions = fmi2CallbackFunctions {
+            logger,
+            allocateMemory: None,
+            freeMemory: None,
+            stepFinished: None,
+            componentEnvironment: &*log as *const Mutex<Vec<String>> as *mut c_void,
+        };
+        let resources = format!("file://{}/fmu/resources", env!("CARGO_MANIFEST_DIR"));
+        let (name, guid, res) = (
+            CString::new("glue").unwrap(),
+            CString::new(M::info().guid).unwrap(),
+            CString::new(resources).unwrap(),
+        );
+        let c = unsafe {
+            api::instantiate::<M>(
+                name.as_ptr(),
+                fmi2Type_fmi2CoSimulation,
+                guid.as_ptr(),
+                res.as_ptr(),
+                &functions,
+                0,
+                0,
+            )
+        };
+        assert!(!c.is_null());
+        Self {
+            c,
+            log,
+            _model: PhantomData,
+        }
+    }
+
+    /// The messages logged so far, joined by newlines; clears them.
+    pub fn take_log(&self) -> String {
+        std::mem::take(&mut *self.log.lock().unwrap()).join("\n")
+    }
+
+    pub fn setup(&self, tolerance: Option<f64>, start: f64) -> i32 {
+        let (d, t) = (tolerance.is_some() as i32, tolerance.unwrap_or(0.0));
+        status(unsafe { api::setup_experiment::<M>(self.c, d, t, start, 0, 0.0) })
+    }
+    pub fn enter(&self) -> i32 {
+        status(unsafe { api::enter_initialization_mode::<M>(self.c) })
+    }
+    pub fn exit(&self) -> i32 {
+        status(unsafe { api::exit_initialization_mode::<M>(self.c) })
+    }
+    /// setup (no tolerance, t = start), enter and exit.
+    pub fn initialise(&self, start: f64) -> i32 {
+        self.setup(None, start).max(self.enter()).max(self.exit())
+    }
+    pub fn step(&self, t: f64, h: f64) -> i32 {
+        status(unsafe { api::do_step::<M>(self.c, t, h, 1) })
+    }
+    pub fn terminate(&self) -> i32 {
+        status(unsafe { api::terminate::<M>(self.c) })
+    }
+    pub fn reset(&self) -> i32 {
+        status(unsafe { api::reset::<M>(self.c) })
+    }
+    pub fn get_real(&self, vr: u32) -> (i32, f64) {
+        let mut v = f64::NAN;
+        (
+            status(unsafe { api::get_real::<M>(self.c, &vr, 1, &mut v) }),
+            v,
+        )
+    }
+    pub fn set_real(&self, vr: u32, v: f64) -> i32 {
+        status(unsafe { api::set_real::<M>(self.c, &vr, 1, &v) })
+    }
+    pub fn get_integer(&self, vr: u32) -> (i32, i32) {
+        let mut v = 0;
+        (
+            status(unsafe { api::get_integer::<M>(self.c, &vr, 1, &mut v) }),
+            v,
+        )
+    }
+    pub fn set_integer(&self, vr: u32, v: i32) -> i32 {
+        status(unsafe { api::set_integer::<M>(self.c, &vr, 1, &v) })
+    }
+    pub fn set_boolean(&self, vr: u32, v: bool) -> i32 {
+        let v = v as i32;
+        status(unsafe { api::set_boolean::<M>(self.c, &vr, 1, &v) })
+    }
+    /// The five fmi2Get*Status functions, for status kind `kind`.
+    pub fn statuses(&self, kind: i32) -> [i32; 5] {
+        let (mut r, mut b) = (0.0, 0);
+        unsafe {
+            [
+                status(api::get_status::<M>(self.c, kind as _)),
+                status(api::get_real_status::<M>(self.c, kind as _, &mut r)),
+                status(api::no_status::<M>(self.c, "fmi2GetIntegerStatus")),
+                status(api::get_boolean_status::<M>(self.c, kind as _, &mut b)),
+                status(api::no_status::<M>(self.c, "fmi2GetStringStatus")),
+            ]
+        }
+    }
+    pub fn get_state(&self) -> (i32, fmi2FMUstate) {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        (
+            status(unsafe { api::get_fmu_state::<M>(self.c, &mut s) }),
+            s,
+        )
+    }
+    pub fn set_state(&self, s: fmi2FMUstate) -> i32 {
+        status(unsafe { api::set_fmu_state::<M>(self.c, s) })
+    }
+    pub fn free_state(&self, mut s: fmi2FMUstate) {
+        unsafe { api::free_fmu_state::<M>(self.c, &mut s) };
+    }
+    pub fn serialize(&self, s: fmi2FMUstate) -> Vec<u8> {
+        let mut n = 0;
+        assert_eq!(
+            OK,
+            status(unsafe { api::serialized_fmu_state_size::<M>(self.c, s, &mut n) })
+        );
+        let mut bytes = vec![0u8; n];
+        let out = bytes.as_mut_ptr() as *mut _;
+        assert_eq!(
+            OK,
+            status(unsafe { api::serialize_fmu_state::<M>(self.c, s, out, n) })
+        );
+        bytes
+    }
+    pub fn deserialize(&self, bytes: &[u8]) -> (i32, fmi2FMUstate) {
+        let mut s: fmi2FMUstate = std::ptr::null_mut();
+        let p = bytes.as_ptr() as *const _;
+        (
+            status(unsafe { api::deserialize_fmu_state::<M>(self.c, p, bytes.len(), &mut s) }),
+            s,
+        )
+    }
+}
+
+impl<M: Model> Drop for Glue<M> {
+    fn drop(&mut self) {
+        unsafe { api::free_instance::<M>(self.c) };
+    }
+}

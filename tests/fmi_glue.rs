@@ -1,0 +1,267 @@
+//! The FMI 2.0 glue driven through its C entry points, in-process, for the defects of issue 13
+//! (status functions, master tolerance, time resolution, huge values, serialized states that
+//! bypass the setters' rules). Each test failed on the code before that issue.
+
+mod common;
+
+use common::glue::{Glue, DISCARD, ERROR, OK};
+use icedsection::fmi2::bytes::{seal, unseal};
+use icedsection::fmi2::model::{Causality, Start, VarType};
+use icedsection::fmi2::sys::{
+    fmi2StatusKind_fmi2LastSuccessfulTime, fmi2StatusKind_fmi2Terminated,
+};
+use icedsection::fmi2::Model;
+use icedsection::rotorcraft::RotorcraftModel;
+use icedsection::section::variables::vr;
+use icedsection::section::SectionModel;
+use icedsection::span::SpanModel;
+use icedsection::tower::TowerModel;
+use icedsection::wind::WindModel;
+
+type Section = Glue<SectionModel>;
+
+/// Defect 6: every fmi2Get*Status function is refused (fmi2Error) before initialisation, as the
+/// Real and Boolean variants were; after it, the defined ones answer.
+#[test]
+fn status_functions_go_through_the_state_machine() {
+    let g = Section::new();
+    let kind = fmi2StatusKind_fmi2LastSuccessfulTime as i32;
+    assert_eq!(g.statuses(kind), [ERROR; 5], "instantiated");
+    g.setup(None, 0.0);
+    g.enter();
+    assert_eq!(g.statuses(kind), [ERROR; 5], "initialization mode");
+    assert_eq!(g.exit(), OK);
+    assert_eq!(g.statuses(kind), [DISCARD, OK, DISCARD, DISCARD, DISCARD]);
+    let terminated = fmi2StatusKind_fmi2Terminated as i32;
+    assert_eq!(g.statuses(terminated)[3], OK);
+}
+
+/// FMI 2.0 §2.1.3: a state to restart from is one "called before in non-erroneous state", so
+/// fmi2GetFMUstate is refused in the Error state; fmi2SetFMUstate there restores a good one.
+#[test]
+fn fmu_state_is_not_taken_in_the_error_state_but_restores_from_it() {
+    let g = Section::new();
+    assert_eq!(g.initialise(0.0), OK);
+    let (s, good) = g.get_state();
+    assert_eq!(s, OK);
+    assert_eq!(g.step(5.0, 0.01), ERROR, "wrong communication point");
+    assert_eq!(g.get_state().0, ERROR);
+    assert!(g
+        .take_log()
+        .contains("illegal call sequence in state Error"));
+    assert_eq!(g.set_state(good), OK);
+    assert_eq!(g.step(0.0, 0.01), OK);
+    g.free_state(good);
+}
+
+/// Defect 9: the master's tolerance obeys the rule of the parameter rel_tol.
+#[test]
+fn master_tolerance_has_the_range_of_rel_tol() {
+    for tol in [1e300, 1e-300, 0.5, f64::NAN] {
+        let g = Section::new();
+        assert_eq!(g.setup(Some(tol), 0.0), ERROR, "{tol}");
+        assert!(g.take_log().contains("must be in [1e-14, 0.1]"));
+    }
+    let g = Section::new();
+    assert_eq!(g.setup(Some(1e-6), 0.0), OK);
+    assert_eq!(g.set_real(vr::REL_TOL, 1e300), ERROR);
+}
+
+/// Defect 8: a step below the time resolution (t + h == t at t = 1e15; h = 4.9e-324) is refused
+/// with fmi2Error and a message; the instance stays usable.
+#[test]
+fn steps_below_the_time_resolution_are_refused_and_the_instance_stays_usable() {
+    let g = Section::new();
+    assert_eq!(g.initialise(0.0), OK);
+    assert_eq!(g.step(0.0, 4.9e-324), ERROR);
+    assert!(g.take_log().contains("below the time resolution"));
+    assert_eq!(g.step(0.0, 0.01), OK);
+    let g = Section::new();
+    g.set_real(vr::U, 0.0);
+    assert_eq!(g.initialise(1e15), OK);
+    assert_eq!(g.step(1e15, 0.01), ERROR);
+    assert!(g.take_log().contains("below the time resolution"));
+    // Still usable: not in the Error state.
+    assert_eq!(g.get_real(vr::X).0, OK);
+    assert_eq!(g.set_real(vr::PSI, 0.1), OK);
+}
+
+/// Defect 5: huge finite values never end in fmi2OK with outputs that are not finite. While
+/// stepping the setter refuses them naming the variable; before, initialisation fails naming
+/// the outputs.
+#[test]
+fn huge_values_never_come_with_ok_and_non_finite_outputs() {
+    let g = Section::new();
+    assert_eq!(g.initialise(0.0), OK);
+    assert_eq!(g.set_real(vr::U, 1e300), ERROR);
+    assert!(g.take_log().contains("U = 1e300"), "names the variable");
+    for (r, v) in [
+        (vr::DIAMETER, 1e300),
+        (vr::U, 1e300),
+        (vr::VX0, 1e300),
+        (vr::F_X, 1e300),
+    ] {
+        let g = Section::new();
+        g.set_real(r, v);
+        g.setup(None, 0.0);
+        g.enter();
+        let status = g.exit();
+        let outputs_finite = (vr::X..=vr::R_THETA).all(|o| g.get_real(o).1.is_finite());
+        assert!(
+            status != OK || outputs_finite,
+            "vr {r} = {v}: OK with non-finite outputs"
+        );
+        if status == OK {
+            // Whatever it is, the first step does not come back OK with non-finite outputs.
+            let s = g.step(0.0, 0.01);
+            let finite = (vr::X..=vr::R_THETA).all(|o| g.get_real(o).1.is_finite());
+            assert!(s != OK || finite, "vr {r}: step OK with non-finite outputs");
+        }
+    }
+}
+
+/// The serialized state of `g` with the unique 8 bytes of `old` replaced by `new`, resealed.
+fn patched(g: &Section, state: *mut std::ffi::c_void, old: &[u8], new: &[u8]) -> Vec<u8> {
+    let bytes = g.serialize(state);
+    let mut body = unseal(&bytes).unwrap().to_vec();
+    let at: Vec<usize> = (0..=body.len() - old.len())
+        .filter(|&i| &body[i..i + old.len()] == old)
+        .collect();
+    assert_eq!(at.len(), 1, "pattern {old:?} not unique");
+    body[at[0]..at[0] + old.len()].copy_from_slice(new);
+    seal(body)
+}
+
+/// Defect 3: fmi2DeSerializeFMUstate refuses every field value its setter (or
+/// fmi2SetupExperiment) refuses, naming the field; the instance stays usable. The old decoder
+/// accepted all of these and fmi2SetFMUstate then ran with them.
+#[test]
+fn serialized_section_states_pass_the_setters_rules() {
+    let g = Section::new();
+    let marks = [
+        (vr::U, 7.25),
+        (vr::PSI, 0.3125),
+        (vr::PHI, 1.4375),
+        (vr::VY_S, 0.0390625),
+        (vr::REL_TOL, 3.5e-7),
+    ];
+    for (r, v) in marks {
+        assert_eq!(g.set_real(r, v), OK);
+    }
+    assert_eq!(g.set_integer(vr::MAX_STEPS, 54_321), OK);
+    assert_eq!(g.setup(Some(2.5e-7), 0.171875), OK);
+    g.enter();
+    assert_eq!(g.exit(), OK);
+    assert_eq!(g.step(0.171875, 0.046875), OK);
+    let (_, state) = g.get_state();
+    let f = |v: f64| v.to_le_bytes().to_vec();
+    let mut cases: Vec<(Vec<u8>, Vec<u8>, &str)> = vec![
+        (f(7.25), f(-1.0), "U = -1"),
+        (f(7.25), f(f64::NAN), "U = NaN"),
+        (f(0.3125), f(f64::INFINITY), "psi = inf"),
+        (f(1.4375), f(f64::NAN), "phi = NaN"),
+        (f(0.0390625), f(f64::NAN), "vy_s = NaN"),
+        (f(3.5e-7), f(-1.0), "rel_tol = -1"),
+        (f(3.5e-7), f(1e300), "rel_tol = 1e300"),
+        (f(3.5e-7), f(f64::NEG_INFINITY), "rel_tol = -inf"),
+        (
+            54_321u32.to_le_bytes().to_vec(),
+            0u32.to_le_bytes().to_vec(),
+            "max_steps = 0",
+        ),
+        (f(2.5e-7), f(f64::NAN), "tolerance = NaN"),
+        (f(0.171875), f(f64::NAN), "start time = NaN"),
+        (f(0.21875), f(f64::INFINITY), "time = inf"),
+    ];
+    // Last successful time and time both hold 0.21875: patch the one in the glue's header.
+    let bytes = g.serialize(state);
+    let body = unseal(&bytes).unwrap();
+    let last = body.windows(8).position(|w| w == f(0.21875)).unwrap();
+    let mut header_case = body.to_vec();
+    header_case[last..last + 8].copy_from_slice(&f(f64::NAN));
+    let header_case = seal(header_case);
+    cases.retain(|c| c.2 != "time = inf");
+    for (old, new, what) in &cases {
+        let bad = patched(&g, state, old, new);
+        let (s, _) = g.deserialize(&bad);
+        let log = g.take_log();
+        assert_eq!(s, ERROR, "{what} accepted");
+        let name = what.split(" = ").next().unwrap();
+        assert!(log.contains(name), "{what}: {log}");
+    }
+    assert_eq!(g.deserialize(&header_case).0, ERROR);
+    assert!(g.take_log().contains("last successful time = NaN"));
+    // A bit flip anywhere is refused (checksum); the instance is still usable.
+    for bit in (0..bytes.len() * 8).step_by(97) {
+        let mut b = bytes.clone();
+        b[bit / 8] ^= 1 << (bit % 8);
+        assert_eq!(g.deserialize(&b).0, ERROR, "flip of bit {bit} accepted");
+    }
+    let (s, good) = g.deserialize(&bytes);
+    assert_eq!((s, g.set_state(good)), (OK, OK));
+    assert_eq!(g.step(0.21875, 0.01), OK);
+    g.free_state(good);
+    g.free_state(state);
+}
+
+/// Defect 3 for every model: each Real parameter or input, given a distinctive valid value,
+/// then set to NaN inside the serialized state, is refused by fmi2DeSerializeFMUstate.
+fn every_real_field_is_checked<M: Model>() -> usize {
+    let mut checked = 0;
+    for v in M::info()
+        .variables
+        .iter()
+        .filter(|v| v.causality != Causality::Output && v.ty == VarType::Real)
+    {
+        let g = Glue::<M>::new();
+        let Start::Real(start) = v.start else {
+            continue;
+        };
+        let mark = start + 0.000_123_456_789 * (1.0 + start.abs());
+        if g.set_real(v.vr, mark) != OK || g.initialise(0.0) != OK {
+            continue;
+        }
+        let (_, state) = g.get_state();
+        let bytes = g.serialize(state);
+        let mut body = unseal(&bytes).unwrap().to_vec();
+        let pat = mark.to_le_bytes();
+        let hits: Vec<usize> = (0..=body.len() - 8)
+            .filter(|&i| body[i..i + 8] == pat)
+            .collect();
+        if hits.is_empty() {
+            g.free_state(state);
+            continue;
+        }
+        // (The wind source stores its parameters twice: as set and as prepared.)
+        for i in hits {
+            body[i..i + 8].copy_from_slice(&f64::NAN.to_le_bytes());
+        }
+        assert_eq!(
+            g.deserialize(&seal(body)).0,
+            ERROR,
+            "{}: NaN accepted",
+            v.name
+        );
+        checked += 1;
+        g.free_state(state);
+    }
+    checked
+}
+
+#[test]
+fn serialized_states_of_every_model_pass_the_setters_rules() {
+    let counts = [
+        ("section", every_real_field_is_checked::<SectionModel>()),
+        ("span", every_real_field_is_checked::<SpanModel>()),
+        ("tower", every_real_field_is_checked::<TowerModel>()),
+        ("wind", every_real_field_is_checked::<WindModel>()),
+        (
+            "rotorcraft",
+            every_real_field_is_checked::<RotorcraftModel>(),
+        ),
+    ];
+    for (model, n) in counts {
+        eprintln!("{model}: {n} Real fields checked");
+        assert!(n >= 3, "{model}: only {n} fields checked");
+    }
+}
