@@ -349,6 +349,9 @@
     <ScalarVariable name="max_steps" valueReference="272" description="Maximum internal integrator steps per communication step (fmi2Discard beyond)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="100000" min="1"/>
     </ScalarVariable>
+    <ScalarVariable name="load_formulation" valueReference="235" description="Load magnitude: 0 = seed Eqs. 11-13 (1/2 rho U_R^2 D C; needs |sin phi| &gt;= 0.1 |cos phi| when U &gt; 0), 1 = Macdonald &amp; Larose 2006/2008 (drag along the full relative velocity: 1/2 rho U_R U_NR D C, any phi)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="1"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>

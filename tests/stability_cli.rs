@@ -229,6 +229,51 @@ fn bad_input_gives_one_error_line_and_a_nonzero_exit() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
+/// Issue 13, defect 2: gallop-stability refuses the seed formulation near the cable axis and
+/// names the option; with it, the sweep runs, and at ϕ = 90° it gives the seed's verdicts.
+#[test]
+fn formulation_option_for_winds_near_the_cable_axis() {
+    let dir = tmp_dir("formulation");
+    let out_s = dir.join("o");
+    let out_s = out_s.to_str().unwrap();
+    let e = one_error_line(&["--phi", "3", "--out", out_s]);
+    assert!(
+        e.contains("phi") && e.contains("--formulation macdonald-larose"),
+        "{e}"
+    );
+    let summary = |extra: &[&str]| {
+        let out = bin()
+            .args([
+                "--alpha-step",
+                "2",
+                "--speeds",
+                "20",
+                "--no-required",
+                "--out",
+                out_s,
+            ])
+            .args(extra)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let text = String::from_utf8_lossy(&out.stdout).into_owned();
+        text.lines()
+            .find(|l| l.starts_with("unstable: "))
+            .unwrap_or("")
+            .to_owned()
+    };
+    summary(&["--phi", "3", "--formulation", "macdonald-larose"]);
+    assert_eq!(
+        summary(&[]),
+        summary(&["--formulation", "macdonald-larose"])
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
 #[test]
 fn help_is_not_an_error() {
     let out = bin().arg("--help").output().unwrap();

@@ -7,7 +7,7 @@ use std::f64::consts::FRAC_PI_2;
 use std::path::Path;
 
 use icedsection::physics::dynamics::state_derivative;
-use icedsection::physics::{aero_loads, AeroTable, SectionParams, Wind};
+use icedsection::physics::{aero_loads, AeroTable, LoadFormulation, SectionParams, Wind};
 use icedsection::stability::linearise::static_equilibrium;
 use icedsection::stability::{aero_derivatives, Criterion, LinearModel, OperatingPoint};
 
@@ -80,45 +80,51 @@ fn max_abs(m: &[[f64; 3]; 3]) -> f64 {
 
 #[test]
 fn aerodynamic_damping_matches_central_differences_with_and_without_reynolds_axis() {
-    let p = params();
-    for t in [table(&[]), table(&[8e3, 2.5e4, 6e4])] {
-        for (psi_deg, phi_deg, speed, theta) in [
-            (0.0, 90.0, 12.0, 0.0),
-            (37.0, 90.0, 8.0, 0.1),
-            (-120.0, 70.0, 15.0, -0.3),
-            (200.0, 55.0, 20.0, 0.05),
-        ] {
-            let w = Wind {
-                speed,
-                psi: f64::to_radians(psi_deg),
-                phi: f64::to_radians(phi_deg),
-            };
-            // At rest and at a moving state (the derivatives hold anywhere).
-            for v in [[0.0; 3], [0.3, -0.2, 1.5]] {
-                let exact = aero_derivatives(&p, &t, &w, theta, v).unwrap();
-                let fd = fd_velocity(&p, &t, &w, theta, v);
-                let scale = max_abs(&fd);
-                for i in 0..3 {
-                    for j in 0..3 {
-                        let e = (exact.d_velocity[i][j] - fd[i][j]).abs();
-                        assert!(
-                            e <= 1e-6 * scale,
-                            "dF{i}/dv{j}: exact {} fd {} (psi {psi_deg}, Re axis {})",
-                            exact.d_velocity[i][j],
-                            fd[i][j],
-                            t.has_reynolds_axis()
-                        );
+    // Both load formulations (issue 13: the Macdonald & Larose one for gallop-stability).
+    for load_formulation in [LoadFormulation::Seed, LoadFormulation::MacdonaldLarose] {
+        let p = SectionParams {
+            load_formulation,
+            ..params()
+        };
+        for t in [table(&[]), table(&[8e3, 2.5e4, 6e4])] {
+            for (psi_deg, phi_deg, speed, theta) in [
+                (0.0, 90.0, 12.0, 0.0),
+                (37.0, 90.0, 8.0, 0.1),
+                (-120.0, 70.0, 15.0, -0.3),
+                (200.0, 55.0, 20.0, 0.05),
+            ] {
+                let w = Wind {
+                    speed,
+                    psi: f64::to_radians(psi_deg),
+                    phi: f64::to_radians(phi_deg),
+                };
+                // At rest and at a moving state (the derivatives hold anywhere).
+                for v in [[0.0; 3], [0.3, -0.2, 1.5]] {
+                    let exact = aero_derivatives(&p, &t, &w, theta, v).unwrap();
+                    let fd = fd_velocity(&p, &t, &w, theta, v);
+                    let scale = max_abs(&fd);
+                    for i in 0..3 {
+                        for j in 0..3 {
+                            let e = (exact.d_velocity[i][j] - fd[i][j]).abs();
+                            assert!(
+                                e <= 1e-6 * scale,
+                                "dF{i}/dv{j}: exact {} fd {} (psi {psi_deg}, Re axis {})",
+                                exact.d_velocity[i][j],
+                                fd[i][j],
+                                t.has_reynolds_axis()
+                            );
+                        }
                     }
+                    // θ derivative (through α).
+                    let h = 1e-6;
+                    let fp = aero_loads(&p, &t, &w, theta + h, v).load;
+                    let fm = aero_loads(&p, &t, &w, theta - h, v).load;
+                    for i in 0..3 {
+                        let fd = (fp[i] - fm[i]) / (2.0 * h);
+                        assert!((exact.d_theta[i] - fd).abs() <= 1e-6 * (scale + fd.abs()));
+                    }
+                    assert_eq!(exact.loads, aero_loads(&p, &t, &w, theta, v));
                 }
-                // θ derivative (through α).
-                let h = 1e-6;
-                let fp = aero_loads(&p, &t, &w, theta + h, v).load;
-                let fm = aero_loads(&p, &t, &w, theta - h, v).load;
-                for i in 0..3 {
-                    let fd = (fp[i] - fm[i]) / (2.0 * h);
-                    assert!((exact.d_theta[i] - fd).abs() <= 1e-6 * (scale + fd.abs()));
-                }
-                assert_eq!(exact.loads, aero_loads(&p, &t, &w, theta, v));
             }
         }
     }

@@ -10,7 +10,7 @@ use clap::{Parser, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use icedsection::cli::{main_with, parse_range};
-use icedsection::physics::{AeroTable, SectionParams};
+use icedsection::physics::{check_wind, AeroTable, LoadFormulation, SectionParams, Wind};
 use icedsection::stability::plot::{write_plots, PlotData};
 use icedsection::stability::sweep::{self, SweepBy, SweepConfig};
 
@@ -21,6 +21,14 @@ enum Dof {
     X,
     Y,
     Theta,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+enum Formulation {
+    /// The seed's loads (Eqs. 11–13): ½ρU_R²D·C.
+    Seed,
+    /// Macdonald & Larose (2006, 2008): drag along the full relative velocity, ½ρU_R U_NR D·C.
+    MacdonaldLarose,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -106,6 +114,9 @@ struct Cli {
     /// Cable–wind angle ϕ [deg] (90 = wind normal to the cable).
     #[arg(long, default_value_t = 90.0, allow_negative_numbers = true)]
     phi: f64,
+    /// Load formulation (docs/stability.md, "Wind along the cable").
+    #[arg(long, value_enum, default_value_t = Formulation::Seed)]
+    formulation: Formulation,
     /// Angle-of-attack resolution over the full turn [deg].
     #[arg(
         long = "alpha-step",
@@ -194,6 +205,10 @@ fn run(cli: Cli) -> Result<(), String> {
             cli.zeta_theta.unwrap_or(cli.zeta),
         ],
         locked,
+        load_formulation: match cli.formulation {
+            Formulation::Seed => LoadFormulation::Seed,
+            Formulation::MacdonaldLarose => LoadFormulation::MacdonaldLarose,
+        },
     };
     params.validate().map_err(|e| e.to_string())?;
     if locked.iter().all(|&l| l) {
@@ -225,6 +240,13 @@ fn run(cli: Cli) -> Result<(), String> {
             cli.phi
         ));
     }
+    let wind = Wind {
+        speed: 1.0,
+        psi: 0.0,
+        phi: cli.phi.to_radians(),
+    };
+    check_wind(params.load_formulation, &wind)
+        .map_err(|e| format!("--phi: {e} (here: --formulation macdonald-larose)"))?;
     if !(cli.zeta_max.is_finite() && cli.zeta_max > 0.0) {
         return Err(format!(
             "--zeta-max {} must be finite and > 0",

@@ -8,9 +8,85 @@
 //!   angle of attack is α = ψ + β − θ (the ice turns with the section);
 //! * drag acts along the in-plane relative wind, lift 90° counter-clockwise from it, the moment
 //!   counter-clockwise about the rotation centre.
+//!
+//! Two formulations of the loads' magnitude ([`LoadFormulation`]): the seed's (Eqs. 11–13,
+//! ½ρU_R²D·C with U_R including the axial component), and Macdonald & Larose's, in which the drag
+//! acts along the full relative velocity U_R, so that its cable-normal part is ½ρU_R U_NR D·C and
+//! vanishes smoothly with the in-plane flow. The seed's loads keep a magnitude ½ρU_A²D·C as
+//! U_NR → 0 while their direction ψ + β turns without limit: a discontinuous right-hand side,
+//! refused by [`check_wind`] near ϕ = 0 and 180°.
 
 use super::aero_table::{AeroTable, CoeffSample};
 use super::params::SectionParams;
+
+/// How the load magnitude follows from the relative flow.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum LoadFormulation {
+    /// Seed Eqs. (11)–(13): F = ½ρ U_R² D (C_D, C_L) along (ψ + β, ψ + β + 90°), M = ½ρ U_R² D² C_M.
+    #[default]
+    Seed,
+    /// Macdonald & Larose (2006), "A unified approach to aerodynamic damping and drag/lift
+    /// instabilities, and its application to dry inclined cable galloping", J. Fluids Struct. 22,
+    /// 229–252; (2008) "Two-degree-of-freedom inclined cable galloping, Part 1", J. Wind Eng. Ind.
+    /// Aerodyn. 96, 291–307: the drag ½ρU_R²D C_D acts along the full relative velocity U_R (axial
+    /// component included), so its part normal to the cable is ½ρ U_R U_NR D C_D along the in-plane
+    /// relative wind. Lift and moment are scaled alike (½ρ U_R U_NR D C_L, ½ρ U_R U_NR D² C_M, this
+    /// crate's choice for the 3DOF section: the 2DOF papers have no moment), so every load vanishes
+    /// smoothly as U sin ϕ → 0. With ϕ = 90° (U_A = 0) both formulations agree.
+    MacdonaldLarose,
+}
+
+impl LoadFormulation {
+    /// The Integer parameter `load_formulation`: 0 = seed, 1 = Macdonald & Larose.
+    pub fn from_code(code: i32) -> Option<Self> {
+        match code {
+            0 => Some(Self::Seed),
+            1 => Some(Self::MacdonaldLarose),
+            _ => None,
+        }
+    }
+
+    pub fn code(self) -> i32 {
+        self as i32
+    }
+
+    /// The speed multiplying U_R in the dynamic pressure: U_R (seed) or U_NR.
+    pub fn second_speed(self, flow: &RelativeFlow) -> f64 {
+        match self {
+            Self::Seed => flow.u_rel,
+            Self::MacdonaldLarose => flow.u_normal,
+        }
+    }
+}
+
+/// The seed formulation's documented range: with wind (U > 0) it needs the cable-normal component
+/// to be at least this fraction of the axial one at rest, |U sin ϕ| >= 0.1 |U cos ϕ| (ϕ within
+/// [5.71°, 174.29°] modulo 180°). Closer to the cable axis the in-plane relative wind, whose
+/// direction sets the seed's load direction, is dominated by the section's own motion.
+pub const SEED_MIN_NORMAL_TO_AXIAL: f64 = 0.1;
+
+/// Refuses a wind the formulation is ill-posed for (see [`SEED_MIN_NORMAL_TO_AXIAL`]); the error
+/// names ϕ, the criterion and the option.
+pub fn check_wind(formulation: LoadFormulation, wind: &Wind) -> Result<(), String> {
+    let (s, c) = wind.phi.sin_cos();
+    let ill_posed = formulation == LoadFormulation::Seed
+        && wind.speed > 0.0
+        && s.abs() < SEED_MIN_NORMAL_TO_AXIAL * c.abs();
+    if ill_posed {
+        let limit = SEED_MIN_NORMAL_TO_AXIAL.atan().to_degrees();
+        Err(format!(
+            "phi = {} ({:.4} deg) is invalid for the seed's load formulation (Eqs. 11-12): with \
+             U > 0 it needs |sin phi| >= {SEED_MIN_NORMAL_TO_AXIAL} |cos phi| (phi within \
+             [{limit:.2}, {:.2}] deg modulo 180), since near the cable axis its load direction \
+             jumps; set load_formulation = 1 (Macdonald & Larose 2006, 2008) for such winds",
+            wind.phi,
+            wind.phi.to_degrees(),
+            180.0 - limit
+        ))
+    } else {
+        Ok(())
+    }
+}
 
 /// The wind seen by the section.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -75,7 +151,8 @@ pub fn relative_flow(p: &SectionParams, wind: &Wind, velocity: [f64; 3]) -> Rela
     }
 }
 
-/// Quasi-steady drag, lift and moment (seed Eqs. 11–13) resolved on the section axes.
+/// Quasi-steady drag, lift and moment (seed Eqs. 11–13, or Macdonald & Larose's magnitude as
+/// `p.load_formulation` says) resolved on the section axes.
 pub fn aero_loads(
     p: &SectionParams,
     table: &AeroTable,
@@ -87,7 +164,7 @@ pub fn aero_loads(
     let alpha = wind.psi + flow.beta - theta;
     let reynolds = flow.u_rel * p.diameter / p.kinematic_viscosity;
     let c = table.eval(alpha, reynolds);
-    let q = 0.5 * p.air_density * flow.u_rel * flow.u_rel * p.diameter;
+    let q = 0.5 * p.air_density * flow.u_rel * p.load_formulation.second_speed(&flow) * p.diameter;
     // In-plane relative wind direction ψ + β: drag along it, lift 90° counter-clockwise.
     let (s, co) = (wind.psi + flow.beta).sin_cos();
     AeroLoads {
@@ -205,5 +282,153 @@ mod tests {
         assert!((l.flow.u_normal - 10.0 * 60f64.to_radians().sin()).abs() < 1e-12);
         assert!((l.flow.u_rel - 10.0).abs() < 1e-12);
         assert!((l.reynolds - 10.0 * p.diameter / p.kinematic_viscosity).abs() < 1e-6);
+    }
+
+    fn ml() -> SectionParams {
+        SectionParams {
+            load_formulation: LoadFormulation::MacdonaldLarose,
+            r_delta: 0.02,
+            delta: 0.4,
+            ..Default::default()
+        }
+    }
+
+    fn wind(speed: f64, psi: f64, phi: f64) -> Wind {
+        Wind { speed, psi, phi }
+    }
+
+    /// Issue 13: the seed formulation is the old code's, bit for bit (its expression inline).
+    #[test]
+    fn seed_loads_are_unchanged_bit_for_bit() {
+        let p = SectionParams::default();
+        let t = linear_table(1.1, 0.2, -2.5);
+        for (w, th, v) in [
+            (wind(10.0, 0.3, 1.2), 0.1, [0.1, -0.2, 0.5]),
+            (wind(25.0, -2.0, 0.4), -0.3, [0.0; 3]),
+            (wind(3.0, 1.0, FRAC_PI_2), 0.0, [1.0, 1.0, -3.0]),
+        ] {
+            let l = aero_loads(&p, &t, &w, th, v);
+            let f = relative_flow(&p, &w, v);
+            let c = t.eval(
+                w.psi + f.beta - th,
+                f.u_rel * p.diameter / p.kinematic_viscosity,
+            );
+            let q = 0.5 * p.air_density * f.u_rel * f.u_rel * p.diameter;
+            let (s, co) = (w.psi + f.beta).sin_cos();
+            let old = [
+                q * (c.cd * co - c.cl * s),
+                q * (c.cd * s + c.cl * co),
+                q * p.diameter * c.cm,
+            ];
+            assert_eq!(l.load, old);
+        }
+    }
+
+    /// Macdonald & Larose: the drag is ½ρD|U_R|C_D·U_R with the full 3D relative velocity; its
+    /// in-plane part, computed here from the 3D vector, is the section's drag (C_L = C_M = 0).
+    #[test]
+    fn macdonald_larose_drag_is_along_the_full_relative_velocity() {
+        let p = ml();
+        let t = linear_table(1.3, 0.0, 0.0);
+        for (w, v) in [
+            (wind(12.0, 0.7, 0.5), [0.2, -0.4, 1.0]),
+            (wind(8.0, -1.9, 2.6), [0.0; 3]),
+        ] {
+            let f = relative_flow(&p, &w, v);
+            // Global in-plane components of the relative velocity (U_p along e_w, U_PR 90° on).
+            let (sp, cp) = w.psi.sin_cos();
+            let u3 = [
+                f.u_p * cp - f.u_pr * sp,
+                f.u_p * sp + f.u_pr * cp,
+                f.u_axial,
+            ];
+            let speed = (u3[0] * u3[0] + u3[1] * u3[1] + u3[2] * u3[2]).sqrt();
+            let drag = u3.map(|u| 0.5 * p.air_density * p.diameter * speed * 1.3 * u);
+            let l = aero_loads(&p, &t, &w, 0.2, v);
+            for i in 0..2 {
+                assert!((l.load[i] - drag[i]).abs() < 1e-12 * speed * speed, "{i}");
+            }
+        }
+    }
+
+    #[test]
+    fn macdonald_larose_equals_the_seed_for_wind_normal_to_the_cable() {
+        let t = linear_table(1.1, 0.2, -2.5);
+        let seed = SectionParams {
+            load_formulation: LoadFormulation::Seed,
+            ..ml()
+        };
+        let w = wind(14.0, 0.4, FRAC_PI_2);
+        for v in [[0.0; 3], [0.5, -1.0, 2.0]] {
+            let (a, b) = (
+                aero_loads(&ml(), &t, &w, 0.1, v),
+                aero_loads(&seed, &t, &w, 0.1, v),
+            );
+            for i in 0..3 {
+                assert!((a.load[i] - b.load[i]).abs() < 1e-13 * b.load[i].abs().max(1.0));
+            }
+        }
+    }
+
+    /// Issue 13, defect 2: with the wind along the cable the Macdonald & Larose loads vanish
+    /// continuously (bounded by ½ρD U_R U_NR max|C| D), where the seed's keep ½ρU²D·C_D with a
+    /// direction that jumps.
+    #[test]
+    fn macdonald_larose_loads_vanish_smoothly_as_the_wind_turns_along_the_cable() {
+        let p = ml();
+        let t = linear_table(1.1, 0.4, -2.5);
+        let bound =
+            |l: &AeroLoads| 0.5 * p.air_density * p.diameter * l.flow.u_rel * l.flow.u_normal * 3.0;
+        for phi in [0.0, 1e-6, 1e-3, std::f64::consts::PI] {
+            let l = aero_loads(&p, &t, &wind(10.0, 0.0, phi), 0.0, [0.0; 3]);
+            let norm = l.load[0].hypot(l.load[1]);
+            assert!(
+                norm <= bound(&l) && l.load[2].abs() <= bound(&l) * p.diameter,
+                "{phi}"
+            );
+        }
+        let at_rest = aero_loads(&p, &t, &wind(10.0, 0.0, 0.0), 0.0, [0.0; 3]);
+        assert_eq!(at_rest.load, [0.0; 3]);
+        // Continuity in the section's velocity through U_NR = 0 (the seed's jumps by 2 F).
+        let (e, u) = (1e-9, wind(10.0, 0.0, 0.0));
+        let plus = aero_loads(&p, &t, &u, 0.0, [e, 0.0, 0.0]).load;
+        let minus = aero_loads(&p, &t, &u, 0.0, [-e, 0.0, 0.0]).load;
+        assert!((plus[0] - minus[0]).abs() < 1e-8);
+        let seed = SectionParams::default();
+        let sp = aero_loads(&seed, &t, &u, 0.0, [e, 0.0, 0.0]).load;
+        let sm = aero_loads(&seed, &t, &u, 0.0, [-e, 0.0, 0.0]).load;
+        assert!(
+            (sp[0] - sm[0]).abs() > 0.1,
+            "the seed's loads jump: {sp:?} {sm:?}"
+        );
+    }
+
+    /// Issue 13, defect 2: the seed formulation refuses winds near the cable axis, naming ϕ, the
+    /// criterion and the option; Macdonald & Larose accept every ϕ.
+    #[test]
+    fn seed_formulation_refuses_the_ill_posed_phi_range() {
+        for phi in [0.0, 1e-6, 3f64.to_radians(), std::f64::consts::PI, -0.05] {
+            let e = check_wind(LoadFormulation::Seed, &wind(10.0, 0.0, phi)).unwrap_err();
+            assert!(
+                e.starts_with("phi = ") && e.contains("|sin phi| >= 0.1 |cos phi|"),
+                "{e}"
+            );
+            assert!(e.contains("load_formulation = 1"), "{e}");
+            check_wind(LoadFormulation::MacdonaldLarose, &wind(10.0, 0.0, phi)).unwrap();
+        }
+        for phi in [
+            6f64.to_radians(),
+            FRAC_PI_2,
+            -FRAC_PI_2,
+            174f64.to_radians(),
+        ] {
+            check_wind(LoadFormulation::Seed, &wind(10.0, 0.0, phi)).unwrap();
+        }
+        check_wind(LoadFormulation::Seed, &wind(0.0, 0.0, 0.0)).unwrap();
+        assert_eq!(
+            LoadFormulation::from_code(1),
+            Some(LoadFormulation::MacdonaldLarose)
+        );
+        assert_eq!(LoadFormulation::from_code(2), None);
     }
 }

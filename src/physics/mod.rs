@@ -13,7 +13,9 @@ pub mod rotorcraft;
 pub mod span;
 
 pub use aero_table::{AeroTable, CoeffSample, TableError};
-pub use aerodynamics::{aero_loads, relative_flow, AeroLoads, RelativeFlow, Wind};
+pub use aerodynamics::{
+    aero_loads, check_wind, relative_flow, AeroLoads, LoadFormulation, RelativeFlow, Wind,
+};
 pub use dynamics::{
     evaluate, evaluate_with_support, mechanical_energy, mechanical_energy_with_support,
     state_derivative, state_derivative_with_support, support_reaction, Evaluation, State, Support,

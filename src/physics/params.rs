@@ -3,6 +3,8 @@
 use std::f64::consts::TAU;
 use std::fmt;
 
+use super::aerodynamics::LoadFormulation;
+
 /// Index of each degree of freedom in every 3-vector of this crate.
 pub const X: usize = 0;
 pub const Y: usize = 1;
@@ -36,6 +38,8 @@ pub struct SectionParams {
     pub damping_ratio: [f64; 3],
     /// Locked degrees of freedom (held at their initial values).
     pub locked: [bool; 3],
+    /// How the load magnitude follows from the relative flow (seed or Macdonald & Larose).
+    pub load_formulation: LoadFormulation,
 }
 
 /// A parameter outside its physical range; names the parameter.
@@ -75,6 +79,7 @@ impl Default for SectionParams {
             frequency: [1.0, 1.0, 1.3],
             damping_ratio: [0.005, 0.005, 0.005],
             locked: [false; 3],
+            load_formulation: LoadFormulation::Seed,
         }
     }
 }

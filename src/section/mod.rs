@@ -12,8 +12,9 @@ use crate::fmi2::data_file::DataFile;
 use crate::fmi2::hold::FirstOrderHold;
 use crate::fmi2::model::{check_finite, variable_name, Model, ModelError, ModelInfo, StepError};
 use crate::physics::{
-    evaluate_with_support, mechanical_energy_with_support, state_derivative_with_support,
-    support_reaction, AeroTable, SectionParams, State, Support, Wind,
+    check_wind, evaluate_with_support, mechanical_energy_with_support,
+    state_derivative_with_support, support_reaction, AeroTable, LoadFormulation, SectionParams,
+    State, Support, Wind,
 };
 use crate::solver::{check_rel_tol, Dopri5};
 use variables::{
@@ -118,9 +119,46 @@ fn wrap_angle(a: f64) -> f64 {
     (a + std::f64::consts::PI).rem_euclid(std::f64::consts::TAU) - std::f64::consts::PI
 }
 
+/// The Integer parameter `load_formulation` (0 = seed, 1 = Macdonald & Larose).
+pub(crate) fn parse_load_formulation(v: i32) -> Result<LoadFormulation, ModelError> {
+    LoadFormulation::from_code(v).ok_or_else(|| {
+        format!("load_formulation = {v} is invalid: must be 0 (seed) or 1 (Macdonald & Larose)")
+            .into()
+    })
+}
+
+/// Sets `wind` to `new`; once initialised, `new` must suit the load formulation (before, that is
+/// checked at initialisation, so that the order of the setters does not matter). Shared by every
+/// model with quasi-steady loads (section, span).
+pub(crate) fn set_wind(
+    wind: &mut Wind,
+    new: Wind,
+    formulation: LoadFormulation,
+    initialized: bool,
+) -> Result<(), ModelError> {
+    if initialized {
+        check_wind(formulation, &new)?;
+    }
+    *wind = new;
+    Ok(())
+}
+
 impl SectionModel {
     fn var_name(vr: u32) -> &'static str {
         variable_name(variables::VARIABLES, vr)
+    }
+
+    /// Parameters and the wind for the load formulation.
+    fn validate(&self) -> Result<(), ModelError> {
+        self.params
+            .validate()
+            .map_err(|e| ModelError(e.to_string()))?;
+        Ok(check_wind(self.params.load_formulation, &self.wind)?)
+    }
+
+    fn set_wind(&mut self, wind: Wind) -> Result<(), ModelError> {
+        let (f, init) = (self.params.load_formulation, self.clock.initialized);
+        set_wind(&mut self.wind, wind, f, init)
     }
 
     /// Loads the table if the parameter changed since the last load.
@@ -186,6 +224,7 @@ impl SectionModel {
                 .f64(p.damping_ratio[i])
                 .bool(p.locked[i]);
         }
+        w.u32(p.load_formulation.code() as u32);
     }
 
     pub(crate) fn deserialize_params(r: &mut ByteReader) -> Result<SectionParams, String> {
@@ -206,12 +245,17 @@ impl SectionModel {
             p.damping_ratio[i] = r.f64("damping ratio")?;
             p.locked[i] = r.bool("lock")?;
         }
+        let code = r.u32("load_formulation")?;
+        p.load_formulation = i32::try_from(code)
+            .map_err(|_| ModelError(format!("load_formulation = {code} is invalid")))
+            .and_then(parse_load_formulation)
+            .map_err(|e| format!("serialized state: {e}"))?;
         p.validate().map_err(|e| format!("serialized state: {e}"))?;
         Ok(p)
     }
 
     /// Model-state format version (bump on any layout change).
-    const STATE_VERSION: u32 = 3;
+    const STATE_VERSION: u32 = 4;
 }
 
 impl Model for SectionModel {
@@ -287,10 +331,16 @@ impl Model for SectionModel {
                     )
                     .into());
                 }
-                self.wind.speed = v;
+                self.set_wind(Wind {
+                    speed: v,
+                    ..self.wind
+                })?;
             }
             vr::PSI => self.wind.psi = check_finite(name, v)?,
-            vr::PHI => self.wind.phi = check_finite(name, v)?,
+            vr::PHI => self.set_wind(Wind {
+                phi: check_finite(name, v)?,
+                ..self.wind
+            })?,
             vr::X_S..=vr::OMEGA_S => {
                 let v = check_finite(name, v)?;
                 match r {
@@ -329,6 +379,7 @@ impl Model for SectionModel {
     fn get_integer(&self, r: u32) -> Result<i32, ModelError> {
         match r {
             vr::MAX_STEPS => Ok(self.max_steps),
+            vr::LOAD_FORMULATION => Ok(self.params.load_formulation.code()),
             _ => Err(format!("no Integer variable with value reference {r}").into()),
         }
     }
@@ -340,6 +391,10 @@ impl Model for SectionModel {
                 Ok(())
             }
             vr::MAX_STEPS => Err(format!("max_steps = {v} is invalid: must be >= 1").into()),
+            vr::LOAD_FORMULATION => {
+                self.params.load_formulation = parse_load_formulation(v)?;
+                Ok(())
+            }
             _ => Err(format!("no Integer variable with value reference {r}").into()),
         }
     }
@@ -384,18 +439,14 @@ impl Model for SectionModel {
 
     fn update_outputs(&mut self) -> Result<(), ModelError> {
         if !self.clock.initialized {
-            self.params
-                .validate()
-                .map_err(|e| ModelError(e.to_string()))?;
+            self.validate()?;
             self.ensure_table()?;
         }
         self.compute_outputs()
     }
 
     fn exit_initialization(&mut self) -> Result<Vec<String>, ModelError> {
-        self.params
-            .validate()
-            .map_err(|e| ModelError(e.to_string()))?;
+        self.validate()?;
         let mut events: Vec<String> = self.ensure_table()?.into_iter().collect();
         self.state = self.initial;
         for (i, name) in ["vx0", "vy0", "omega0"].iter().enumerate() {
@@ -557,5 +608,58 @@ mod tests {
             .unwrap();
         let e = m.exit_initialization().unwrap_err();
         assert!(e.0.contains(&format!("{}:3:", bad.display())), "{e}");
+    }
+
+    /// Issue 13, defect 2: ϕ = 0, 1e-6 and π with the seed formulation are refused at
+    /// initialisation (naming ϕ, the criterion, the option) and while stepping; with the
+    /// Macdonald & Larose option they run, and at rest with the wind along the cable the loads
+    /// vanish (the old code: F_x = 2.02 N/m, then fmi2Discard after 1e5 internal steps).
+    #[test]
+    fn wind_along_the_cable_is_refused_by_the_seed_and_runs_with_macdonald_larose() {
+        for phi in [0.0, 1e-6, std::f64::consts::PI] {
+            let mut m = SectionModel::new(Some(resources()));
+            m.set_real(vr::PHI, phi).unwrap();
+            let e = m.exit_initialization().unwrap_err();
+            assert!(
+                e.0.starts_with("phi = ") && e.0.contains("load_formulation = 1"),
+                "{e}"
+            );
+            m.set_integer(vr::LOAD_FORMULATION, 1).unwrap();
+            m.exit_initialization().unwrap();
+            for i in 0..3 {
+                assert!(m.get_real(vr::FX + i).unwrap().abs() < 1e-3, "phi {phi}");
+            }
+            let mut t = 0.0;
+            for _ in 0..100 {
+                m.do_step(t, 0.01).unwrap();
+                t += 0.01;
+            }
+            assert!(m.get_real(vr::FX).unwrap().abs() < 1e-3);
+        }
+        let mut m = initialised();
+        let e = m.set_real(vr::PHI, 0.0).unwrap_err();
+        assert!(e.0.contains("|sin phi| >= 0.1 |cos phi|"), "{e}");
+        assert_eq!(m.get_real(vr::PHI).unwrap(), DEFAULT_PHI);
+        assert!(m.set_integer(vr::LOAD_FORMULATION, 2).is_err());
+    }
+
+    /// With the wind normal to the cable both formulations give the same motion.
+    #[test]
+    fn formulations_agree_for_wind_normal_to_the_cable() {
+        let mut a = initialised();
+        let mut b = SectionModel::new(Some(resources()));
+        b.set_real(vr::Y0, 0.01).unwrap();
+        b.set_real(vr::PSI, 0.6).unwrap();
+        b.set_integer(vr::LOAD_FORMULATION, 1).unwrap();
+        b.exit_initialization().unwrap();
+        a.do_step(0.0, 0.5).unwrap();
+        b.do_step(0.0, 0.5).unwrap();
+        for r in vr::X..=vr::MZ {
+            let (x, y) = (a.get_real(r).unwrap(), b.get_real(r).unwrap());
+            assert!(
+                (x - y).abs() <= 1e-9 * x.abs().max(1e-6),
+                "vr {r}: {x} vs {y}"
+            );
+        }
     }
 }

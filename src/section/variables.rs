@@ -62,8 +62,9 @@ pub mod vr {
     pub const LOCK_THETA: u32 = 122;
     // String parameter
     pub const TABLE: u32 = 140;
-    // Integer parameter
+    // Integer parameters
     pub const MAX_STEPS: u32 = 142;
+    pub const LOAD_FORMULATION: u32 = 144;
 }
 
 const WIND_INPUTS: &[u32] = &[vr::U, vr::PSI, vr::PHI];
@@ -86,6 +87,14 @@ pub const DEFAULT_MAX_STEPS: i32 = 100_000;
 pub const DEFAULT_TABLE_FILE: &str = "iced_conductor_illustrative.csv";
 
 type V = Variable;
+
+/// The `load_formulation` parameter of every model with quasi-steady loads (section, span).
+pub const fn load_formulation_parameter(vr: u32) -> Variable {
+    V::integer_parameter("load_formulation", vr, 0,
+        "Load magnitude: 0 = seed Eqs. 11-13 (1/2 rho U_R^2 D C; needs |sin phi| >= 0.1 |cos phi| when U > 0), 1 = Macdonald & Larose 2006/2008 (drag along the full relative velocity: 1/2 rho U_R U_NR D C, any phi)")
+        .with_min(0.0)
+        .with_max(1.0)
+}
 
 /// The `coefficient_table` parameter of every model with quasi-steady loads (section, span).
 pub const fn coefficient_table_parameter(vr: u32) -> Variable {
@@ -190,6 +199,7 @@ pub static VARIABLES: &[Variable] = &[
     coefficient_table_parameter(vr::TABLE),
     V::rel_tol(vr::REL_TOL, DEFAULT_REL_TOL),
     V::max_steps(vr::MAX_STEPS, DEFAULT_MAX_STEPS),
+    load_formulation_parameter(vr::LOAD_FORMULATION),
 ];
 
 pub static UNITS: &[UnitDef] = &[

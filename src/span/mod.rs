@@ -13,8 +13,8 @@ use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
 use crate::physics::span::{
     EndMotion, SpanParams, SpanSystem, IN_PLANE, MAX_MODES, OUT_OF_PLANE, TWIST,
 };
-use crate::physics::Wind;
-use crate::section::{CoefficientTable, SectionModel};
+use crate::physics::{check_wind, Wind};
+use crate::section::{parse_load_formulation, set_wind, CoefficientTable, SectionModel};
 use crate::solver::{check_rel_tol, Dopri5};
 use variables::{vr, DEFAULT_MAX_STEPS, DEFAULT_REL_TOL, DEFAULT_STATIONS};
 
@@ -87,7 +87,7 @@ fn end_motion(hold: &FirstOrderHold<6>, dt: f64) -> EndMotion {
 
 impl SpanModel {
     /// Model-state format version (bump on any layout change).
-    const STATE_VERSION: u32 = 1;
+    const STATE_VERSION: u32 = 2;
 
     fn var_name(r: u32) -> &'static str {
         variables::VARIABLES
@@ -327,10 +327,30 @@ impl Model for SpanModel {
                     )
                     .into());
                 }
-                self.wind.speed = v;
+                let new = Wind {
+                    speed: v,
+                    ..self.wind
+                };
+                set_wind(
+                    &mut self.wind,
+                    new,
+                    s.load_formulation,
+                    self.clock.initialized,
+                )?;
             }
             vr::PSI => self.wind.psi = finite(name, v)?,
-            vr::PHI => self.wind.phi = finite(name, v)?,
+            vr::PHI => {
+                let new = Wind {
+                    phi: finite(name, v)?,
+                    ..self.wind
+                };
+                set_wind(
+                    &mut self.wind,
+                    new,
+                    s.load_formulation,
+                    self.clock.initialized,
+                )?;
+            }
             vr::X_A..=vr::Z_A => self
                 .ends
                 .set_value((r - vr::X_A) as usize, finite(name, v)?),
@@ -387,6 +407,7 @@ impl Model for SpanModel {
             vr::N_IN..=vr::N_TWIST => Ok(p.modes[(r - vr::N_IN) as usize] as i32),
             vr::N_GAUSS => Ok(p.gauss_points as i32),
             vr::MAX_STEPS => Ok(self.max_steps),
+            vr::LOAD_FORMULATION => Ok(p.section.load_formulation.code()),
             _ => Err(format!("no Integer variable with value reference {r}").into()),
         }
     }
@@ -408,6 +429,9 @@ impl Model for SpanModel {
             }
             vr::N_GAUSS => self.params.gauss_points = in_range(0, 400)?,
             vr::MAX_STEPS => self.max_steps = in_range(1, i32::MAX)? as i32,
+            vr::LOAD_FORMULATION => {
+                self.params.section.load_formulation = parse_load_formulation(v)?
+            }
             _ => return Err(format!("no Integer variable with value reference {r}").into()),
         }
         Ok(())
@@ -453,6 +477,7 @@ impl Model for SpanModel {
 
     fn update_outputs(&mut self) -> Result<(), ModelError> {
         if !self.clock.initialized {
+            check_wind(self.params.section.load_formulation, &self.wind)?;
             self.table.ensure(self.resources.as_deref())?;
             let system = self.ensure_system()?;
             self.state = self.initial_state(&system).0;
@@ -461,6 +486,7 @@ impl Model for SpanModel {
     }
 
     fn exit_initialization(&mut self) -> Result<Vec<String>, ModelError> {
+        check_wind(self.params.section.load_formulation, &self.wind)?;
         let mut events: Vec<String> = self
             .table
             .ensure(self.resources.as_deref())?
@@ -677,5 +703,23 @@ mod tests {
         b.deserialize(&bytes).unwrap();
         assert!(b.params.quasi_static_twist);
         assert_eq!(b.get_real(vr::Q_TW).unwrap(), m.get_real(vr::Q_TW).unwrap());
+    }
+
+    /// Issue 13, defect 2 in the span (same `aero_loads`): the seed formulation refuses ϕ = 0,
+    /// the Macdonald & Larose one runs it.
+    #[test]
+    fn wind_along_the_cable_needs_the_macdonald_larose_formulation() {
+        let mut m = SpanModel::new(Some(resources()));
+        m.set_real(vr::PHI, 0.0).unwrap();
+        let e = m.exit_initialization().unwrap_err();
+        assert!(
+            e.0.starts_with("phi = 0") && e.0.contains("load_formulation"),
+            "{e}"
+        );
+        m.set_integer(vr::LOAD_FORMULATION, 1).unwrap();
+        m.exit_initialization().unwrap();
+        m.do_step(0.0, 0.02).unwrap();
+        let mut n = initialised();
+        assert!(n.set_real(vr::PHI, 1e-6).is_err());
     }
 }

@@ -3,7 +3,7 @@
 
 use crate::fmi2::model::{units, ModelInfo, UnitDef, Variable};
 use crate::physics::span::MAX_MODES;
-use crate::section::variables::coefficient_table_parameter;
+use crate::section::variables::{coefficient_table_parameter, load_formulation_parameter};
 
 /// Value references.
 pub mod vr {
@@ -71,6 +71,7 @@ pub mod vr {
     // Boolean parameter
     pub const TWIST_QUASI_STATIC: u32 = 234;
     pub const MAX_STEPS: u32 = 272;
+    pub const LOAD_FORMULATION: u32 = 235;
     // String parameter
     pub const TABLE: u32 = 270;
 }
@@ -233,6 +234,7 @@ pub static VARIABLES: &[Variable] = &[
     coefficient_table_parameter(vr::TABLE),
     V::rel_tol(vr::REL_TOL, DEFAULT_REL_TOL),
     V::max_steps(vr::MAX_STEPS, DEFAULT_MAX_STEPS),
+    load_formulation_parameter(vr::LOAD_FORMULATION),
 ];
 
 pub static UNITS: &[UnitDef] = &[

@@ -28,7 +28,7 @@
 use nalgebra::Matrix3;
 
 use crate::physics::aero_table::AeroTable;
-use crate::physics::aerodynamics::{aero_loads, AeroLoads, Wind};
+use crate::physics::aerodynamics::{aero_loads, AeroLoads, LoadFormulation, RelativeFlow, Wind};
 use crate::physics::dynamics::mass_matrix;
 use crate::physics::params::{SectionParams, THETA};
 
@@ -90,7 +90,7 @@ pub fn aero_derivatives(
     let d_up = [-c_psi, -s_psi, -p.r_delta * s_delta];
     let d_upr = [s_psi, -c_psi, p.r_delta * c_delta];
     let c = loads.coeffs;
-    let q = 0.5 * p.air_density * f.u_rel * f.u_rel * p.diameter;
+    let q = 0.5 * p.air_density * f.u_rel * p.load_formulation.second_speed(&f) * p.diameter;
     let (s, co) = (wind.psi + f.beta).sin_cos();
     let dir_x = c.cd * co - c.cl * s;
     let dir_y = c.cd * s + c.cl * co;
@@ -98,8 +98,9 @@ pub fn aero_derivatives(
     let mut d_velocity = [[0.0; 3]; 3];
     for j in 0..3 {
         let d_beta = (f.u_p * d_upr[j] - f.u_pr * d_up[j]) / un2;
+        let d_un = (f.u_p * d_up[j] + f.u_pr * d_upr[j]) / f.u_normal;
         let d_ur = (f.u_p * d_up[j] + f.u_pr * d_upr[j]) / f.u_rel;
-        let d_q = p.air_density * p.diameter * f.u_rel * d_ur;
+        let d_q = dynamic_pressure_rate(p, &f, d_ur, d_un);
         let d_re = re_per_u * d_ur;
         // dα/dv = dβ/dv; dC/dv = C' dβ/dv + C_Re dRe/dv.
         let d_cd = c.dcd_dalpha * d_beta + c.dcd_dre * d_re;
@@ -120,6 +121,17 @@ pub fn aero_derivatives(
         d_velocity,
         d_theta,
     })
+}
+
+/// Derivative of q = ½ρ U_R s D (s = U_R for the seed, U_NR for Macdonald & Larose) from those of
+/// U_R and U_NR.
+fn dynamic_pressure_rate(p: &SectionParams, f: &RelativeFlow, d_ur: f64, d_un: f64) -> f64 {
+    match p.load_formulation {
+        LoadFormulation::Seed => p.air_density * p.diameter * f.u_rel * d_ur,
+        LoadFormulation::MacdonaldLarose => {
+            0.5 * p.air_density * p.diameter * (d_ur * f.u_normal + f.u_rel * d_un)
+        }
+    }
 }
 
 /// Which linearisation the stability verdict is based on.
