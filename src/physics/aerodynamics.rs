@@ -345,8 +345,8 @@ mod tests {
             let speed = (u3[0] * u3[0] + u3[1] * u3[1] + u3[2] * u3[2]).sqrt();
             let drag = u3.map(|u| 0.5 * p.air_density * p.diameter * speed * 1.3 * u);
             let l = aero_loads(&p, &t, &w, 0.2, v);
-            for i in 0..2 {
-                assert!((l.load[i] - drag[i]).abs() < 1e-12 * speed * speed, "{i}");
+            for (i, d) in drag.iter().take(2).enumerate() {
+                assert!((l.load[i] - d).abs() < 1e-12 * speed * speed, "{i}");
             }
         }
     }
