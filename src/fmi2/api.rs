@@ -245,7 +245,7 @@ pub unsafe fn get_real<M: Model>(
             let (Some(vrs), Some(out)) = (slice(vr, n), slice_mut(value, n)) else {
                 return inst.fail("fmi2GetReal: vr or value is NULL");
             };
-            inst.get("fmi2GetReal", VarType::Real, vrs, out, |m, r| m.get_real(r))
+            inst.get_real(vrs, out)
         })
     }
 }

@@ -417,6 +417,25 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
+    /// fmi2GetReal: [`Instance::get`], and fmi2Error rather than fmi2OK when a value is not
+    /// finite (stale outputs read in the Error state, for instance).
+    pub fn get_real(&mut self, vrs: &[u32], out: &mut [f64]) -> Status {
+        let status = self.get("fmi2GetReal", VarType::Real, vrs, out, |m, r| m.get_real(r));
+        let bad = vrs.iter().zip(out.iter()).find(|(_, v)| !v.is_finite());
+        match bad {
+            Some((&vr, v)) if status == Status::Ok => {
+                let name = super::model::variable_name(M::info().variables, vr);
+                self.log(
+                    Status::Error,
+                    "logStatusError",
+                    &format!("fmi2GetReal: {name} = {v} is not finite"),
+                );
+                Status::Error
+            }
+            _ => status,
+        }
+    }
+
     /// Generic setter: every value is checked before anything is applied, so a rejected call
     /// leaves the instance exactly as it was.
     pub fn set<T: Clone + std::fmt::Debug>(
@@ -622,7 +641,12 @@ impl<M: Model> Instance<M> {
         let mut model = self.model.clone();
         model.deserialize(payload).map_err(|e| e.0)?;
         check_through_setters(&model).map_err(|e| e.0)?;
-        if let Some(bad) = non_finite_outputs(&model) {
+        // Once initialised, outputs are finite (before, exit initialisation checks them).
+        let initialised = !matches!(
+            state,
+            MachineState::Instantiated | MachineState::InitializationMode
+        );
+        if let Some(bad) = non_finite_outputs(&model).filter(|_| initialised) {
             return Err(format!("serialized state: outputs {bad} are not finite"));
         }
         Ok(Snapshot {

@@ -414,9 +414,16 @@ impl Model for RotorcraftModel {
         let (clock, h_next) = Clock::read(&mut r)?;
         m.clock = clock;
         r.finish()?;
-        let lin = m.build_linear()?;
-        m.outputs = lin.outputs(&m.state, m.inputs);
-        m.linear = Some(lin);
+        // Before initialisation the parameters may still be ones exit initialisation refuses:
+        // such a state is restored as it was taken, without its linear model.
+        m.linear = match m.build_linear() {
+            Ok(lin) => Some(lin),
+            Err(_) if !m.clock.initialized => None,
+            Err(e) => return Err(e),
+        };
+        if let Some(lin) = &m.linear {
+            m.outputs = lin.outputs(&m.state, m.inputs);
+        }
         m.solver = m.new_solver();
         m.solver.h_next = h_next;
         *self = m;

@@ -540,8 +540,14 @@ impl Model for SectionModel {
         }
         m.solver = Dopri5::new(m.clock.rtol(), m.atol());
         m.solver.h_next = h_next;
+        // Before initialisation the parameters may still be ones initialisation refuses: the
+        // state is restored as it was taken (its outputs are recomputed when next read).
         if m.table.is_loaded() {
-            m.compute_outputs()?;
+            if let Err(e) = m.compute_outputs() {
+                if m.clock.initialized {
+                    return Err(e);
+                }
+            }
         }
         *self = m;
         Ok(())

@@ -228,7 +228,6 @@ impl SpanModel {
         p.profile.exponent = r.f64("alpha_profile")?;
         p.gauss_points = r.u32("n_gauss")? as usize;
         p.quasi_static_twist = r.bool("twist_quasi_static")?;
-        p.validate().map_err(|e| format!("serialized state: {e}"))?;
         Ok(p)
     }
 }
@@ -577,15 +576,25 @@ impl Model for SpanModel {
         let len = r.u32("state length")? as usize;
         m.state = (0..len).map(|_| r.f64("state")).collect::<Result<_, _>>()?;
         let (clock, h_next) = Clock::read(&mut r)?;
+        // Each value passes its setter's rule (the glue checks); the whole set only has to be
+        // consistent once initialised, as for the setters.
+        if clock.initialized {
+            m.params
+                .validate()
+                .map_err(|e| format!("serialized state: {e}"))?;
+        }
         m.clock = clock;
         r.finish()?;
         if m.clock.initialized && !m.table.is_loaded() {
             return Err("serialized state of an initialised model has no coefficient table".into());
         }
-        if m.state.iter().any(|v| !v.is_finite()) {
+        // (Before initialisation the state is derived from the parameters, recomputed when read.)
+        if m.clock.initialized && m.state.iter().any(|v| !v.is_finite()) {
             return Err("serialized state contains non-finite values".into());
         }
-        if m.clock.initialized || !m.state.is_empty() {
+        // Before initialisation the parameters may still be ones initialisation refuses: the
+        // state is restored as it was taken (its outputs are recomputed when next read).
+        if m.clock.initialized {
             let system = m.ensure_system()?;
             if m.state.len() != system.state_len() {
                 return Err(format!(

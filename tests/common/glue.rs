@@ -6,6 +6,7 @@ use std::marker::PhantomData;
 use std::sync::Mutex;
 
 use icedsection::fmi2::api;
+use icedsection::fmi2::instance::Instance;
 use icedsection::fmi2::sys::{
     fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2FMUstate, fmi2Status, fmi2String,
     fmi2Type_fmi2CoSimulation,
@@ -80,6 +81,18 @@ impl<M: Model> Glue<M> {
             log,
             _model: PhantomData,
         }
+    }
+
+    /// The instance behind the component (its machine state and last successful time).
+    pub fn instance(&self) -> &Instance<M> {
+        // SAFETY: created by api::instantiate::<M> and alive until drop.
+        unsafe { &*(self.c as *const Instance<M>) }
+    }
+
+    pub fn set_string(&self, vr: u32, v: &str) -> i32 {
+        let v = CString::new(v).unwrap();
+        let p = v.as_ptr();
+        status(unsafe { api::set_string::<M>(self.c, &vr, 1, &p) })
     }
 
     /// The messages logged so far, joined by newlines; clears them.
