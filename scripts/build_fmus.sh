@@ -101,6 +101,11 @@ for p in $PLATFORMS; do
 done
 
 cargo build --release --quiet --bin fmu-pack
+# generationDateAndTime in modelDescription.xml: SOURCE_DATE_EPOCH if set, else the commit date
+# (reproducible: the same commit gives the same FMU metadata).
+if [ -z "${SOURCE_DATE_EPOCH:-}" ] && commit_date=$(git log -1 --format=%ct 2>/dev/null); then
+  export SOURCE_DATE_EPOCH=$commit_date
+fi
 while IFS=$'\t' read -r key id package; do
   crate=${package//-/_}
   lib_args=()

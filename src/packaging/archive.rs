@@ -11,7 +11,7 @@ use zip::write::SimpleFileOptions;
 use zip::{CompressionMethod, ZipWriter};
 
 use super::documentation::documentation_html;
-use super::model_description::model_description_xml;
+use super::model_description::{generation_date_time, model_description_xml_at};
 use crate::fmi2::model::ModelInfo;
 
 /// A platform an FMU carries a binary for. FMI 2.0 (section 2.3) names `win32`, `win64`,
@@ -102,9 +102,10 @@ pub fn write_fmu(spec: &FmuSpec, out: &Path) -> Result<(), PackError> {
     if spec.libraries.is_empty() {
         return Err(PackError("no library given for any platform".into()));
     }
+    let generated = generation_date_time().map_err(PackError)?;
     let mut entries: Vec<(String, Vec<u8>)> = vec![(
         "modelDescription.xml".into(),
-        model_description_xml(spec.info).into_bytes(),
+        model_description_xml_at(spec.info, generated.as_deref()).into_bytes(),
     )];
     for (i, (platform, path)) in spec.libraries.iter().enumerate() {
         if spec.libraries[..i].iter().any(|(p, _)| p == platform) {

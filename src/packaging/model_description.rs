@@ -108,8 +108,54 @@ fn variable(w: &mut W, v: &Variable) {
     close(w, "ScalarVariable");
 }
 
-/// The complete modelDescription.xml text.
+/// Author, license and copyright written to every modelDescription.xml.
+pub const AUTHOR: &str = "icedsection contributors";
+pub const LICENSE: &str = env!("CARGO_PKG_LICENSE");
+pub const COPYRIGHT: &str = "Copyright (c) icedsection contributors, MIT license";
+
+/// UTC date and time of `epoch` seconds as xs:dateTime ("2000-02-29T00:00:00Z"), by the civil
+/// calendar algorithm of H. Hinnant, "chrono-Compatible Low-Level Date Algorithms" (days_from_civil
+/// inverted).
+pub fn utc_date_time(epoch: i64) -> String {
+    let (days, secs) = (epoch.div_euclid(86_400), epoch.rem_euclid(86_400));
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z - era * 146_097;
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let day = doy - (153 * mp + 2) / 5 + 1;
+    let month = if mp < 10 { mp + 3 } else { mp - 9 };
+    let year = yoe + era * 400 + i64::from(month <= 2);
+    format!(
+        "{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}Z",
+        secs / 3600,
+        secs / 60 % 60,
+        secs % 60
+    )
+}
+
+/// `generationDateAndTime` for a packaged FMU: the `SOURCE_DATE_EPOCH` environment variable
+/// (reproducible builds; scripts/build_fmus.sh sets it to the commit date), None when unset.
+pub fn generation_date_time() -> Result<Option<String>, String> {
+    match std::env::var("SOURCE_DATE_EPOCH") {
+        Err(_) => Ok(None),
+        Ok(v) => v
+            .trim()
+            .parse::<i64>()
+            .map(|e| Some(utc_date_time(e)))
+            .map_err(|_| format!("SOURCE_DATE_EPOCH = '{v}' is not a number of seconds")),
+    }
+}
+
+/// The complete modelDescription.xml text, without `generationDateAndTime` (the committed copies
+/// in modelDescription/; see [`model_description_xml_at`]).
 pub fn model_description_xml(info: &ModelInfo) -> String {
+    model_description_xml_at(info, None)
+}
+
+/// The complete modelDescription.xml text with `generationDateAndTime` when given.
+pub fn model_description_xml_at(info: &ModelInfo, generated: Option<&str>) -> String {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
         .expect("write to Vec");
@@ -122,13 +168,21 @@ pub fn model_description_xml(info: &ModelInfo) -> String {
             ("guid", info.guid.into()),
             ("description", info.description.into()),
             ("version", info.version.into()),
+            ("author", AUTHOR.into()),
+            ("copyright", COPYRIGHT.into()),
+            ("license", LICENSE.into()),
             (
                 "generationTool",
                 format!("icedsection {}", env!("CARGO_PKG_VERSION")),
             ),
+        ]
+        .into_iter()
+        .chain(generated.map(|g| ("generationDateAndTime", g.to_string())))
+        .chain([
             ("variableNamingConvention", "flat".into()),
             ("numberOfEventIndicators", "0".into()),
-        ],
+        ])
+        .collect::<Vec<_>>(),
     );
     let yes = || "true".to_string();
     let no = || "false".to_string();
@@ -266,5 +320,25 @@ mod tests {
         for v in INFO.variables {
             assert!(seen.insert((v.vr, v.ty as u8)), "duplicate vr {}", v.vr);
         }
+    }
+
+    /// Issue 13: author, license, copyright, and a reproducible generationDateAndTime (checked
+    /// against GNU `date -u -d @EPOCH`).
+    #[test]
+    fn identity_attributes_and_reproducible_generation_date() {
+        assert_eq!(utc_date_time(0), "1970-01-01T00:00:00Z");
+        assert_eq!(utc_date_time(951_782_400), "2000-02-29T00:00:00Z");
+        assert_eq!(utc_date_time(1_797_191_015), "2026-12-13T19:43:35Z");
+        assert_eq!(utc_date_time(-1), "1969-12-31T23:59:59Z");
+        let xml = model_description_xml_at(&INFO, Some("2026-12-13T19:43:35Z"));
+        for a in [
+            r#"author="icedsection contributors""#,
+            r#"license="MIT""#,
+            r#"generationDateAndTime="2026-12-13T19:43:35Z""#,
+            "copyright=",
+        ] {
+            assert!(xml.contains(a), "{a}");
+        }
+        assert!(!model_description_xml(&INFO).contains("generationDateAndTime"));
     }
 }
