@@ -187,6 +187,14 @@ def test_the_span_gallops_between_the_towers(fmu_dir, tmp_path):
     assert cosim.max_difference(run, rigid, "span.q_in_1") > 0.01
 
 
+def test_one_parameter_set_name_and_no_unused_namespaces(example):
+    # Masters that apply one named parameter set (ecos) must find it in every component's SSV.
+    names = {cosim.ET.parse(f).getroot().get("name") for f in example.folder.glob("*.ssv")}
+    assert names == {"default"}, names
+    text = (example.folder / "SystemStructure.ssd").read_text()
+    assert "xmlns:osp" not in text
+
+
 def test_every_connector_unit_is_defined_in_the_ssd(example):
     # SSP 1.0: a connector's unit must name an ssd:Unit of the file (the XSD does not check it).
     root = cosim.ET.parse(example.folder / "SystemStructure.ssd").getroot()
