@@ -125,6 +125,25 @@ class Example:
                                                  for (i, vr) in refs])
         return to_record(rows, self.record)
 
+    def run_ecos(self, ssp_path, stop=None):
+        """Runs the SSP archive in ecos (ecospy) with the one parameter set 'default' that every
+        SSV names."""
+        from ecospy import EcosLib, EcosSimulation
+
+        stop = self.stop if stop is None else stop
+        EcosLib.set_log_level("warn")
+        sim = EcosSimulation(ssp_path=str(ssp_path), step_size=self.step)
+        if not sim.init(parameter_set="default"):
+            raise RuntimeError(f"ecos could not initialise {ssp_path}")
+        rows = []
+        for k in range(int(round(stop / self.step))):
+            sim.step()
+            rows.append([(k + 1) * self.step] + [sim.get_real(f"{c}::{v}")
+                                                 for (c, v) in self.record])
+        sim.terminate()
+        sim.free()
+        return to_record(rows, self.record)
+
     def merged_parameter_set(self):
         """One parameter set with component-prefixed names, as fmpy's SSP master expects."""
         from fmpy.ssp.ssd import Parameter, ParameterSet

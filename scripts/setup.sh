@@ -8,14 +8,15 @@
 #    x86_64-pc-windows-gnu and aarch64-unknown-linux-gnu (rustup), cargo-zigbuild and zig
 #    (requirements-cross.txt, PyPI) in .venv, and the Debian packages wine + wine64 (runs the
 #    win64 libraries), qemu-user + libc6-arm64-cross + libgcc-s1-arm64-cross (runs the aarch64
-#    ones) and binutils (objdump, readelf).
+#    ones) and binutils (objdump, readelf),
+#  - libtbb12 (Debian) for ecospy, the second SSP master of tests/python/test_cosim.py.
 # Idempotent: does nothing that is already done.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 need_apt=()
 for pkg in libclang-dev clang wine wine64 qemu-user libc6-arm64-cross libgcc-s1-arm64-cross \
-  binutils; do
+  binutils libtbb12; do
   dpkg -s "$pkg" >/dev/null 2>&1 || need_apt+=("$pkg")
 done
 if [ ${#need_apt[@]} -gt 0 ]; then

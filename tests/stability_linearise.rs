@@ -151,6 +151,50 @@ fn reynolds_terms_are_present_and_matter() {
     assert!((c.dcd_dre * re / 12.0 * q).abs() > 1e-3 * expected.abs());
 }
 
+/// Issue 13: with x and θ locked the single DOF y has aerodynamic damping (seed formulation,
+/// section at rest, α0 = ψ − θ0, V = U sin ϕ, coefficients at α0)
+/// c_yy = ½ρD [2V sin ψ (C_D sin ψ + C_L cos ψ) + (U²/V) cos ψ ((C_D' − C_L) sin ψ + (C_D + C_L') cos ψ)],
+/// Den Hartog's ½ρUD(C_D + C_L') only for ψ = 0 and ϕ = 90° (with `--sweep-by wind` ψ = α).
+#[test]
+fn single_dof_damping_for_any_wind_direction() {
+    let p = SectionParams::default();
+    let t = table(&[]);
+    for (psi_deg, phi_deg, alpha_deg) in [
+        (0.0, 90.0, 35.0),
+        (35.0, 90.0, 35.0),
+        (90.0, 90.0, 10.0),
+        (-50.0, 65.0, 170.0),
+    ] {
+        let (psi, phi) = (f64::to_radians(psi_deg), f64::to_radians(phi_deg));
+        let w = Wind {
+            speed: 11.0,
+            psi,
+            phi,
+        };
+        let theta0 = psi - f64::to_radians(alpha_deg);
+        let d = aero_derivatives(&p, &t, &w, theta0, [0.0; 3]).unwrap();
+        let c = d.loads.coeffs;
+        let v = w.speed * phi.sin();
+        let (s, co) = psi.sin_cos();
+        let expected = 0.5
+            * p.air_density
+            * p.diameter
+            * (2.0 * v * s * (c.cd * s + c.cl * co)
+                + w.speed * w.speed / v
+                    * co
+                    * ((c.dcd_dalpha - c.cl) * s + (c.cd + c.dcl_dalpha) * co));
+        let got = d.damping()[(1, 1)];
+        assert!(
+            (got - expected).abs() < 1e-12 * expected.abs().max(1e-3),
+            "psi {psi_deg}: {got} vs {expected}"
+        );
+        if psi_deg == 90.0 {
+            // y along the wind: Davenport's ρUD C_D.
+            assert!((got - p.air_density * w.speed * p.diameter * c.cd).abs() < 1e-12);
+        }
+    }
+}
+
 #[test]
 fn closed_forms_den_hartog_davenport_and_two_dof_off_diagonals() {
     // ψ = 0, ϕ = 90°, no Re axis, reference point at the rotation centre for the θ̇ column check.

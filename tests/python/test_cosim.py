@@ -46,6 +46,7 @@ def runs(example, fmu_dir, ssp):
     stop = STOP[example.name]
     return {
         "libcosim": example.run_libcosim(ssp, stop=stop),
+        "ecos": example.run_ecos(ssp, stop=stop),
         "fmpy_ssp": example.run_fmpy_ssp(ssp, stop=stop),
         "reference_libcosim_init": example.run_reference(fmu_dir, stop=stop, init="libcosim"),
         "reference_zero_init": example.run_reference(fmu_dir, stop=stop, init="zero"),
@@ -105,6 +106,16 @@ def test_libcosim_ssp_run_matches_the_reference_master(example, runs):
     for signal in signals(example):
         d = cosim.max_difference(runs["reference_libcosim_init"], runs["libcosim"], signal)
         assert d < 1e-11, (signal, d)
+
+
+def test_ecos_applies_the_one_parameter_set_to_every_component(example, runs):
+    # A second SSP master (ecos, via ecospy) with parameter_set="default", the one name every SSV
+    # has: it agrees with libcosim (same initialisation), measured <= 7e-13 of each signal's range
+    # except the tower-line span's y_2 (3.3e-4) and F_A_Z (1.9e-5); an unapplied SSV would differ
+    # by 1e-2 to 0.5 (the zero-started run shows such differences).
+    for signal in signals(example):
+        d = cosim.max_difference(runs["libcosim"], runs["ecos"], signal)
+        assert d < 1e-3, (signal, d)
 
 
 def test_fmpy_ssp_run_matches_the_reference_master(example, runs):
