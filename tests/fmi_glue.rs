@@ -106,6 +106,14 @@ fn huge_values_never_come_with_ok_and_non_finite_outputs() {
         g.setup(None, 0.0);
         g.enter();
         let status = g.exit();
+        let log = g.take_log();
+        // Refused, naming the value that alone makes the outputs non-finite.
+        let name = icedsection::fmi2::model::variable_name(SectionModel::info().variables, r);
+        assert_eq!(status, ERROR, "vr {r}");
+        assert!(
+            log.contains(&format!("{name} = 1e300 out of range")),
+            "{log}"
+        );
         let outputs_finite = (vr::X..=vr::R_THETA).all(|o| g.get_real(o).1.is_finite());
         assert!(
             status != OK || outputs_finite,
@@ -264,4 +272,59 @@ fn serialized_states_of_every_model_pass_the_setters_rules() {
         eprintln!("{model}: {n} Real fields checked");
         assert!(n >= 3, "{model}: only {n} fields checked");
     }
+}
+
+/// Defect 5 for every model: each Real parameter and input at ±1e300 either is refused, or
+/// initialisation fails naming it, or initialises with finite outputs and the first step does
+/// not come back OK with non-finite ones. Returns how many values initialisation refused.
+fn huge_values_are_never_ok_with_non_finite_outputs<M: Model>() -> usize {
+    let mut refused = 0;
+    for v in M::info()
+        .variables
+        .iter()
+        .filter(|v| v.causality != Causality::Output && v.ty == VarType::Real)
+    {
+        for x in [1e300, -1e300] {
+            let g = Glue::<M>::new();
+            if g.set_real(v.vr, x) != OK {
+                continue;
+            }
+            let status = g.initialise(0.0);
+            let log = g.take_log();
+            if status != OK {
+                refused += 1;
+                if log.contains("not finite") {
+                    assert!(log.contains(&format!("{} = {x:e}", v.name)), "{log}");
+                }
+                continue;
+            }
+            let finite = |g: &Glue<M>| {
+                M::info()
+                    .variables
+                    .iter()
+                    .filter(|o| o.causality == Causality::Output && o.ty == VarType::Real)
+                    .all(|o| g.get_real(o.vr).1.is_finite())
+            };
+            assert!(finite(&g), "{} = {x}: OK with non-finite outputs", v.name);
+            let s = g.step(0.0, 0.01);
+            assert!(
+                s != OK || finite(&g),
+                "{} = {x}: step OK, non-finite",
+                v.name
+            );
+        }
+    }
+    refused
+}
+
+#[test]
+fn huge_values_in_every_model() {
+    let refused = [
+        huge_values_are_never_ok_with_non_finite_outputs::<SectionModel>(),
+        huge_values_are_never_ok_with_non_finite_outputs::<SpanModel>(),
+        huge_values_are_never_ok_with_non_finite_outputs::<TowerModel>(),
+        huge_values_are_never_ok_with_non_finite_outputs::<WindModel>(),
+        huge_values_are_never_ok_with_non_finite_outputs::<RotorcraftModel>(),
+    ];
+    eprintln!("refused at initialisation: {refused:?}");
 }

@@ -10,8 +10,8 @@ use super::sys::{
 
 use super::bytes::{seal, unseal, ByteReader, ByteWriter};
 use super::model::{
-    check_through_setters, find_variable, non_finite_outputs, Model, ModelError, Phase, StepError,
-    VarType, LOG_CATEGORIES,
+    check_through_setters, find_variable, non_finite_outputs, Causality, Model, ModelError, Phase,
+    Start, StepError, VarType, LOG_CATEGORIES,
 };
 use crate::solver::check_tolerance;
 
@@ -141,6 +141,33 @@ pub struct Instance<M: Model> {
     stop_time: Option<f64>,
     /// Keeps strings returned by fmi2GetString alive until the next call.
     pub string_buffer: Vec<CString>,
+}
+
+/// Names the Real parameters and inputs of a model (before initialisation) whose value alone makes
+/// the outputs non-finite: those that, put back to their start value, give finite outputs. Only
+/// called when initialisation ended with non-finite outputs.
+fn out_of_range_values<M: Model>(before: &M) -> String {
+    let culprits: Vec<String> = M::info()
+        .variables
+        .iter()
+        .filter(|v| v.causality != Causality::Output && v.ty == VarType::Real)
+        .filter_map(|v| {
+            let (Start::Real(start), Ok(value)) = (v.start, before.get_real(v.vr)) else {
+                return None;
+            };
+            let mut trial = before.clone();
+            let finite_without = value != start
+                && trial.set_real(v.vr, start).is_ok()
+                && trial.exit_initialization().is_ok()
+                && non_finite_outputs(&trial).is_none();
+            finite_without.then(|| format!("{} = {value:e}", v.name))
+        })
+        .collect();
+    if culprits.is_empty() {
+        "a parameter or input is out of range".into()
+    } else {
+        format!("{} out of range", culprits.join(", "))
+    }
 }
 
 /// Index of a log category by name.
@@ -323,12 +350,13 @@ impl<M: Model> Instance<M> {
     }
 
     pub fn exit_initialization(&mut self) -> Status {
+        let before = self.model.clone();
         match self.model.exit_initialization() {
             Ok(_) if non_finite_outputs(&self.model).is_some() => {
                 let bad = non_finite_outputs(&self.model).unwrap_or_default();
                 self.fail(&format!(
-                    "fmi2ExitInitializationMode: outputs {bad} are not finite: a parameter or \
-                     input is out of range (too large?)"
+                    "fmi2ExitInitializationMode: outputs {bad} are not finite: {}",
+                    out_of_range_values(&before)
                 ))
             }
             Ok(events) => {
