@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::glue::{Glue, DISCARD, ERROR, OK};
+use common::glue::{settable_reals, Glue, DISCARD, ERROR, OK};
 use icedsection::fmi2::bytes::{seal, unseal};
 use icedsection::fmi2::model::{Causality, Start, VarType};
 use icedsection::fmi2::sys::{
@@ -216,11 +216,7 @@ fn serialized_section_states_pass_the_setters_rules() {
 /// then set to NaN inside the serialized state, is refused by fmi2DeSerializeFMUstate.
 fn every_real_field_is_checked<M: Model>() -> usize {
     let mut checked = 0;
-    for v in M::info()
-        .variables
-        .iter()
-        .filter(|v| v.causality != Causality::Output && v.ty == VarType::Real)
-    {
+    for v in settable_reals::<M>() {
         let g = Glue::<M>::new();
         let Start::Real(start) = v.start else {
             continue;
@@ -279,11 +275,7 @@ fn serialized_states_of_every_model_pass_the_setters_rules() {
 /// not come back OK with non-finite ones. Returns how many values initialisation refused.
 fn huge_values_are_never_ok_with_non_finite_outputs<M: Model>() -> usize {
     let mut refused = 0;
-    for v in M::info()
-        .variables
-        .iter()
-        .filter(|v| v.causality != Causality::Output && v.ty == VarType::Real)
-    {
+    for v in settable_reals::<M>() {
         for x in [1e300, -1e300] {
             let g = Glue::<M>::new();
             if g.set_real(v.vr, x) != OK {

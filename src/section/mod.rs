@@ -127,15 +127,29 @@ pub(crate) fn parse_load_formulation(v: i32) -> Result<LoadFormulation, ModelErr
     })
 }
 
-/// Sets `wind` to `new`; once initialised, `new` must suit the load formulation (before, that is
+/// Sets wind input `i` (0 = U, 1 = psi, 2 = phi) to `v` by the setters' rules: U finite and >= 0,
+/// the angles finite, and once initialised a wind the load formulation accepts (before, that is
 /// checked at initialisation, so that the order of the setters does not matter). Shared by every
 /// model with quasi-steady loads (section, span).
-pub(crate) fn set_wind(
+pub(crate) fn set_wind_input(
     wind: &mut Wind,
-    new: Wind,
+    i: usize,
+    v: f64,
     formulation: LoadFormulation,
     initialized: bool,
 ) -> Result<(), ModelError> {
+    let mut new = *wind;
+    match i {
+        0 if !(v.is_finite() && v >= 0.0) => {
+            return Err(format!(
+                "U = {v} is invalid: wind speed must be finite and >= 0 (set psi for the direction)"
+            )
+            .into())
+        }
+        0 => new.speed = v,
+        1 => new.psi = check_finite("psi", v)?,
+        _ => new.phi = check_finite("phi", v)?,
+    }
     if initialized {
         check_wind(formulation, &new)?;
     }
@@ -154,11 +168,6 @@ impl SectionModel {
             .validate()
             .map_err(|e| ModelError(e.to_string()))?;
         Ok(check_wind(self.params.load_formulation, &self.wind)?)
-    }
-
-    fn set_wind(&mut self, wind: Wind) -> Result<(), ModelError> {
-        let (f, init) = (self.params.load_formulation, self.clock.initialized);
-        set_wind(&mut self.wind, wind, f, init)
     }
 
     /// Loads the table if the parameter changed since the last load.
@@ -324,23 +333,13 @@ impl Model for SectionModel {
     fn set_real(&mut self, r: u32, v: f64) -> Result<(), ModelError> {
         let name = Self::var_name(r);
         match r {
-            vr::U => {
-                if !(v.is_finite() && v >= 0.0) {
-                    return Err(format!(
-                        "U = {v} is invalid: wind speed must be finite and >= 0 (set psi for the direction)"
-                    )
-                    .into());
-                }
-                self.set_wind(Wind {
-                    speed: v,
-                    ..self.wind
-                })?;
-            }
-            vr::PSI => self.wind.psi = check_finite(name, v)?,
-            vr::PHI => self.set_wind(Wind {
-                phi: check_finite(name, v)?,
-                ..self.wind
-            })?,
+            vr::U..=vr::PHI => set_wind_input(
+                &mut self.wind,
+                (r - vr::U) as usize,
+                v,
+                self.params.load_formulation,
+                self.clock.initialized,
+            )?,
             vr::X_S..=vr::OMEGA_S => {
                 let v = check_finite(name, v)?;
                 match r {

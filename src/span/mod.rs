@@ -14,7 +14,7 @@ use crate::physics::span::{
     EndMotion, SpanParams, SpanSystem, IN_PLANE, MAX_MODES, OUT_OF_PLANE, TWIST,
 };
 use crate::physics::{check_wind, Wind};
-use crate::section::{parse_load_formulation, set_wind, CoefficientTable, SectionModel};
+use crate::section::{parse_load_formulation, set_wind_input, CoefficientTable, SectionModel};
 use crate::solver::{check_rel_tol, Dopri5};
 use variables::{vr, DEFAULT_MAX_STEPS, DEFAULT_REL_TOL, DEFAULT_STATIONS};
 
@@ -319,37 +319,13 @@ impl Model for SpanModel {
         let p = &mut self.params;
         let s = &mut p.section;
         match r {
-            vr::U => {
-                if !(v.is_finite() && v >= 0.0) {
-                    return Err(format!(
-                        "U = {v} is invalid: wind speed must be finite and >= 0 (set psi for the direction)"
-                    )
-                    .into());
-                }
-                let new = Wind {
-                    speed: v,
-                    ..self.wind
-                };
-                set_wind(
-                    &mut self.wind,
-                    new,
-                    s.load_formulation,
-                    self.clock.initialized,
-                )?;
-            }
-            vr::PSI => self.wind.psi = finite(name, v)?,
-            vr::PHI => {
-                let new = Wind {
-                    phi: finite(name, v)?,
-                    ..self.wind
-                };
-                set_wind(
-                    &mut self.wind,
-                    new,
-                    s.load_formulation,
-                    self.clock.initialized,
-                )?;
-            }
+            vr::U..=vr::PHI => set_wind_input(
+                &mut self.wind,
+                (r - vr::U) as usize,
+                v,
+                s.load_formulation,
+                self.clock.initialized,
+            )?,
             vr::X_A..=vr::Z_A => self
                 .ends
                 .set_value((r - vr::X_A) as usize, finite(name, v)?),

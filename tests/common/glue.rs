@@ -7,6 +7,7 @@ use std::sync::Mutex;
 
 use icedsection::fmi2::api;
 use icedsection::fmi2::instance::Instance;
+use icedsection::fmi2::model::{Causality, VarType, Variable};
 use icedsection::fmi2::sys::{
     fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2FMUstate, fmi2Status, fmi2String,
     fmi2Type_fmi2CoSimulation,
@@ -28,6 +29,14 @@ unsafe extern "C" fn keep(
     let log = unsafe { &*(env as *const Mutex<Vec<String>>) };
     let text = unsafe { CStr::from_ptr(message) }.to_string_lossy();
     log.lock().unwrap().push(text.into_owned());
+}
+
+/// The Real parameters and inputs of model `M`.
+pub fn settable_reals<M: Model>() -> impl Iterator<Item = &'static Variable> {
+    M::info()
+        .variables
+        .iter()
+        .filter(|v| v.causality != Causality::Output && v.ty == VarType::Real)
 }
 
 pub struct Glue<M: Model> {
