@@ -202,8 +202,8 @@
     <ScalarVariable name="coefficient_table" valueReference="140" description="Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re]): absolute path or file URI; a relative path is resolved in the FMU&apos;s resources folder; empty = bundled illustrative table" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
-    <ScalarVariable name="rel_tol" valueReference="141" description="Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1e-6"/>
+    <ScalarVariable name="rel_tol" valueReference="141" description="Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one (same range)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1e-6" min="1e-14" max="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="max_steps" valueReference="142" description="Maximum internal integrator steps per communication step (fmi2Discard beyond)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="100000" min="1"/>

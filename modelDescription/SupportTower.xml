@@ -108,8 +108,8 @@
     <ScalarVariable name="vz0" valueReference="115" description="Initial dz/dt" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="rel_tol" valueReference="120" description="Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1e-8"/>
+    <ScalarVariable name="rel_tol" valueReference="120" description="Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one (same range)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1e-8" min="1e-14" max="0.1"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -142,8 +142,8 @@
     <ScalarVariable name="omega_alpha_start" valueReference="133" description="Initial d alpha_c/dt" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="rel_tol" valueReference="140" description="Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="1e-10"/>
+    <ScalarVariable name="rel_tol" valueReference="140" description="Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one (same range)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" start="1e-10" min="1e-14" max="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="standard_atmosphere" valueReference="150" description="Density from the US Standard Atmosphere 1976 at altitude l_c R (seed Fig. 7) instead of rho" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>

@@ -144,15 +144,19 @@ impl Variable {
         Self::new(name, vr, kind, Start::String(start), None, description)
     }
 
-    /// The integrator's relative tolerance parameter `rel_tol` every integrating model has.
+    /// The integrator's relative tolerance parameter `rel_tol` every integrating model has, with
+    /// the range of [`crate::solver::check_tolerance`] as min and max.
     pub const fn rel_tol(vr: u32, start: f64) -> Self {
+        let range = crate::solver::REL_TOL_RANGE;
         Self::parameter(
             "rel_tol",
             vr,
             start,
             "1",
-            "Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one",
+            "Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one (same range)",
         )
+        .with_min(*range.start())
+        .with_max(*range.end())
     }
 
     /// The internal step budget parameter `max_steps`.
