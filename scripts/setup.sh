@@ -53,8 +53,9 @@ done
 
 stamp=.venv/.requirements-installed
 if [ ! -f "$stamp" ] || ! cmp -s requirements-test.txt "$stamp"; then
-  echo "setup: creating Python venv .venv with requirements-test.txt"
-  python3 -m venv .venv
+  echo "setup: installing requirements-test.txt into the Python venv .venv"
+  # An existing venv (possibly a link to another checkout's) is updated, not re-created.
+  [ -x .venv/bin/python ] || python3 -m venv .venv
   .venv/bin/pip install -q --upgrade pip >/dev/null
   .venv/bin/pip install -q -r requirements-test.txt
   cp requirements-test.txt "$stamp"
