@@ -340,7 +340,7 @@
     <ScalarVariable name="q_tw1_0" valueReference="262" description="Initial amplitude of twist mode 1" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="coefficient_table" valueReference="270" description="Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re]): absolute path or file URI; a relative path is resolved in the FMU&apos;s resources folder; empty = bundled illustrative table" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="coefficient_table" valueReference="270" description="Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re][, phi_deg]): absolute path or file URI; a relative path is resolved in the FMU&apos;s resources folder; empty = bundled illustrative table" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <ScalarVariable name="rel_tol" valueReference="271" description="Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed" initial="exact">

@@ -199,7 +199,7 @@
     <ScalarVariable name="omega0" valueReference="135" description="Initial dtheta/dt" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="coefficient_table" valueReference="140" description="Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re]): absolute path or file URI; a relative path is resolved in the FMU&apos;s resources folder; empty = bundled illustrative table" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="coefficient_table" valueReference="140" description="Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re][, phi_deg]): absolute path or file URI; a relative path is resolved in the FMU&apos;s resources folder; empty = bundled illustrative table" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <ScalarVariable name="rel_tol" valueReference="141" description="Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed" initial="exact">

@@ -143,7 +143,7 @@ fn single_dof_damping_and_required_damping_have_the_den_hartog_closed_form() {
         let op = cfg.operating_point(a, 15.0);
         let an = analyse(&p, &t, &op, Criterion::Seed).unwrap();
         assert_eq!(an.reduced.free, vec![1]);
-        let c = t.eval(a.to_radians(), 0.0);
+        let c = t.eval(a.to_radians(), 0.0, std::f64::consts::FRAC_PI_2);
         let cyy = 0.5 * p.air_density * 15.0 * p.diameter * (c.cd + c.dcl_dalpha);
         let zeta_total = p.damping_ratio[1] + cyy / (2.0 * p.mass * w_y);
         assert!((an.least_damping - zeta_total).abs() < 1e-9, "α {a}");

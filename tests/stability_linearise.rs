@@ -162,7 +162,11 @@ fn closed_forms_den_hartog_davenport_and_two_dof_off_diagonals() {
         // α0 = ψ − θ0.
         let theta0 = -f64::to_radians(alpha_deg);
         let d = aero_derivatives(&p, &t, &w, theta0, [0.0; 3]).unwrap();
-        let c = t.eval(f64::to_radians(alpha_deg), d.loads.reynolds);
+        let c = t.eval(
+            f64::to_radians(alpha_deg),
+            d.loads.reynolds,
+            std::f64::consts::FRAC_PI_2,
+        );
         let ca = d.damping();
         let h = 0.5 * p.air_density * w.speed * p.diameter;
         let tol = 1e-12 * h * 10.0;

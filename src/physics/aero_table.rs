@@ -1,19 +1,33 @@
-//! Aerodynamic coefficient tables C_D(α, Re), C_L(α, Re), C_M(α, Re) (seed Eqs. 11–13).
+//! Aerodynamic coefficient tables C_D(α, Re, ϕ), C_L(α, Re, ϕ), C_M(α, Re, ϕ) (seed Eqs. 11–13).
 //!
-//! File format (CSV, `#` starts a comment line, one header line):
+//! File format (CSV, `#` starts a comment line, one header line, an optional UTF-8 byte-order
+//! mark before it):
 //!
 //! ```text
 //! # provenance ...
-//! alpha_deg, CD, CL, CM            (optionally a `Re` column anywhere)
+//! alpha_deg, CD, CL, CM            (optionally `Re` and/or `phi_deg` columns anywhere)
 //! 0.0, 1.10, 0.00, 0.000
 //! ...
 //! ```
 //!
 //! Angles are in degrees and must cover a full turn (a closing row at first + 360° is accepted when
 //! it repeats the first row). With a `Re` column, the rows of each Reynolds number form one full-turn
-//! block. Galloping depends on dC/dα, so each coefficient is interpolated in α with a periodic cubic
-//! spline (C²), and between Reynolds-number blocks linearly in ln Re (clamped outside the range).
+//! block; with a `phi_deg` column (cable–wind angle ϕ, 0°–180°, 90° = wind normal to the cable)
+//! the rows of each ϕ form one block, which may itself consist of Re blocks (every combination of
+//! the two columns is allowed; each (ϕ, Re) pair is one contiguous full-turn block, and each ϕ
+//! block may have its own set of Reynolds numbers). Galloping depends on dC/dα, so each
+//! coefficient is interpolated in α with a periodic cubic spline (C²), between Reynolds-number
+//! blocks linearly in ln Re and between ϕ blocks linearly in ϕ (both clamped outside the range).
+//!
+//! Rules that keep every evaluation finite (checked at parse time, the error names file, line and
+//! rule): |alpha_deg| ≤ [`MAX_ALPHA_DEG`]; consecutive knots, including the wrap from the last
+//! back to the first + 360°, at least [`MIN_KNOT_SPACING`] rad apart *after* conversion to radians
+//! (so the spline's divided differences (C_{i+1} − C_i)/h stay bounded); |C| ≤ [`MAX_COEFFICIENT`]
+//! (with the bounded spacing, the spline's values, slopes and the loads q·D·C stay finite);
+//! adjacent Reynolds numbers at least a factor 1 + [`MIN_RE_RATIO`] apart (so ln Re steps are
+//! resolved). The parser runs in time linear in the file size (a hash map finds earlier blocks).
 
+use std::collections::HashMap;
 use std::f64::consts::TAU;
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -165,6 +179,17 @@ fn solve_tridiagonal(sub: &[f64], diag: &[f64], sup: &[f64], rhs: &[f64]) -> Vec
     x
 }
 
+/// Smallest allowed distance between consecutive angle knots, in radians (≈ 5.7e-5°): far above
+/// the spacing of doubles near 2π (≈ 8.9e-16), so knots never coincide after conversion to
+/// radians and the spline's slopes are bounded by 2·[`MAX_COEFFICIENT`] / MIN_KNOT_SPACING.
+pub const MIN_KNOT_SPACING: f64 = 1e-6;
+/// Largest allowed |C_D|, |C_L|, |C_M| (measured coefficients are O(1)).
+pub const MAX_COEFFICIENT: f64 = 1e3;
+/// Largest allowed |alpha_deg|.
+pub const MAX_ALPHA_DEG: f64 = 720.0;
+/// Adjacent Reynolds numbers of a ϕ block must satisfy Re_{k+1} ≥ (1 + MIN_RE_RATIO) Re_k.
+pub const MIN_RE_RATIO: f64 = 1e-6;
+
 /// The three coefficient curves at one Reynolds number.
 #[derive(Debug, Clone, PartialEq)]
 struct CoeffCurves {
@@ -184,12 +209,58 @@ impl CoeffCurves {
     }
 }
 
+/// The curves at one cable–wind angle ϕ: one or more Reynolds-number blocks.
+#[derive(Debug, Clone, PartialEq)]
+struct PhiBlock {
+    /// ϕ [rad] (NaN without a ϕ axis).
+    phi: f64,
+    /// Sorted by Reynolds number; a single entry (Re = NaN) without a Re axis.
+    curves: Vec<CoeffCurves>,
+}
+
+impl PhiBlock {
+    /// Values and α-slopes at (α, Re), and dC/dRe.
+    fn eval(&self, alpha: f64, re: f64) -> ([(f64, f64); 3], [f64; 3]) {
+        let n = self.curves.len();
+        if n == 1 {
+            return (self.curves[0].eval(alpha), [0.0; 3]);
+        }
+        let ln_re = re.max(f64::MIN_POSITIVE).ln();
+        let first = &self.curves[0];
+        let last = &self.curves[n - 1];
+        if ln_re <= first.reynolds.ln() {
+            return (first.eval(alpha), [0.0; 3]);
+        }
+        if ln_re >= last.reynolds.ln() {
+            return (last.eval(alpha), [0.0; 3]);
+        }
+        let k = self.curves.partition_point(|c| c.reynolds.ln() <= ln_re) - 1;
+        let (lo, hi) = (&self.curves[k], &self.curves[k + 1]);
+        let (l0, l1) = (lo.reynolds.ln(), hi.reynolds.ln());
+        let w = (ln_re - l0) / (l1 - l0);
+        let (a, b) = (lo.eval(alpha), hi.eval(alpha));
+        // dC/dRe = dC/dlnRe / Re
+        let d_re = std::array::from_fn(|i| (b[i].0 - a[i].0) / (l1 - l0) / re);
+        (mix(a, b, w), d_re)
+    }
+}
+
+/// (1 − w)·a + w·b for values and slopes.
+fn mix(a: [(f64, f64); 3], b: [(f64, f64); 3], w: f64) -> [(f64, f64); 3] {
+    std::array::from_fn(|i| {
+        (
+            (1.0 - w) * a[i].0 + w * b[i].0,
+            (1.0 - w) * a[i].1 + w * b[i].1,
+        )
+    })
+}
+
 /// A parsed coefficient table.
 #[derive(Debug, Clone, PartialEq)]
 pub struct AeroTable {
     source: PathBuf,
-    /// Sorted by Reynolds number; a single entry (Re = NaN) without a Re axis.
-    curves: Vec<CoeffCurves>,
+    /// Sorted by ϕ; a single entry (ϕ = NaN) without a ϕ axis.
+    blocks: Vec<PhiBlock>,
 }
 
 /// One data row as read from the file.
@@ -197,7 +268,31 @@ struct Row {
     line: usize,
     alpha_deg: f64,
     reynolds: f64,
+    /// ϕ [rad], NaN without a `phi_deg` column.
+    phi: f64,
     c: [f64; 3],
+}
+
+/// Column indices from the header.
+#[derive(Clone, Copy)]
+struct Columns {
+    /// alpha, CD, CL, CM.
+    main: [usize; 4],
+    re: Option<usize>,
+    phi: Option<usize>,
+    width: usize,
+}
+
+/// A block key: the bits of (ϕ, Re), NaN for a missing axis (one canonical NaN), −0 as +0.
+fn block_key(phi: f64, re: f64) -> (u64, u64) {
+    let bits = |v: f64| {
+        if v.is_nan() {
+            f64::NAN.to_bits()
+        } else {
+            (v + 0.0).to_bits()
+        }
+    };
+    (bits(phi), bits(re))
 }
 
 impl AeroTable {
@@ -218,7 +313,8 @@ impl AeroTable {
             line,
             message,
         };
-        let mut header: Option<(usize, [usize; 4], Option<usize>, usize)> = None;
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
+        let mut header: Option<(usize, Columns)> = None;
         let mut rows: Vec<Row> = Vec::new();
         for (idx, raw) in text.lines().enumerate() {
             let line_no = idx + 1;
@@ -229,53 +325,16 @@ impl AeroTable {
             let fields: Vec<&str> = line.split(',').map(str::trim).collect();
             match header {
                 None => {
-                    let (cols, re_col) =
-                        parse_header(&fields).map_err(|m| err(Some(line_no), m))?;
-                    header = Some((line_no, cols, re_col, fields.len()));
+                    let cols = parse_header(&fields).map_err(|m| err(Some(line_no), m))?;
+                    header = Some((line_no, cols));
                 }
-                Some((_, cols, re_col, width)) => {
-                    if fields.len() != width {
-                        return Err(err(
-                            Some(line_no),
-                            format!("expected {width} fields, found {}", fields.len()),
-                        ));
-                    }
-                    let num = |col: usize| -> Result<f64, TableError> {
-                        let v: f64 = fields[col].parse().map_err(|_| {
-                            err(Some(line_no), format!("'{}' is not a number", fields[col]))
-                        })?;
-                        if v.is_finite() {
-                            Ok(v)
-                        } else {
-                            Err(err(
-                                Some(line_no),
-                                format!("'{}' is not finite", fields[col]),
-                            ))
-                        }
-                    };
-                    let reynolds = match re_col {
-                        Some(c) => {
-                            let re = num(c)?;
-                            if re <= 0.0 {
-                                return Err(err(
-                                    Some(line_no),
-                                    format!("Reynolds number {re} must be positive"),
-                                ));
-                            }
-                            re
-                        }
-                        None => f64::NAN,
-                    };
-                    rows.push(Row {
-                        line: line_no,
-                        alpha_deg: num(cols[0])?,
-                        reynolds,
-                        c: [num(cols[1])?, num(cols[2])?, num(cols[3])?],
-                    });
+                Some((_, cols)) => {
+                    rows.push(parse_row(&fields, &cols).map_err(|m| err(Some(line_no), m))?);
+                    rows.last_mut().expect("pushed").line = line_no;
                 }
             }
         }
-        let Some((header_line, _, re_col, _)) = header else {
+        let Some((header_line, cols)) = header else {
             return Err(err(None, "no header line (alpha_deg, CD, CL, CM)".into()));
         };
         if rows.is_empty() {
@@ -285,19 +344,21 @@ impl AeroTable {
             ));
         }
 
-        // Group into blocks of equal Re, in file order; blocks must not interleave.
+        // Group into blocks of equal (ϕ, Re), in file order; blocks must not interleave. The map
+        // from a block's key to its first line keeps this linear in the number of rows.
         let mut blocks: Vec<Vec<Row>> = Vec::new();
+        let mut started: HashMap<(u64, u64), usize> = HashMap::new();
         for row in rows {
+            let key = block_key(row.phi, row.reynolds);
             match blocks.last_mut() {
-                Some(b) if same_re(b[0].reynolds, row.reynolds) => b.push(row),
+                Some(b) if block_key(b[0].phi, b[0].reynolds) == key => b.push(row),
                 _ => {
-                    if let Some(prev) = blocks.iter().find(|b| same_re(b[0].reynolds, row.reynolds))
-                    {
+                    if let Some(first_line) = started.insert(key, row.line) {
                         return Err(err(
                             Some(row.line),
                             format!(
-                                "rows for Re = {} must be contiguous (block started on line {})",
-                                row.reynolds, prev[0].line
+                                "rows for {} must be contiguous (block started on line {first_line})",
+                                block_name(&cols, row.phi, row.reynolds)
                             ),
                         ));
                     }
@@ -305,16 +366,46 @@ impl AeroTable {
                 }
             }
         }
+        // (ϕ, Re, first line, curves), sorted by ϕ then Re.
         let mut curves = blocks
             .into_iter()
-            .map(|b| build_curves(b, &err))
+            .map(|b| {
+                let (phi, line) = (b[0].phi, b[0].line);
+                build_curves(b, &err).map(|c| (phi, line, c))
+            })
             .collect::<Result<Vec<_>, _>>()?;
-        if re_col.is_some() {
-            curves.sort_by(|a, b| a.reynolds.total_cmp(&b.reynolds));
+        curves.sort_by(|a, b| {
+            a.0.total_cmp(&b.0)
+                .then(a.2.reynolds.total_cmp(&b.2.reynolds))
+        });
+        let mut phi_blocks: Vec<PhiBlock> = Vec::new();
+        let mut last_line = 0;
+        for (phi, line, c) in curves {
+            match phi_blocks.last_mut() {
+                Some(b) if block_key(b.phi, 0.0) == block_key(phi, 0.0) => {
+                    let prev = b.curves.last().expect("non-empty").reynolds;
+                    if c.reynolds < prev * (1.0 + MIN_RE_RATIO) {
+                        return Err(err(
+                            Some(line.max(last_line)),
+                            format!(
+                                "Reynolds numbers {prev} and {} are closer than a factor 1 + \
+                                 {MIN_RE_RATIO}",
+                                c.reynolds
+                            ),
+                        ));
+                    }
+                    b.curves.push(c);
+                }
+                _ => phi_blocks.push(PhiBlock {
+                    phi,
+                    curves: vec![c],
+                }),
+            }
+            last_line = line;
         }
         Ok(Self {
             source: source.to_path_buf(),
-            curves,
+            blocks: phi_blocks,
         })
     }
 
@@ -325,44 +416,38 @@ impl AeroTable {
 
     /// True when the table has a Reynolds-number axis with more than one block.
     pub fn has_reynolds_axis(&self) -> bool {
-        self.curves.len() > 1
+        self.blocks.iter().any(|b| b.curves.len() > 1)
     }
 
-    /// Coefficients at angle of attack α [rad] and Reynolds number `re`.
-    pub fn eval(&self, alpha: f64, re: f64) -> CoeffSample {
-        let n = self.curves.len();
-        if n == 1 {
-            return sample(self.curves[0].eval(alpha), [0.0; 3]);
+    /// True when the table has a cable–wind-angle axis with more than one block.
+    pub fn has_phi_axis(&self) -> bool {
+        self.blocks.len() > 1
+    }
+
+    /// Coefficients at angle of attack α [rad], Reynolds number `re` and cable–wind angle ϕ [rad]
+    /// (ϕ is ignored by a table without a `phi_deg` axis).
+    pub fn eval(&self, alpha: f64, re: f64, phi: f64) -> CoeffSample {
+        let n = self.blocks.len();
+        let (first, last) = (&self.blocks[0], &self.blocks[n - 1]);
+        if n == 1 || phi.is_nan() || phi <= first.phi {
+            return sample(first.eval(alpha, re));
         }
-        let ln_re = re.max(f64::MIN_POSITIVE).ln();
-        let first = &self.curves[0];
-        let last = &self.curves[n - 1];
-        if ln_re <= first.reynolds.ln() {
-            return sample(first.eval(alpha), [0.0; 3]);
+        if phi >= last.phi {
+            return sample(last.eval(alpha, re));
         }
-        if ln_re >= last.reynolds.ln() {
-            return sample(last.eval(alpha), [0.0; 3]);
-        }
-        let k = self.curves.partition_point(|c| c.reynolds.ln() <= ln_re) - 1;
-        let (lo, hi) = (&self.curves[k], &self.curves[k + 1]);
-        let (l0, l1) = (lo.reynolds.ln(), hi.reynolds.ln());
-        let w = (ln_re - l0) / (l1 - l0);
-        let (a, b) = (lo.eval(alpha), hi.eval(alpha));
-        let mut mixed = [(0.0, 0.0); 3];
-        let mut d_re = [0.0; 3];
-        for i in 0..3 {
-            mixed[i] = (
-                (1.0 - w) * a[i].0 + w * b[i].0,
-                (1.0 - w) * a[i].1 + w * b[i].1,
-            );
-            // dC/dRe = dC/dlnRe / Re
-            d_re[i] = (b[i].0 - a[i].0) / (l1 - l0) / re;
-        }
-        sample(mixed, d_re)
+        let k = self.blocks.partition_point(|b| b.phi <= phi) - 1;
+        let (lo, hi) = (&self.blocks[k], &self.blocks[k + 1]);
+        let w = (phi - lo.phi) / (hi.phi - lo.phi);
+        let (a, da) = lo.eval(alpha, re);
+        let (b, db) = hi.eval(alpha, re);
+        sample((
+            mix(a, b, w),
+            std::array::from_fn(|i| (1.0 - w) * da[i] + w * db[i]),
+        ))
     }
 }
 
-fn sample(c: [(f64, f64); 3], d_re: [f64; 3]) -> CoeffSample {
+fn sample((c, d_re): ([(f64, f64); 3], [f64; 3])) -> CoeffSample {
     CoeffSample {
         cd: c[0].0,
         cl: c[1].0,
@@ -376,12 +461,17 @@ fn sample(c: [(f64, f64); 3], d_re: [f64; 3]) -> CoeffSample {
     }
 }
 
-fn same_re(a: f64, b: f64) -> bool {
-    (a.is_nan() && b.is_nan()) || a == b
+/// "Re = …", "phi_deg = …" or both, for messages.
+fn block_name(cols: &Columns, phi: f64, re: f64) -> String {
+    match (cols.phi, cols.re) {
+        (Some(_), Some(_)) => format!("phi_deg = {}, Re = {re}", phi.to_degrees()),
+        (Some(_), None) => format!("phi_deg = {}", phi.to_degrees()),
+        _ => format!("Re = {re}"),
+    }
 }
 
-/// Header → ([alpha, CD, CL, CM] column indices, optional Re column index).
-fn parse_header(fields: &[&str]) -> Result<([usize; 4], Option<usize>), String> {
+/// Header → column indices.
+fn parse_header(fields: &[&str]) -> Result<Columns, String> {
     let find = |names: &[&str]| {
         fields
             .iter()
@@ -392,18 +482,83 @@ fn parse_header(fields: &[&str]) -> Result<([usize; 4], Option<usize>), String> 
             format!(
                 "header must name columns alpha_deg, CD, CL, CM (missing '{}'); found '{}'",
                 names[0],
-                fields.join(",")
+                fields.join(",").escape_debug()
             )
         })
     };
-    let cols = [
-        need(&["alpha_deg", "alpha"])?,
-        need(&["CD", "C_D"])?,
-        need(&["CL", "C_L"])?,
-        need(&["CM", "C_M"])?,
-    ];
-    let re = find(&["Re", "Reynolds"]);
-    Ok((cols, re))
+    Ok(Columns {
+        main: [
+            need(&["alpha_deg", "alpha"])?,
+            need(&["CD", "C_D"])?,
+            need(&["CL", "C_L"])?,
+            need(&["CM", "C_M"])?,
+        ],
+        re: find(&["Re", "Reynolds"]),
+        phi: find(&["phi_deg", "phi"]),
+        width: fields.len(),
+    })
+}
+
+/// One data row (its `line` is set by the caller); errors are messages without the location.
+fn parse_row(fields: &[&str], cols: &Columns) -> Result<Row, String> {
+    if fields.len() != cols.width {
+        return Err(format!(
+            "expected {} fields, found {}",
+            cols.width,
+            fields.len()
+        ));
+    }
+    let num = |col: usize| -> Result<f64, String> {
+        let text = fields[col];
+        let v: f64 = text
+            .parse()
+            .map_err(|_| format!("'{}' is not a number", text.escape_debug()))?;
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(format!("'{text}' is not finite"))
+        }
+    };
+    let bounded = |col: usize, name: &str, max: f64| -> Result<f64, String> {
+        let v = num(col)?;
+        if v.abs() <= max {
+            Ok(v)
+        } else {
+            Err(format!("{name} = {v} exceeds the bound |{name}| <= {max}"))
+        }
+    };
+    let reynolds = match cols.re {
+        Some(c) => {
+            let re = num(c)?;
+            if re <= 0.0 {
+                return Err(format!("Reynolds number {re} must be positive"));
+            }
+            re
+        }
+        None => f64::NAN,
+    };
+    let phi = match cols.phi {
+        Some(c) => {
+            let phi = num(c)?;
+            if !(0.0..=180.0).contains(&phi) {
+                return Err(format!("phi_deg = {phi} must lie in [0, 180]"));
+            }
+            phi.to_radians()
+        }
+        None => f64::NAN,
+    };
+    let [a, cd, cl, cm] = cols.main;
+    Ok(Row {
+        line: 0,
+        alpha_deg: bounded(a, "alpha_deg", MAX_ALPHA_DEG)?,
+        reynolds,
+        phi,
+        c: [
+            bounded(cd, "CD", MAX_COEFFICIENT)?,
+            bounded(cl, "CL", MAX_COEFFICIENT)?,
+            bounded(cm, "CM", MAX_COEFFICIENT)?,
+        ],
+    })
 }
 
 fn build_curves(
@@ -474,6 +629,25 @@ fn build_curves(
         ));
     }
     let knots: Vec<f64> = rows.iter().map(|r| r.alpha_deg.to_radians()).collect();
+    let n = knots.len();
+    for i in 0..n {
+        let (h, line) = if i + 1 < n {
+            (knots[i + 1] - knots[i], rows[i + 1].line)
+        } else {
+            (knots[0] + TAU - knots[n - 1], rows[n - 1].line)
+        };
+        if h < MIN_KNOT_SPACING {
+            return Err(err(
+                Some(line),
+                format!(
+                    "alpha_deg knots {}° and {}° are {h:e} rad apart in radians, less than the \
+                     minimum knot spacing {MIN_KNOT_SPACING:e} rad",
+                    rows[i].alpha_deg,
+                    rows[(i + 1) % n].alpha_deg
+                ),
+            ));
+        }
+    }
     let column = |k: usize| rows.iter().map(|r| r.c[k]).collect::<Vec<_>>();
     Ok(CoeffCurves {
         reynolds: rows[0].reynolds,
@@ -486,6 +660,7 @@ fn build_curves(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::FRAC_PI_2;
 
     fn table_text(n: usize, f: impl Fn(f64) -> [f64; 3]) -> String {
         let mut s = String::from("# test table\nalpha_deg,CD,CL,CM\n");
@@ -505,7 +680,7 @@ mod tests {
         let t = AeroTable::parse(&text, Path::new("mem.csv")).unwrap();
         for k in 0..1000 {
             let a = -7.0 + 14.0 * k as f64 / 1000.0; // also outside [0, 2π)
-            let s = t.eval(a, 1e5);
+            let s = t.eval(a, 1e5, FRAC_PI_2);
             assert!((s.cd - (1.0 + 0.3 * a.cos())).abs() < 2e-5, "cd at {a}");
             assert!((s.cl - 0.5 * (2.0 * a).sin()).abs() < 2e-5, "cl at {a}");
             assert!((s.dcl_dalpha - (2.0 * a).cos()).abs() < 2e-3, "dcl at {a}");
@@ -599,12 +774,258 @@ mod tests {
         }
         let t = AeroTable::parse(&text, Path::new("re.csv")).unwrap();
         assert!(t.has_reynolds_axis());
-        let mid = t.eval(0.3, 10f64.powf(4.5));
+        let mid = t.eval(0.3, 10f64.powf(4.5), FRAC_PI_2);
         assert!((mid.cd - 1.5).abs() < 1e-12);
         let expected_slope = 1.0 / (10f64.ln()) / 10f64.powf(4.5);
         assert!((mid.dcd_dre - expected_slope).abs() < 1e-12 * expected_slope.abs() + 1e-18);
-        assert_eq!(t.eval(0.3, 1e3).cd, 1.0);
-        assert_eq!(t.eval(0.3, 1e6).cd, 2.0);
-        assert_eq!(t.eval(0.3, 1e6).dcd_dre, 0.0);
+        assert_eq!(t.eval(0.3, 1e3, FRAC_PI_2).cd, 1.0);
+        assert_eq!(t.eval(0.3, 1e6, FRAC_PI_2).cd, 2.0);
+        assert_eq!(t.eval(0.3, 1e6, FRAC_PI_2).dcd_dre, 0.0);
+    }
+
+    #[test]
+    fn byte_order_mark_before_the_header_is_accepted() {
+        let text = table_text(8, |_| [1.0, 0.2, 0.0]);
+        let with_bom = format!("\u{feff}{text}");
+        let a = AeroTable::parse(&text, Path::new("a.csv")).unwrap();
+        let b = AeroTable::parse(&with_bom, Path::new("a.csv")).unwrap();
+        assert_eq!(a.eval(0.3, 1e4, 1.0), b.eval(0.3, 1e4, 1.0));
+        // Without a header after the mark, the message shows the mark escaped, not invisibly.
+        let e = AeroTable::parse("\u{feff}\u{feff}alpha_deg,CD,CL,CM\n", Path::new("a.csv"))
+            .unwrap_err();
+        assert!(e.message.contains("\\u{feff}"), "{e}");
+    }
+
+    #[test]
+    fn knots_that_collapse_in_radians_are_rejected_with_the_rule() {
+        // 0° and 4.9e-324° differ in degrees but not in radians.
+        let mut text = String::from("alpha_deg,CD,CL,CM\n0,1,0,0\n4.9e-324,1,0.1,0\n");
+        for a in [90, 180, 270] {
+            text.push_str(&format!("{a},1,0,0\n"));
+        }
+        let e = AeroTable::parse(&text, Path::new("k.csv")).unwrap_err();
+        assert_eq!(e.line, Some(3), "{e}");
+        assert!(e.message.contains("minimum knot spacing"), "{e}");
+        assert!(e.to_string().starts_with("k.csv:3:"), "{e}");
+        // 1e-13° apart.
+        let text =
+            "alpha_deg,CD,CL,CM\n0,1,0,0\n90,1,0,0\n90.0000000000001,1,0,0\n180,1,0,0\n270,1,0,0\n";
+        let e = AeroTable::parse(text, Path::new("k.csv")).unwrap_err();
+        assert_eq!(e.line, Some(4), "{e}");
+        assert!(e.message.contains("minimum knot spacing"), "{e}");
+        // Just above the minimum spacing is accepted and stays finite.
+        let d = (2.0 * MIN_KNOT_SPACING).to_degrees();
+        let text =
+            format!("alpha_deg,CD,CL,CM\n0,1,0,0\n{d},1,5,0\n90,1,0,0\n180,1,0,0\n270,1,0,0\n");
+        let t = AeroTable::parse(&text, Path::new("k.csv")).unwrap();
+        let s = t.eval(0.5 * MIN_KNOT_SPACING, 1e4, FRAC_PI_2);
+        assert!(s.cl.is_finite() && s.dcl_dalpha.is_finite());
+    }
+
+    #[test]
+    fn huge_coefficients_and_angles_are_rejected_with_the_bound() {
+        for (field, text) in [
+            ("CD", "alpha_deg,CD,CL,CM\n0,1e300,0,0\n"),
+            ("CL", "alpha_deg,CD,CL,CM\n0,1,-1.7e308,0\n"),
+            ("CM", "alpha_deg,CD,CL,CM\n0,1,0,1001\n"),
+            ("alpha_deg", "alpha_deg,CD,CL,CM\n1e300,1,0,0\n"),
+        ] {
+            let e = AeroTable::parse(text, Path::new("h.csv")).unwrap_err();
+            assert_eq!(e.line, Some(2), "{e}");
+            assert!(e.message.contains(&format!("|{field}| <=")), "{e}");
+        }
+        let text = table_text(8, |_| [MAX_COEFFICIENT, -MAX_COEFFICIENT, 0.0]);
+        assert!(AeroTable::parse(&text, Path::new("h.csv")).is_ok());
+    }
+
+    #[test]
+    fn interleaved_blocks_are_rejected_naming_the_first_line() {
+        let mut text = String::from("Re,alpha_deg,CD,CL,CM\n");
+        for (re, a0) in [(1e4, 0), (1e5, 0), (1e4, 200)] {
+            for i in 0..4 {
+                text.push_str(&format!("{re},{},1,0,0\n", a0 + 45 * i));
+            }
+        }
+        let e = AeroTable::parse(&text, Path::new("i.csv")).unwrap_err();
+        assert_eq!(e.line, Some(10), "{e}");
+        assert!(e
+            .message
+            .contains("Re = 10000 must be contiguous (block started on line 2)"));
+        let e = AeroTable::parse(
+            "Re,alpha_deg,CD,CL,CM\n1e5,0,1,0,0\n1e5,90,1,0,0\n1e5,180,1,0,0\n1e5,270,1,0,0\n\
+             100000.00000000001,0,1,0,0\n100000.00000000001,90,1,0,0\n\
+             100000.00000000001,180,1,0,0\n100000.00000000001,270,1,0,0\n",
+            Path::new("i.csv"),
+        )
+        .unwrap_err();
+        assert_eq!(e.line, Some(6), "{e}");
+        assert!(e.message.contains("closer than a factor"), "{e}");
+    }
+
+    /// Rows of a full-turn block at (ϕ, Re) with C_D = cd, C_L = cl·sin α.
+    fn block(phi_deg: f64, re: f64, cd: f64, cl: f64) -> String {
+        (0..8)
+            .map(|i| {
+                let a = 45.0 * i as f64;
+                format!("{phi_deg},{re},{a},{cd},{},0\n", cl * a.to_radians().sin())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn phi_axis_interpolates_linearly_in_phi_each_block_in_re_and_clamps() {
+        // ϕ = 30°: one Re block; ϕ = 90°: two Re blocks (interpolated in ln Re).
+        let text = format!(
+            "phi_deg,Re,alpha_deg,CD,CL,CM\n{}{}{}",
+            block(90.0, 1e4, 1.0, 1.0),
+            block(30.0, 5e4, 3.0, 2.0),
+            block(90.0, 1e6, 2.0, 1.0),
+        );
+        let t = AeroTable::parse(&text, Path::new("phi.csv")).unwrap();
+        assert!(t.has_phi_axis() && t.has_reynolds_axis());
+        let at = |phi_deg: f64, re: f64| t.eval(0.0, re, f64::to_radians(phi_deg));
+        // At ϕ = 90°, Re = 1e5: halfway in ln Re → 1.5; at ϕ = 30° no Re dependence → 3.
+        assert!((at(90.0, 1e5).cd - 1.5).abs() < 1e-12);
+        assert!((at(30.0, 1e5).cd - 3.0).abs() < 1e-12);
+        // ϕ = 60°: halfway → 2.25, dC_D/dRe half of the 90° block's.
+        let s = at(60.0, 1e5);
+        assert!((s.cd - 2.25).abs() < 1e-12, "{}", s.cd);
+        let d90 = 1.0 / 100f64.ln() / 1e5;
+        assert!((s.dcd_dre - 0.5 * d90).abs() < 1e-12 * d90);
+        // dC_L/dα at α = 0: the spline's slope of C_L = cl sin α, mixed by the same weight.
+        let (s30, s90) = (at(30.0, 1e5).dcl_dalpha, at(90.0, 1e5).dcl_dalpha);
+        assert!((s.dcl_dalpha - 0.5 * (s30 + s90)).abs() < 1e-12);
+        // Clamped outside [30°, 90°].
+        assert_eq!(at(10.0, 1e5), at(30.0, 1e5));
+        assert_eq!(at(150.0, 1e5), at(90.0, 1e5));
+        // A table without ϕ axis ignores ϕ.
+        let plain =
+            AeroTable::parse(&table_text(8, |_| [1.0, 0.0, 0.0]), Path::new("p.csv")).unwrap();
+        assert!(!plain.has_phi_axis());
+        assert_eq!(plain.eval(0.3, 1e5, 0.1), plain.eval(0.3, 1e5, FRAC_PI_2));
+    }
+
+    #[test]
+    fn phi_out_of_range_and_interleaved_phi_blocks_are_rejected() {
+        let e = AeroTable::parse(
+            "phi_deg,alpha_deg,CD,CL,CM\n181,0,1,0,0\n",
+            Path::new("phi.csv"),
+        )
+        .unwrap_err();
+        assert!(
+            e.message.contains("phi_deg = 181 must lie in [0, 180]"),
+            "{e}"
+        );
+        let text = format!(
+            "phi_deg,Re,alpha_deg,CD,CL,CM\n{}{}{}",
+            block(90.0, 1e4, 1.0, 1.0),
+            block(30.0, 1e4, 3.0, 2.0),
+            block(90.0, 1e4, 2.0, 1.0),
+        );
+        let e = AeroTable::parse(&text, Path::new("phi.csv")).unwrap_err();
+        assert_eq!(e.line, Some(18), "{e}");
+        assert!(
+            e.message
+                .contains("phi_deg = 90, Re = 10000 must be contiguous"),
+            "{e}"
+        );
+    }
+}
+
+/// Property-based tests of the parser: valid tables interpolate their knots; mutated ones never
+/// panic and either parse to a table with finite evaluations or fail naming the file.
+#[cfg(test)]
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// A valid table: `blocks` of (ϕ, Re) with `n` knots at random increasing angles.
+    fn valid_table() -> impl Strategy<Value = (String, Vec<(f64, f64, f64, f64)>)> {
+        let knots = prop::collection::vec((0.2f64..1.0, -3.0f64..3.0, -3.0f64..3.0), 4..24);
+        (
+            -180.0f64..180.0,
+            prop::collection::vec(knots, 1..4),
+            any::<bool>(),
+        )
+            .prop_map(|(start, blocks, with_phi)| {
+                let mut text = String::from("\u{feff}# generated\nphi_deg,Re,alpha_deg,CD,CL,CM\n");
+                let mut knots_out = Vec::new();
+                for (b, rows) in blocks.iter().enumerate() {
+                    let (phi, re) = if with_phi {
+                        (30.0 * (b + 1) as f64, 1e5)
+                    } else {
+                        (90.0, 1e4 * 10f64.powi(b as i32))
+                    };
+                    let total: f64 = rows.iter().map(|r| r.0).sum();
+                    let mut a = start;
+                    for (w, cd, cl) in rows {
+                        text.push_str(&format!("{phi},{re},{a},{cd},{cl},0.01\n"));
+                        knots_out.push((phi, re, a, *cd));
+                        a += 360.0 * w / total;
+                    }
+                }
+                (text, knots_out)
+            })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 200, ..ProptestConfig::default() })]
+
+        #[test]
+        fn valid_tables_parse_and_interpolate_their_knots((text, knots) in valid_table()) {
+            match AeroTable::parse(&text, Path::new("gen.csv")) {
+                Ok(t) => {
+                    for (phi, re, a, cd) in knots {
+                        let s = t.eval(a.to_radians(), re, phi.to_radians());
+                        prop_assert!((s.cd - cd).abs() < 1e-9, "C_D({a}) = {} != {cd}", s.cd);
+                        prop_assert!((s.cm - 0.01).abs() < 1e-9);
+                    }
+                }
+                // The random spacing may leave a wrap gap over 1.5 × the largest spacing.
+                Err(e) => prop_assert!(e.message.contains("cover a full turn"), "{}", e),
+            }
+        }
+
+        #[test]
+        fn mutated_tables_never_panic_and_evaluate_finitely_or_name_the_file(
+            (text, _) in valid_table(),
+            mutations in prop::collection::vec((0usize..7, any::<prop::sample::Index>(), any::<u8>()), 1..4),
+            probes in prop::collection::vec((-10.0f64..10.0, 0.0f64..1e7, -1.0f64..4.0), 8),
+        ) {
+            let mut bytes = text.into_bytes();
+            for (kind, at, byte) in mutations {
+                let i = at.index(bytes.len().max(1)).min(bytes.len().saturating_sub(1));
+                let insert = |bytes: &mut Vec<u8>, s: &str| {
+                    bytes.splice(i..i, s.bytes());
+                };
+                match kind {
+                    0 => bytes[i] ^= byte,
+                    1 => bytes.truncate(i),
+                    2 => insert(&mut bytes, "1e308"),
+                    3 => insert(&mut bytes, "NaN"),
+                    4 => insert(&mut bytes, "4.9e-324"),
+                    5 => {
+                        // Duplicate the line containing i (a duplicate knot).
+                        let s = bytes[..i].iter().rposition(|&b| b == b'\n').map_or(0, |p| p + 1);
+                        let e = bytes[i..].iter().position(|&b| b == b'\n').map_or(bytes.len(), |p| i + p + 1);
+                        let line = bytes[s..e].to_vec();
+                        bytes.splice(s..s, line);
+                    }
+                    _ => insert(&mut bytes, "-0.0000000000001"),
+                }
+            }
+            let text = String::from_utf8_lossy(&bytes);
+            match AeroTable::parse(&text, Path::new("mutated.csv")) {
+                Ok(t) => {
+                    for (a, re, phi) in &probes {
+                        let s = t.eval(*a, *re, *phi);
+                        let all = [s.cd, s.cl, s.cm, s.dcd_dalpha, s.dcl_dalpha, s.dcm_dalpha,
+                                   s.dcd_dre, s.dcl_dre, s.dcm_dre];
+                        prop_assert!(all.iter().all(|v| v.is_finite()), "{s:?} at {a}, {re}, {phi}");
+                    }
+                }
+                Err(e) => prop_assert!(e.to_string().starts_with("mutated.csv"), "{}", e),
+            }
+        }
     }
 }

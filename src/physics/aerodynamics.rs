@@ -86,7 +86,7 @@ pub fn aero_loads(
     let flow = relative_flow(p, wind, velocity);
     let alpha = wind.psi + flow.beta - theta;
     let reynolds = flow.u_rel * p.diameter / p.kinematic_viscosity;
-    let c = table.eval(alpha, reynolds);
+    let c = table.eval(alpha, reynolds, wind.phi);
     let q = 0.5 * p.air_density * flow.u_rel * flow.u_rel * p.diameter;
     // In-plane relative wind direction ψ + β: drag along it, lift 90° counter-clockwise.
     let (s, co) = (wind.psi + flow.beta).sin_cos();

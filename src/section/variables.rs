@@ -90,7 +90,7 @@ type V = Variable;
 /// The `coefficient_table` parameter of every model with quasi-steady loads (section, span).
 pub const fn coefficient_table_parameter(vr: u32) -> Variable {
     V::string_parameter("coefficient_table", vr, "",
-        "Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re]): absolute path or file URI; a relative path is resolved in the FMU's resources folder; empty = bundled illustrative table")
+        "Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re][, phi_deg]): absolute path or file URI; a relative path is resolved in the FMU's resources folder; empty = bundled illustrative table")
 }
 
 pub static VARIABLES: &[Variable] = &[

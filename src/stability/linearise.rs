@@ -22,8 +22,8 @@
 //! and similarly for F_y and M. The aerodynamic damping matrix is C_a = −∂F/∂v at rest
 //! (seed Eq. 15); the θ̇ column enters through the reference point (R_δ, δ). The only position
 //! the loads depend on is θ, through α (∂α/∂θ = −1), which gives the aerodynamic stiffness
-//! K_a = −∂F/∂q used by the extended criterion. The coefficient tables of this crate have no
-//! cable–wind-angle (ϕ) axis, so there is no ∂C/∂ϕ term; ϕ enters only through U_R.
+//! K_a = −∂F/∂q used by the extended criterion. The cable–wind angle ϕ is an input, not a state:
+//! a table's `phi_deg` axis fixes the coefficients at the operating point's ϕ, with no ∂C/∂ϕ term.
 
 use nalgebra::Matrix3;
 
