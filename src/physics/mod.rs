@@ -7,6 +7,7 @@ pub mod aero_table;
 pub mod aerodynamics;
 pub mod atmosphere;
 pub mod dynamics;
+pub mod geometry;
 pub mod params;
 pub mod quadrature;
 pub mod rotorcraft;
