@@ -5,8 +5,10 @@
 
 use std::f64::consts::FRAC_PI_2;
 use std::path::Path;
+use std::sync::Arc;
 
 use icedsection::physics::dynamics::state_derivative;
+use icedsection::physics::geometry::SectionGeometry;
 use icedsection::physics::{aero_loads, AeroTable, SectionParams, Wind};
 use icedsection::stability::linearise::static_equilibrium;
 use icedsection::stability::{aero_derivatives, Criterion, LinearModel, OperatingPoint};
@@ -122,6 +124,85 @@ fn aerodynamic_damping_matches_central_differences_with_and_without_reynolds_axi
             }
         }
     }
+}
+
+#[test]
+fn derivatives_with_a_leading_edge_reference_point_match_central_differences() {
+    // R_δ(ψ − θ), δ(ψ − θ) from a crescent (its outer circle holds the leading edge at every α,
+    // so R_δ, δ are smooth) and a D-shape (arc and corners): the extra ∂/∂θ terms through
+    // d(R_δ cos δ)/dα, d(R_δ sin δ)/dα must be there when θ̇ ≠ 0.
+    let p = params();
+    let crescent = "[conductor]\ndiameter = 0.0286\nmass_per_length = 1.6\n[ice]\nshape = \"crescent\"\n\
+                    density = 900\nthickness = 0.02\norientation_deg = 150\nmin_thickness = 0.004\n";
+    let d_shape =
+        "[conductor]\ndiameter = 0.0286\nmass_per_length = 1.6\n[ice]\nshape = \"sector\"\n\
+                   density = 900\nthickness = 0.02\norientation_deg = 180\nwidth_deg = 120\n";
+    for text in [crescent, d_shape] {
+        let g = SectionGeometry::parse(text, Path::new("g.toml")).unwrap();
+        let t = table(&[]).with_leading_edge(Arc::new(g.leading_edge.clone()));
+        let (mut checked, mut any_differs) = (0, false);
+        for (psi_deg, theta) in [
+            (0.0, 0.1),
+            (37.0, -0.4),
+            (100.0, 0.2),
+            (250.0, 0.05),
+            (-60.0, 0.3),
+        ] {
+            let w = Wind {
+                speed: 12.0,
+                psi: f64::to_radians(psi_deg),
+                phi: f64::to_radians(80.0),
+            };
+            let v = [0.3, -0.2, 40.0];
+            let exact = aero_derivatives(&p, &t, &w, theta, v).unwrap();
+            let h = 1e-6;
+            let at = |th: f64| aero_loads(&p, &t, &w, th, v);
+            let (lp, lm) = (at(theta + h), at(theta - h));
+            if (lp.reference.r_delta - lm.reference.r_delta).abs() > 1e-6 {
+                continue; // a switch of the leading edge between pieces inside the stencil
+            }
+            checked += 1;
+            let scale = exact.d_theta.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            let mut differs = false;
+            for i in 0..3 {
+                let fd = (lp.load[i] - lm.load[i]) / (2.0 * h);
+                assert!(
+                    (exact.d_theta[i] - fd).abs() <= 1e-6 * scale,
+                    "dF{i}/dθ: exact {} fd {fd} (psi {psi_deg})",
+                    exact.d_theta[i]
+                );
+                // The closed form without the R_δ(α) terms (∂α/∂θ = −1 only) would be wrong here.
+                differs |= (fd - column_alpha_only(&exact, &w, &p)[i]).abs() > 1e-4 * scale;
+            }
+            any_differs |= differs;
+            let fd = fd_velocity(&p, &t, &w, theta, v);
+            let scale = max_abs(&fd);
+            for i in 0..3 {
+                for j in 0..3 {
+                    assert!((exact.d_velocity[i][j] - fd[i][j]).abs() <= 1e-6 * scale);
+                }
+            }
+        }
+        assert!(checked >= 3);
+        assert!(any_differs, "the R_δ(α) terms matter at θ̇ ≠ 0");
+    }
+}
+
+/// ∂F/∂θ through α alone (∂α/∂θ = −1): what the derivative would be without R_δ(ψ − θ).
+fn column_alpha_only(
+    d: &icedsection::stability::linearise::AeroDerivatives,
+    w: &Wind,
+    p: &SectionParams,
+) -> [f64; 3] {
+    let f = d.loads.flow;
+    let c = d.loads.coeffs;
+    let q = 0.5 * p.air_density * f.u_rel * f.u_rel * p.diameter;
+    let (s, co) = (w.psi + f.beta).sin_cos();
+    [
+        -q * (c.dcd_dalpha * co - c.dcl_dalpha * s),
+        -q * (c.dcd_dalpha * s + c.dcl_dalpha * co),
+        -q * p.diameter * c.dcm_dalpha,
+    ]
 }
 
 #[test]

@@ -31,6 +31,9 @@ use std::collections::HashMap;
 use std::f64::consts::TAU;
 use std::fmt;
 use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use super::geometry::LeadingEdge;
 
 /// A table that could not be read, with the file and (1-based) line at fault.
 #[derive(Debug, Clone, PartialEq)]
@@ -255,12 +258,15 @@ fn mix(a: [(f64, f64); 3], b: [(f64, f64); 3], w: f64) -> [(f64, f64); 3] {
     })
 }
 
-/// A parsed coefficient table.
+/// A parsed coefficient table, optionally with the section's leading edge R_δ(α), δ(α) (from a
+/// section geometry: the reference point of the loads as a function of the angle of attack, like
+/// the coefficients).
 #[derive(Debug, Clone, PartialEq)]
 pub struct AeroTable {
     source: PathBuf,
     /// Sorted by ϕ; a single entry (ϕ = NaN) without a ϕ axis.
     blocks: Vec<PhiBlock>,
+    leading_edge: Option<Arc<LeadingEdge>>,
 }
 
 /// One data row as read from the file.
@@ -406,7 +412,21 @@ impl AeroTable {
         Ok(Self {
             source: source.to_path_buf(),
             blocks: phi_blocks,
+            leading_edge: None,
         })
+    }
+
+    /// The table with the reference point at this leading edge instead of the constant R_δ, δ.
+    pub fn with_leading_edge(self, leading_edge: Arc<LeadingEdge>) -> Self {
+        Self {
+            leading_edge: Some(leading_edge),
+            ..self
+        }
+    }
+
+    /// The leading edge R_δ(α), δ(α), when the table carries one.
+    pub fn leading_edge(&self) -> Option<&LeadingEdge> {
+        self.leading_edge.as_deref()
     }
 
     /// The file the table was read from.

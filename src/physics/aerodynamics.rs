@@ -40,10 +40,54 @@ pub struct RelativeFlow {
     pub beta: f64,
 }
 
+/// The aerodynamic reference point (seed Eq. 2, Fig. 3): R_δ and δ, and, when they come from a
+/// section geometry's leading edge (seed §4.2, Fig. 7), the derivatives of (R_δ cos δ, R_δ sin δ)
+/// with respect to the geometric angle of attack ψ − θ.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ReferencePoint {
+    pub r_delta: f64,
+    pub delta: f64,
+    /// d(R_δ cos δ)/d(ψ − θ), d(R_δ sin δ)/d(ψ − θ): zero for the constant R_δ, δ.
+    pub d_cos: f64,
+    pub d_sin: f64,
+}
+
+impl ReferencePoint {
+    /// The constant R_δ, δ of the parameters.
+    pub fn fixed(p: &SectionParams) -> Self {
+        Self {
+            r_delta: p.r_delta,
+            delta: p.delta,
+            d_cos: 0.0,
+            d_sin: 0.0,
+        }
+    }
+}
+
+/// The reference point at the geometric angle of attack ψ − θ: the table's leading edge when it
+/// carries one (R_δ, δ explicit functions of ψ − θ, so the relative velocity stays explicit),
+/// otherwise the parameters' constant R_δ, δ.
+pub fn reference_point(p: &SectionParams, table: &AeroTable, alpha_geo: f64) -> ReferencePoint {
+    match table.leading_edge() {
+        None => ReferencePoint::fixed(p),
+        Some(edge) => {
+            let q = edge.at(alpha_geo);
+            ReferencePoint {
+                r_delta: q.r_delta(),
+                delta: q.delta(),
+                d_cos: q.da,
+                d_sin: q.db,
+            }
+        }
+    }
+}
+
 /// Loads and the flow quantities they were computed from.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AeroLoads {
     pub flow: RelativeFlow,
+    /// The reference point the relative flow was taken at.
+    pub reference: ReferencePoint,
     /// Angle of attack α = ψ + β − θ [rad] (not wrapped).
     pub alpha: f64,
     /// Reynolds number Re_R = U_R D / ν.
@@ -53,16 +97,21 @@ pub struct AeroLoads {
     pub load: [f64; 3],
 }
 
-/// Relative velocity at the reference point (seed Eqs. 1–2). `velocity` = (ẋ, ẏ, θ̇).
+/// Relative velocity at the parameters' reference point (seed Eqs. 1–2). `velocity` = (ẋ, ẏ, θ̇).
 pub fn relative_flow(p: &SectionParams, wind: &Wind, velocity: [f64; 3]) -> RelativeFlow {
+    relative_flow_at(&ReferencePoint::fixed(p), wind, velocity)
+}
+
+/// Relative velocity at the reference point `rp` (seed Eqs. 1–2).
+pub fn relative_flow_at(rp: &ReferencePoint, wind: &Wind, velocity: [f64; 3]) -> RelativeFlow {
     let [vx, vy, omega] = velocity;
     let (sin_psi, cos_psi) = wind.psi.sin_cos();
-    let (sin_delta, cos_delta) = p.delta.sin_cos();
+    let (sin_delta, cos_delta) = rp.delta.sin_cos();
     let u_normal_wind = wind.speed * wind.phi.sin();
     // r_δ = −R_δ (cos(ψ+δ), sin(ψ+δ)); θ̇ ẑ × r_δ projected on e_w gives R_δ θ̇ sin δ and on
     // e_⊥ = (−sin ψ, cos ψ) gives −R_δ θ̇ cos δ.
-    let u_p = u_normal_wind - vx * cos_psi - vy * sin_psi - p.r_delta * omega * sin_delta;
-    let u_pr = vx * sin_psi - vy * cos_psi + p.r_delta * omega * cos_delta;
+    let u_p = u_normal_wind - vx * cos_psi - vy * sin_psi - rp.r_delta * omega * sin_delta;
+    let u_pr = vx * sin_psi - vy * cos_psi + rp.r_delta * omega * cos_delta;
     let u_axial = wind.speed * wind.phi.cos();
     let u_normal = u_p.hypot(u_pr);
     RelativeFlow {
@@ -83,7 +132,8 @@ pub fn aero_loads(
     theta: f64,
     velocity: [f64; 3],
 ) -> AeroLoads {
-    let flow = relative_flow(p, wind, velocity);
+    let reference = reference_point(p, table, wind.psi - theta);
+    let flow = relative_flow_at(&reference, wind, velocity);
     let alpha = wind.psi + flow.beta - theta;
     let reynolds = flow.u_rel * p.diameter / p.kinematic_viscosity;
     let c = table.eval(alpha, reynolds, wind.phi);
@@ -92,6 +142,7 @@ pub fn aero_loads(
     let (s, co) = (wind.psi + flow.beta).sin_cos();
     AeroLoads {
         flow,
+        reference,
         alpha,
         reynolds,
         coeffs: c,

@@ -21,8 +21,9 @@
 //!
 //! and similarly for F_y and M. The aerodynamic damping matrix is C_a = −∂F/∂v at rest
 //! (seed Eq. 15); the θ̇ column enters through the reference point (R_δ, δ). The only position
-//! the loads depend on is θ, through α (∂α/∂θ = −1), which gives the aerodynamic stiffness
-//! K_a = −∂F/∂q used by the extended criterion. The cable–wind angle ϕ is an input, not a state:
+//! the loads depend on is θ, through α (∂α/∂θ = −1) and, with a section geometry, through the
+//! leading-edge reference point R_δ(ψ − θ), δ(ψ − θ) when θ̇ ≠ 0; this gives the aerodynamic
+//! stiffness K_a = −∂F/∂q used by the extended criterion. The cable–wind angle ϕ is an input, not a state:
 //! a table's `phi_deg` axis fixes the coefficients at the operating point's ϕ, with no ∂C/∂ϕ term.
 
 use nalgebra::Matrix3;
@@ -85,36 +86,51 @@ pub fn aero_derivatives(
         ));
     }
     let (s_psi, c_psi) = wind.psi.sin_cos();
-    let (s_delta, c_delta) = p.delta.sin_cos();
-    // Partial derivatives of U_p and U_PR with respect to (ẋ, ẏ, θ̇) (Eqs. 1–2).
-    let d_up = [-c_psi, -s_psi, -p.r_delta * s_delta];
-    let d_upr = [s_psi, -c_psi, p.r_delta * c_delta];
+    let rp = loads.reference;
+    let (s_delta, c_delta) = rp.delta.sin_cos();
     let c = loads.coeffs;
     let q = 0.5 * p.air_density * f.u_rel * f.u_rel * p.diameter;
     let (s, co) = (wind.psi + f.beta).sin_cos();
     let dir_x = c.cd * co - c.cl * s;
     let dir_y = c.cd * s + c.cl * co;
     let re_per_u = p.diameter / p.kinematic_viscosity;
-    let mut d_velocity = [[0.0; 3]; 3];
-    for j in 0..3 {
-        let d_beta = (f.u_p * d_upr[j] - f.u_pr * d_up[j]) / un2;
-        let d_ur = (f.u_p * d_up[j] + f.u_pr * d_upr[j]) / f.u_rel;
+    // ∂F/∂z for a variable z that changes U_p, U_PR by (d_up, d_upr) and α by dβ/dz + d_alpha.
+    let column = |d_up: f64, d_upr: f64, d_alpha: f64| {
+        let d_beta = (f.u_p * d_upr - f.u_pr * d_up) / un2;
+        let d_ur = (f.u_p * d_up + f.u_pr * d_upr) / f.u_rel;
         let d_q = p.air_density * p.diameter * f.u_rel * d_ur;
         let d_re = re_per_u * d_ur;
-        // dα/dv = dβ/dv; dC/dv = C' dβ/dv + C_Re dRe/dv.
-        let d_cd = c.dcd_dalpha * d_beta + c.dcd_dre * d_re;
-        let d_cl = c.dcl_dalpha * d_beta + c.dcl_dre * d_re;
-        let d_cm = c.dcm_dalpha * d_beta + c.dcm_dre * d_re;
-        d_velocity[0][j] = d_q * dir_x + q * (d_cd * co - d_cl * s) - q * dir_y * d_beta;
-        d_velocity[1][j] = d_q * dir_y + q * (d_cd * s + d_cl * co) + q * dir_x * d_beta;
-        d_velocity[2][j] = p.diameter * (d_q * c.cm + q * d_cm);
-    }
-    // ∂α/∂θ = −1, nothing else depends on θ.
-    let d_theta = [
-        -q * (c.dcd_dalpha * co - c.dcl_dalpha * s),
-        -q * (c.dcd_dalpha * s + c.dcl_dalpha * co),
-        -q * p.diameter * c.dcm_dalpha,
-    ];
+        // dC/dz = C' dα/dz + C_Re dRe/dz.
+        let d_a = d_beta + d_alpha;
+        let d_cd = c.dcd_dalpha * d_a + c.dcd_dre * d_re;
+        let d_cl = c.dcl_dalpha * d_a + c.dcl_dre * d_re;
+        let d_cm = c.dcm_dalpha * d_a + c.dcm_dre * d_re;
+        [
+            d_q * dir_x + q * (d_cd * co - d_cl * s) - q * dir_y * d_beta,
+            d_q * dir_y + q * (d_cd * s + d_cl * co) + q * dir_x * d_beta,
+            p.diameter * (d_q * c.cm + q * d_cm),
+        ]
+    };
+    // Partial derivatives of U_p and U_PR with respect to (ẋ, ẏ, θ̇) (Eqs. 1–2).
+    let d_up = [-c_psi, -s_psi, -rp.r_delta * s_delta];
+    let d_upr = [s_psi, -c_psi, rp.r_delta * c_delta];
+    let cols: [[f64; 3]; 3] = std::array::from_fn(|j| column(d_up[j], d_upr[j], 0.0));
+    let d_velocity = std::array::from_fn(|i| std::array::from_fn(|j| cols[j][i]));
+    // θ: ∂α/∂θ = −1 directly, and through a leading-edge reference point R_δ(ψ − θ), δ(ψ − θ):
+    // U_p ∋ −θ̇ R_δ sin δ, U_PR ∋ θ̇ R_δ cos δ, so ∂U_p/∂θ = θ̇ d(R_δ sin δ)/d(ψ − θ) and
+    // ∂U_PR/∂θ = −θ̇ d(R_δ cos δ)/d(ψ − θ) (zero for a constant R_δ, δ or at rest).
+    let omega = velocity[THETA];
+    let (d_up_theta, d_upr_theta) = (omega * rp.d_sin, -omega * rp.d_cos);
+    let d_theta = if d_up_theta == 0.0 && d_upr_theta == 0.0 {
+        // Only α depends on θ: the closed form of `column(0, 0, −1)`.
+        [
+            -q * (c.dcd_dalpha * co - c.dcl_dalpha * s),
+            -q * (c.dcd_dalpha * s + c.dcl_dalpha * co),
+            -q * p.diameter * c.dcm_dalpha,
+        ]
+    } else {
+        column(d_up_theta, d_upr_theta, -1.0)
+    };
     Ok(AeroDerivatives {
         loads,
         d_velocity,
