@@ -202,6 +202,9 @@
     <ScalarVariable name="coefficient_table" valueReference="140" description="Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re][, phi_deg]): absolute path or file URI; a relative path is resolved in the FMU&apos;s resources folder; empty = bundled illustrative table" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
+    <ScalarVariable name="geometry_file" valueReference="143" description="Section geometry TOML (conductor and ice shape, docs/geometry.md); when given, m, J, L_e, gamma0 and D come from it (an explicit value that differs is an error naming both) and R_delta, delta become the leading edge as functions of the angle of attack psi - theta; absolute path or file URI, a relative path is resolved in the FMU&apos;s resources folder; empty = none" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
     <ScalarVariable name="rel_tol" valueReference="141" description="Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-6"/>
     </ScalarVariable>

@@ -58,7 +58,14 @@ pub fn fmu_kinds() -> Vec<FmuKind> {
             info: &crate::section::variables::INFO,
             cargo_package: "icedsection-fmu",
             library_file: "libicedsection_fmu.so",
-            resources: &["fmu/resources/iced_conductor_illustrative.csv"],
+            resources: &[
+                "fmu/resources/iced_conductor_illustrative.csv",
+                "fmu/resources/crescent_illustrative.toml",
+                "fmu/resources/ring_illustrative.toml",
+                "fmu/resources/d_shape_illustrative.toml",
+                "fmu/resources/wing_illustrative.toml",
+                "fmu/resources/square_prism.toml",
+            ],
             documentation_intro: SECTION_DOC,
         },
         FmuKind {

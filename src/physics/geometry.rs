@@ -42,6 +42,8 @@ use std::path::{Path, PathBuf};
 use geo::{BooleanOps, Coord, LineString, MultiPolygon, Polygon, Validation};
 use serde::Deserialize;
 
+use super::params::SectionParams;
+
 /// A geometry file that could not be read or is invalid, naming the file and the field.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GeometryError {
@@ -440,6 +442,58 @@ impl SectionGeometry {
             mass_centre: g,
             leading_edge: LeadingEdge { pieces, scale },
             ice_outline: outline,
+        })
+    }
+}
+
+impl SectionGeometry {
+    /// The geometry's values of the parameters it determines, by parameter name: m, J, L_e,
+    /// gamma0 [rad] and D. R_delta and delta become functions of the angle of attack (the
+    /// leading edge), so they have no single value (NaN here: any explicit value conflicts).
+    pub fn determined(&self) -> [(&'static str, f64); 7] {
+        [
+            ("m", self.mass),
+            ("J", self.inertia),
+            ("L_e", self.eccentricity),
+            ("gamma0", self.gamma0),
+            ("D", self.conductor.diameter),
+            ("R_delta", f64::NAN),
+            ("delta", f64::NAN),
+        ]
+    }
+
+    /// `p` with m, J, L_e, γ0 and D from the geometry. `explicit` lists the parameters the user
+    /// gave (name, value; names as in [`Self::determined`]): one that differs from the geometry's
+    /// value is an error naming both.
+    pub fn apply(
+        &self,
+        p: &SectionParams,
+        explicit: &[(&str, f64)],
+    ) -> Result<SectionParams, String> {
+        for (name, value) in explicit {
+            if let Some((_, g)) = self.determined().into_iter().find(|(n, _)| n == name) {
+                if *value != g {
+                    let from = if g.is_nan() {
+                        "is the leading edge of the outline, a function of the angle of attack"
+                            .into()
+                    } else {
+                        format!("= {g} from it")
+                    };
+                    return Err(format!(
+                        "{name} = {value} conflicts with geometry_file '{}' ({name} {from}): \
+                         give one or the other",
+                        self.source.display()
+                    ));
+                }
+            }
+        }
+        Ok(SectionParams {
+            mass: self.mass,
+            inertia: self.inertia,
+            eccentricity: self.eccentricity,
+            gamma0: self.gamma0,
+            diameter: self.conductor.diameter,
+            ..*p
         })
     }
 }

@@ -11,6 +11,7 @@ use crate::fmi2::clock::Clock;
 use crate::fmi2::data_file::DataFile;
 use crate::fmi2::hold::FirstOrderHold;
 use crate::fmi2::model::{check_finite, variable_name, Model, ModelError, ModelInfo, StepError};
+use crate::physics::geometry::SectionGeometry;
 use crate::physics::{
     evaluate_with_support, mechanical_energy_with_support, state_derivative_with_support,
     support_reaction, AeroTable, SectionParams, State, Support, Wind,
@@ -40,6 +41,9 @@ pub struct SectionModel {
     /// Support displacement q_s held to first order with its velocity q̇_s over a step.
     support: FirstOrderHold<3>,
     table: CoefficientTable,
+    geometry: FileParameter<SectionGeometry>,
+    /// With a geometry: the table carrying its leading edge, and the parameters it determines.
+    from_geometry: Option<(Arc<AeroTable>, SectionParams)>,
     clock: Clock,
     state: State,
     solver: Dopri5,
@@ -47,47 +51,98 @@ pub struct SectionModel {
     outputs: Outputs,
 }
 
-/// The `coefficient_table` parameter and the table loaded for it (kept in the FMU state, so a
-/// restored state does not depend on the file). Shared by every model with quasi-steady loads
-/// (section, span).
-#[derive(Debug, Clone, Default)]
-pub(crate) struct CoefficientTable {
-    pub param: String,
-    loaded: Option<Arc<DataFile<AeroTable>>>,
+/// A file named by a String parameter and what was loaded for it (kept in the FMU state, so a
+/// restored state does not depend on the file).
+pub(crate) trait ParameterFile: Sized {
+    /// The parameter's name.
+    const PARAMETER: &'static str;
+    /// The file in `resources/` used when the parameter is empty; `None`: empty means no file.
+    const DEFAULT_FILE: Option<&'static str>;
+    fn parse(text: &str, path: &Path) -> Result<Self, String>;
+    /// What was loaded, for the event log.
+    fn describe(&self) -> &'static str;
 }
 
-impl CoefficientTable {
-    /// (Re)loads the table if the parameter changed since the last load; returns the event
-    /// message of a load.
+impl ParameterFile for AeroTable {
+    const PARAMETER: &'static str = "coefficient_table";
+    const DEFAULT_FILE: Option<&'static str> = Some(DEFAULT_TABLE_FILE);
+    fn parse(text: &str, path: &Path) -> Result<Self, String> {
+        AeroTable::parse(text, path).map_err(|e| e.to_string())
+    }
+    fn describe(&self) -> &'static str {
+        match (self.has_reynolds_axis(), self.has_phi_axis()) {
+            (false, false) => "coefficient table",
+            (true, false) => "coefficient table (with Reynolds-number axis)",
+            (false, true) => "coefficient table (with cable-wind-angle axis)",
+            (true, true) => "coefficient table (with Reynolds-number and cable-wind-angle axes)",
+        }
+    }
+}
+
+impl ParameterFile for SectionGeometry {
+    const PARAMETER: &'static str = "geometry_file";
+    const DEFAULT_FILE: Option<&'static str> = None;
+    fn parse(text: &str, path: &Path) -> Result<Self, String> {
+        SectionGeometry::parse(text, path).map_err(|e| e.to_string())
+    }
+    fn describe(&self) -> &'static str {
+        "section geometry"
+    }
+}
+
+/// The String parameter naming a [`ParameterFile`] and the file loaded for it. Shared by every
+/// model with quasi-steady loads (section, span).
+#[derive(Debug, Clone)]
+pub(crate) struct FileParameter<T> {
+    pub param: String,
+    loaded: Option<Arc<DataFile<T>>>,
+}
+
+impl<T> Default for FileParameter<T> {
+    fn default() -> Self {
+        Self {
+            param: String::new(),
+            loaded: None,
+        }
+    }
+}
+
+/// The `coefficient_table` parameter and its table.
+pub(crate) type CoefficientTable = FileParameter<AeroTable>;
+
+impl<T: ParameterFile> FileParameter<T> {
+    /// (Re)loads the file if the parameter changed since the last load (an empty parameter
+    /// without a default file unloads it); returns the event message of a load.
     pub fn ensure(&mut self, resources: Option<&Path>) -> Result<Option<String>, ModelError> {
         if matches!(&self.loaded, Some(t) if t.requested == self.param) {
             return Ok(None);
         }
-        let loaded = DataFile::load(
-            "coefficient_table",
-            &self.param,
-            resources,
-            DEFAULT_TABLE_FILE,
-            AeroTable::parse,
-        )?;
-        let msg = format!(
-            "coefficient table loaded from '{}'{}",
-            loaded.path.display(),
-            if loaded.data.has_reynolds_axis() {
-                " (with Reynolds-number axis)"
-            } else {
-                ""
+        let default = match T::DEFAULT_FILE {
+            Some(f) => f,
+            None if self.param.is_empty() => {
+                self.loaded = None;
+                return Ok(None);
             }
+            None => "",
+        };
+        let loaded = DataFile::load(T::PARAMETER, &self.param, resources, default, T::parse)?;
+        let msg = format!(
+            "{} loaded from '{}'",
+            loaded.data.describe(),
+            loaded.path.display()
         );
         self.loaded = Some(Arc::new(loaded));
         Ok(Some(msg))
     }
 
-    pub fn data(&self) -> Result<&AeroTable, ModelError> {
-        self.loaded
-            .as_ref()
-            .map(|t| &t.data)
-            .ok_or_else(|| ModelError("coefficient table not loaded".into()))
+    /// The loaded content, if any.
+    pub fn get(&self) -> Option<&T> {
+        self.loaded.as_ref().map(|t| &t.data)
+    }
+
+    pub fn data(&self) -> Result<&T, ModelError> {
+        self.get()
+            .ok_or_else(|| ModelError(format!("{} not loaded", T::PARAMETER)))
     }
 
     pub fn is_loaded(&self) -> bool {
@@ -103,9 +158,9 @@ impl CoefficientTable {
     }
 
     pub fn read(r: &mut ByteReader) -> Result<Self, String> {
-        let param = r.str("coefficient_table")?;
-        let loaded = if r.bool("table present")? {
-            Some(Arc::new(DataFile::read(r, AeroTable::parse)?))
+        let param = r.str(T::PARAMETER)?;
+        let loaded = if r.bool("file present")? {
+            Some(Arc::new(DataFile::read(r, T::parse)?))
         } else {
             None
         };
@@ -123,16 +178,65 @@ impl SectionModel {
         variable_name(variables::VARIABLES, vr)
     }
 
-    /// Loads the table if the parameter changed since the last load.
-    fn ensure_table(&mut self) -> Result<Option<String>, ModelError> {
-        self.table.ensure(self.resources.as_deref())
+    /// Loads the table and the geometry if their parameters changed since the last load, and
+    /// applies the geometry; returns the load events.
+    fn ensure_files(&mut self) -> Result<Vec<String>, ModelError> {
+        let res = self.resources.as_deref();
+        let mut events: Vec<String> = self.table.ensure(res)?.into_iter().collect();
+        events.extend(self.geometry.ensure(res)?);
+        self.apply_geometry()?;
+        Ok(events)
+    }
+
+    /// m, J, L_e, γ0, D from the geometry (a parameter set away from its start value that
+    /// differs is a conflict naming both) and the table with its leading edge.
+    fn apply_geometry(&mut self) -> Result<(), ModelError> {
+        self.from_geometry = match self.geometry.get() {
+            None => None,
+            Some(g) => {
+                let start = SectionParams::default();
+                let p = &self.params;
+                let explicit: Vec<(&str, f64)> = [
+                    ("m", p.mass, start.mass),
+                    ("J", p.inertia, start.inertia),
+                    ("L_e", p.eccentricity, start.eccentricity),
+                    ("gamma0", p.gamma0, start.gamma0),
+                    ("D", p.diameter, start.diameter),
+                    ("R_delta", p.r_delta, start.r_delta),
+                    ("delta", p.delta, start.delta),
+                ]
+                .into_iter()
+                .filter(|(_, v, s)| v != s)
+                .map(|(n, v, _)| (n, v))
+                .collect();
+                let params = g.apply(p, &explicit).map_err(ModelError)?;
+                let table = self.table.data()?.clone();
+                let edge = Arc::new(g.leading_edge.clone());
+                Some((Arc::new(table.with_leading_edge(edge)), params))
+            }
+        };
+        Ok(())
+    }
+
+    /// The parameters the physics runs with (from the geometry when there is one).
+    fn physical_params(&self) -> &SectionParams {
+        self.from_geometry.as_ref().map_or(&self.params, |(_, p)| p)
+    }
+
+    /// The parameters and table the physics runs with.
+    fn effective(&self) -> Result<(&SectionParams, &AeroTable), ModelError> {
+        match &self.from_geometry {
+            Some((t, p)) => Ok((p, t)),
+            None => Ok((&self.params, self.table.data()?)),
+        }
     }
 
     /// Absolute tolerances scaled to the section: D for displacements, 1 rad for rotation.
     fn atol(&self) -> [f64; 6] {
         let rtol = self.clock.rtol();
-        let w = self.params.omega().into_iter().fold(0.0, f64::max);
-        let d = self.params.diameter;
+        let p = self.physical_params();
+        let w = p.omega().into_iter().fold(0.0, f64::max);
+        let d = p.diameter;
         let a = 1e-3 * rtol;
         [a * d, a * d, a, a * d * w, a * d * w, a * w]
     }
@@ -146,9 +250,9 @@ impl SectionModel {
     }
 
     fn compute_outputs(&mut self) -> Result<(), ModelError> {
-        let table = self.table.data()?;
+        let (params, table) = self.effective()?;
         let support = self.support_after(0.0);
-        let e = evaluate_with_support(&self.params, table, &self.wind, &support, &self.state)
+        let e = evaluate_with_support(params, table, &self.wind, &support, &self.state)
             .ok_or_else(|| {
                 ModelError("mass matrix is not positive definite: check m, J and L_e".into())
             })?;
@@ -157,8 +261,8 @@ impl SectionModel {
             alpha: wrap_angle(e.aero.alpha),
             u_rel: e.aero.flow.u_rel,
             reynolds: e.aero.reynolds,
-            energy: mechanical_energy_with_support(&self.params, &self.state, &support),
-            reaction: support_reaction(&self.params, &self.state, &support),
+            energy: mechanical_energy_with_support(params, &self.state, &support),
+            reaction: support_reaction(params, &self.state, &support),
         };
         Ok(())
     }
@@ -211,7 +315,7 @@ impl SectionModel {
     }
 
     /// Model-state format version (bump on any layout change).
-    const STATE_VERSION: u32 = 3;
+    const STATE_VERSION: u32 = 4;
 }
 
 impl Model for SectionModel {
@@ -232,6 +336,8 @@ impl Model for SectionModel {
             },
             support: FirstOrderHold::default(),
             table: CoefficientTable::default(),
+            geometry: FileParameter::default(),
+            from_geometry: None,
             clock: Clock::new(DEFAULT_REL_TOL),
             state: [0.0; 6],
             solver: Dopri5::new(DEFAULT_REL_TOL, [0.0; 6]),
@@ -241,7 +347,7 @@ impl Model for SectionModel {
     }
 
     fn get_real(&self, r: u32) -> Result<f64, ModelError> {
-        let p = &self.params;
+        let p = self.physical_params();
         let o = &self.outputs;
         Ok(match r {
             vr::U => self.wind.speed,
@@ -364,6 +470,7 @@ impl Model for SectionModel {
     fn get_string(&self, r: u32) -> Result<String, ModelError> {
         match r {
             vr::TABLE => Ok(self.table.param.clone()),
+            vr::GEOMETRY => Ok(self.geometry.param.clone()),
             _ => Err(format!("no String variable with value reference {r}").into()),
         }
     }
@@ -372,6 +479,10 @@ impl Model for SectionModel {
         match r {
             vr::TABLE => {
                 self.table.param = v.to_owned();
+                Ok(())
+            }
+            vr::GEOMETRY => {
+                self.geometry.param = v.to_owned();
                 Ok(())
             }
             _ => Err(format!("no String variable with value reference {r}").into()),
@@ -387,7 +498,7 @@ impl Model for SectionModel {
             self.params
                 .validate()
                 .map_err(|e| ModelError(e.to_string()))?;
-            self.ensure_table()?;
+            self.ensure_files()?;
         }
         self.compute_outputs()
     }
@@ -396,7 +507,7 @@ impl Model for SectionModel {
         self.params
             .validate()
             .map_err(|e| ModelError(e.to_string()))?;
-        let mut events: Vec<String> = self.ensure_table()?.into_iter().collect();
+        let mut events = self.ensure_files()?;
         self.state = self.initial;
         for (i, name) in ["vx0", "vy0", "omega0"].iter().enumerate() {
             if self.params.locked[i] && self.state[3 + i] != 0.0 {
@@ -420,8 +531,14 @@ impl Model for SectionModel {
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
-        let table = self.table.data().map_err(|e| StepError::Error(e.0))?;
-        let (p, wind, t0) = (self.params, self.wind, self.clock.time);
+        let (p, table) = match &self.from_geometry {
+            Some((t, p)) => (*p, &**t),
+            None => (
+                self.params,
+                self.table.data().map_err(|e| StepError::Error(e.0))?,
+            ),
+        };
+        let (wind, t0) = (self.wind, self.clock.time);
         let support = self.support;
         self.clock.do_step(
             &mut self.solver,
@@ -451,6 +568,7 @@ impl Model for SectionModel {
         w.f64(self.wind.speed).f64(self.wind.psi).f64(self.wind.phi);
         self.support.write(&mut w);
         self.table.write(&mut w);
+        self.geometry.write(&mut w);
         w.u32(self.max_steps as u32);
         for v in self.state {
             w.f64(v);
@@ -474,6 +592,7 @@ impl Model for SectionModel {
         };
         m.support = FirstOrderHold::read(&mut r, "support motion")?;
         m.table = CoefficientTable::read(&mut r)?;
+        m.geometry = FileParameter::read(&mut r)?;
         m.max_steps = i32::try_from(r.u32("max_steps")?).map_err(|_| "max_steps out of range")?;
         for v in m.state.iter_mut() {
             *v = r.f64("state")?;
@@ -486,6 +605,11 @@ impl Model for SectionModel {
         }
         if m.state.iter().chain(&m.initial).any(|v| !v.is_finite()) {
             return Err("serialized state contains non-finite values".into());
+        }
+        if m.table.is_loaded() {
+            m.apply_geometry()?;
+        } else {
+            m.from_geometry = None;
         }
         m.solver = Dopri5::new(m.clock.rtol(), m.atol());
         m.solver.h_next = h_next;
@@ -503,6 +627,7 @@ mod tests {
     use crate::fmi2::state_tests::{
         assert_corrupt_state_is_rejected, assert_round_trip_continues_identically,
     };
+    use crate::physics::Wind;
 
     fn resources() -> PathBuf {
         PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources")
@@ -541,6 +666,134 @@ mod tests {
         let e = m.set_real(vr::ZETA_Y, f64::INFINITY).unwrap_err();
         assert!(e.0.contains("zeta_y"), "{e}");
         assert!(m.set_real(9999, 1.0).is_err());
+    }
+
+    fn with_geometry(file: &str) -> SectionModel {
+        let mut m = SectionModel::new(Some(resources()));
+        m.set_string(vr::GEOMETRY, file).unwrap();
+        m.set_real(vr::PSI, 0.6).unwrap();
+        m.set_real(vr::U, 12.0).unwrap();
+        m.set_real(vr::OMEGA0, 2.0).unwrap();
+        m
+    }
+
+    #[test]
+    fn geometry_file_gives_the_mass_properties_and_the_leading_edge() {
+        let mut m = with_geometry("crescent_illustrative.toml");
+        m.exit_initialization().unwrap();
+        let g =
+            SectionGeometry::from_file(&resources().join("crescent_illustrative.toml")).unwrap();
+        assert_eq!(m.get_real(vr::MASS).unwrap(), g.mass);
+        assert_eq!(m.get_real(vr::INERTIA).unwrap(), g.inertia);
+        assert_eq!(m.get_real(vr::L_E).unwrap(), g.eccentricity);
+        assert_eq!(m.get_real(vr::GAMMA0).unwrap(), g.gamma0);
+        assert_eq!(
+            m.get_string(vr::GEOMETRY).unwrap(),
+            "crescent_illustrative.toml"
+        );
+        // The loads are those at the leading edge R_δ(ψ − θ), δ(ψ − θ), not at the constant R_δ.
+        let table = AeroTable::from_file(&resources().join(DEFAULT_TABLE_FILE)).unwrap();
+        let edged = table
+            .clone()
+            .with_leading_edge(Arc::new(g.leading_edge.clone()));
+        let p = g.apply(&SectionParams::default(), &[]).unwrap();
+        let w = Wind {
+            speed: 12.0,
+            psi: 0.6,
+            phi: DEFAULT_PHI,
+        };
+        let at_edge = crate::physics::aero_loads(&p, &edged, &w, 0.0, [0.0, 0.0, 2.0]);
+        let fixed = crate::physics::aero_loads(&p, &table, &w, 0.0, [0.0, 0.0, 2.0]);
+        assert_eq!(m.get_real(vr::FY).unwrap(), at_edge.load[1]);
+        assert_ne!(at_edge.load[1], fixed.load[1]);
+        m.do_step(0.0, 0.1).unwrap();
+        assert!(m.get_real(vr::THETA).unwrap().is_finite());
+        // The state carries the geometry: a round trip continues identically.
+        assert_round_trip_continues_identically(m, 0.1, 0.5);
+    }
+
+    #[test]
+    fn explicit_values_that_conflict_with_the_geometry_name_both() {
+        let mut m = with_geometry("crescent_illustrative.toml");
+        m.set_real(vr::MASS, 2.5).unwrap();
+        let e = m.exit_initialization().unwrap_err();
+        assert!(
+            e.0.starts_with("m = 2.5 conflicts with geometry_file"),
+            "{e}"
+        );
+        assert!(
+            e.0.contains("crescent_illustrative.toml") && e.0.contains("from it"),
+            "{e}"
+        );
+        let mut m = with_geometry("crescent_illustrative.toml");
+        m.set_real(vr::R_DELTA, 0.03).unwrap();
+        let e = m.exit_initialization().unwrap_err();
+        assert!(
+            e.0.contains("R_delta = 0.03 conflicts") && e.0.contains("leading edge"),
+            "{e}"
+        );
+        // A parameter left at its start value is not explicit.
+        let mut m = with_geometry("crescent_illustrative.toml");
+        m.set_real(vr::MASS, SectionParams::default().mass).unwrap();
+        assert!(m.exit_initialization().is_ok());
+    }
+
+    #[test]
+    fn bad_geometry_files_name_the_parameter_file_and_field() {
+        let dir = std::env::temp_dir().join(format!("icedsection-geom-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        for (name, text, field) in [
+            ("neg.toml", "[conductor]\ndiameter = 0.03\nmass_per_length = 1\n[ice]\nshape = \"ring\"\ndensity = -1\nthickness = 0.01\n", "ice.density = -1"),
+            ("shape.toml", "[conductor]\ndiameter = 0.03\nmass_per_length = 1\n[ice]\nshape = \"star\"\ndensity = 900\n", "unknown variant `star`"),
+        ] {
+            let path = dir.join(name);
+            std::fs::write(&path, text).unwrap();
+            let mut m = with_geometry(&format!("file://{}", path.display()));
+            let e = m.exit_initialization().unwrap_err();
+            assert!(e.0.contains(&path.display().to_string()) && e.0.contains(field), "{e}");
+        }
+        let mut m = with_geometry("/nonexistent/section.toml");
+        let e = m.exit_initialization().unwrap_err();
+        assert!(
+            e.0.contains("geometry_file") || e.0.contains("/nonexistent/section.toml"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_phi_axis_is_interpolated_at_the_instantaneous_phi_input() {
+        let dir = std::env::temp_dir().join(format!("icedsection-phi-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("phi.csv");
+        let mut text = String::from("phi_deg,alpha_deg,CD,CL,CM\n");
+        for (phi, cd) in [(30.0, 0.6), (90.0, 1.2)] {
+            for i in 0..8 {
+                text.push_str(&format!("{phi},{},{cd},0,0\n", 45 * i));
+            }
+        }
+        std::fs::write(&path, text).unwrap();
+        let table = AeroTable::from_file(&path).unwrap();
+        let mut m = SectionModel::new(Some(resources()));
+        m.set_string(vr::TABLE, &path.display().to_string())
+            .unwrap();
+        m.exit_initialization().unwrap();
+        let p = SectionParams::default();
+        for phi_deg in [90.0, 60.0, 30.0] {
+            let phi = f64::to_radians(phi_deg);
+            m.set_real(vr::PHI, phi).unwrap();
+            m.do_step(m.time(), 1e-3).unwrap();
+            let s = m.state;
+            let w = Wind {
+                speed: DEFAULT_U,
+                psi: DEFAULT_PSI,
+                phi,
+            };
+            let l = crate::physics::aero_loads(&p, &table, &w, s[2], [s[3], s[4], s[5]]);
+            assert_eq!(m.get_real(vr::FX).unwrap(), l.load[0], "phi {phi_deg}");
+            // C_D = 0.6 + 0.6 (ϕ − 30°)/60° between the blocks.
+            let expected = 0.6 + 0.6 * (phi_deg - 30.0) / 60.0;
+            assert!((l.coeffs.cd - expected).abs() < 1e-12);
+        }
     }
 
     #[test]

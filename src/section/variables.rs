@@ -62,6 +62,7 @@ pub mod vr {
     pub const LOCK_THETA: u32 = 122;
     // String parameter
     pub const TABLE: u32 = 140;
+    pub const GEOMETRY: u32 = 143;
     // Integer parameter
     pub const MAX_STEPS: u32 = 142;
 }
@@ -188,6 +189,8 @@ pub static VARIABLES: &[Variable] = &[
     V::parameter("omega0", vr::OMEGA0, 0.0, "rad/s", "Initial dtheta/dt"),
     // --- data and numerics ---
     coefficient_table_parameter(vr::TABLE),
+    V::string_parameter("geometry_file", vr::GEOMETRY, "",
+        "Section geometry TOML (conductor and ice shape, docs/geometry.md); when given, m, J, L_e, gamma0 and D come from it (an explicit value that differs is an error naming both) and R_delta, delta become the leading edge as functions of the angle of attack psi - theta; absolute path or file URI, a relative path is resolved in the FMU's resources folder; empty = none"),
     V::rel_tol(vr::REL_TOL, DEFAULT_REL_TOL),
     V::max_steps(vr::MAX_STEPS, DEFAULT_MAX_STEPS),
 ];
