@@ -4,12 +4,14 @@
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
+use std::sync::Arc;
 use std::time::Instant;
 
 use clap::{Parser, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use icedsection::cli::{main_with, parse_range};
+use icedsection::physics::geometry::SectionGeometry;
 use icedsection::physics::{AeroTable, SectionParams};
 use icedsection::stability::plot::{write_plots, PlotData};
 use icedsection::stability::sweep::{self, SweepBy, SweepConfig};
@@ -41,15 +43,19 @@ struct Cli {
     /// table.
     #[arg(long, value_name = "FILE")]
     table: Option<PathBuf>,
-    /// Mass per unit length m [kg/m].
-    #[arg(long, default_value_t = SectionParams::default().mass)]
-    m: f64,
-    /// Rotational inertia about the mass centre J [kg·m²/m].
-    #[arg(long = "J", alias = "j", default_value_t = SectionParams::default().inertia)]
-    inertia: f64,
-    /// Reference diameter D [m].
-    #[arg(long = "D", alias = "d", default_value_t = SectionParams::default().diameter)]
-    diameter: f64,
+    /// Section geometry (TOML, docs/geometry.md): m, J, L_e, γ0 and D come from it (giving them
+    /// too is an error unless equal) and R_δ, δ become the leading edge, functions of α.
+    #[arg(long, value_name = "FILE")]
+    geometry: Option<PathBuf>,
+    /// Mass per unit length m [kg/m] (default 1.8).
+    #[arg(long)]
+    m: Option<f64>,
+    /// Rotational inertia about the mass centre J [kg·m²/m] (default 2e-4).
+    #[arg(long = "J", alias = "j")]
+    inertia: Option<f64>,
+    /// Reference diameter D [m] (default 0.0286).
+    #[arg(long = "D", alias = "d")]
+    diameter: Option<f64>,
     /// Air density ρ [kg/m³].
     #[arg(long, default_value_t = SectionParams::default().air_density)]
     rho: f64,
@@ -77,23 +83,18 @@ struct Cli {
     /// Structural damping ratio ζ_θ (overrides --zeta).
     #[arg(long = "zeta-theta", allow_negative_numbers = true)]
     zeta_theta: Option<f64>,
-    /// Mass-centre eccentricity L_e [m].
-    #[arg(
-        long = "L-e",
-        alias = "le",
-        default_value_t = 0.0,
-        allow_negative_numbers = true
-    )]
-    l_e: f64,
-    /// Mass-centre angle γ0 [deg].
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    gamma0: f64,
-    /// Distance of the aerodynamic reference point R_δ [m].
-    #[arg(long = "R-delta", alias = "r-delta", default_value_t = SectionParams::default().r_delta, allow_negative_numbers = true)]
-    r_delta: f64,
-    /// Angle of the reference point δ from the upstream direction [deg].
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    delta: f64,
+    /// Mass-centre eccentricity L_e [m] (default 0).
+    #[arg(long = "L-e", alias = "le", allow_negative_numbers = true)]
+    l_e: Option<f64>,
+    /// Mass-centre angle γ0 [deg] (default 0).
+    #[arg(long, allow_negative_numbers = true)]
+    gamma0: Option<f64>,
+    /// Distance of the aerodynamic reference point R_δ [m] (default 0.0143).
+    #[arg(long = "R-delta", alias = "r-delta", allow_negative_numbers = true)]
+    r_delta: Option<f64>,
+    /// Angle of the reference point δ from the upstream direction [deg] (default 0).
+    #[arg(long, allow_negative_numbers = true)]
+    delta: Option<f64>,
     /// Locked DOFs, comma-separated (x, y, theta).
     #[arg(long, value_enum, value_delimiter = ',')]
     lock: Vec<Dof>,
@@ -177,16 +178,19 @@ fn run(cli: Cli) -> Result<(), String> {
     for d in &cli.lock {
         locked[*d as usize] = true;
     }
+    let d = SectionParams::default();
+    let gamma0 = cli.gamma0.map(f64::to_radians);
+    let delta = cli.delta.map(f64::to_radians);
     let params = SectionParams {
-        mass: cli.m,
-        inertia: cli.inertia,
-        diameter: cli.diameter,
+        mass: cli.m.unwrap_or(d.mass),
+        inertia: cli.inertia.unwrap_or(d.inertia),
+        diameter: cli.diameter.unwrap_or(d.diameter),
         air_density: cli.rho,
         kinematic_viscosity: cli.nu,
-        eccentricity: cli.l_e,
-        gamma0: cli.gamma0.to_radians(),
-        r_delta: cli.r_delta,
-        delta: cli.delta.to_radians(),
+        eccentricity: cli.l_e.unwrap_or(0.0),
+        gamma0: gamma0.unwrap_or(0.0),
+        r_delta: cli.r_delta.unwrap_or(d.r_delta),
+        delta: delta.unwrap_or(0.0),
         frequency: [cli.f_x, cli.f_y, cli.f_theta],
         damping_ratio: [
             cli.zeta_x.unwrap_or(cli.zeta),
@@ -194,6 +198,27 @@ fn run(cli: Cli) -> Result<(), String> {
             cli.zeta_theta.unwrap_or(cli.zeta),
         ],
         locked,
+    };
+    // With a geometry: m, J, L_e, γ0, D from it (explicit options must agree; γ0, δ in rad).
+    let (params, table) = match &cli.geometry {
+        None => (params, table),
+        Some(path) => {
+            let g = SectionGeometry::from_file(path).map_err(|e| e.to_string())?;
+            let explicit: Vec<(&str, f64)> = [
+                ("m", cli.m),
+                ("J", cli.inertia),
+                ("D", cli.diameter),
+                ("L_e", cli.l_e),
+                ("gamma0", gamma0),
+                ("R_delta", cli.r_delta),
+                ("delta", delta),
+            ]
+            .into_iter()
+            .filter_map(|(n, v)| v.map(|v| (n, v)))
+            .collect();
+            let p = g.apply(&params, &explicit)?;
+            (p, table.with_leading_edge(Arc::new(g.leading_edge)))
+        }
     };
     params.validate().map_err(|e| e.to_string())?;
     if locked.iter().all(|&l| l) {
@@ -288,10 +313,11 @@ fn run(cli: Cli) -> Result<(), String> {
             speeds: &speeds,
             line_speed: plot_speed,
             title: format!(
-                "Instability map, table {}",
-                table_path
-                    .file_name()
-                    .map(|f| f.to_string_lossy().into_owned())
+                "Instability map, table {}{}",
+                file_name(&table_path),
+                cli.geometry
+                    .as_deref()
+                    .map(|g| format!(", geometry {}", file_name(g)))
                     .unwrap_or_default()
             ),
         };
@@ -323,6 +349,12 @@ fn run(cli: Cli) -> Result<(), String> {
         println!("wrote {}", cli.out.display());
     }
     Ok(())
+}
+
+fn file_name(p: &Path) -> String {
+    p.file_name()
+        .map(|f| f.to_string_lossy().into_owned())
+        .unwrap_or_default()
 }
 
 fn main() -> ExitCode {

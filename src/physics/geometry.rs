@@ -417,10 +417,14 @@ impl SectionGeometry {
             }
         };
         let mass = m_c + density * moments.area;
-        let g = [
+        let mut g = [
             density * moments.first[0] / mass,
             density * moments.first[1] / mass,
         ];
+        // A symmetric section: round-off of the Boolean's coordinates is no eccentricity.
+        if g[0].hypot(g[1]) <= 1e-9 * r {
+            g = [0.0, 0.0];
+        }
         // Parallel-axis theorem: J_O = J_c + ρ ∫ρ² dA, J_G = J_O − m |OG|².
         let inertia = j_c + density * moments.polar - mass * (g[0] * g[0] + g[1] * g[1]);
         let scale = pieces.iter().fold(r, |s, p| match *p {
