@@ -236,3 +236,79 @@ fn help_is_not_an_error() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("--speed-range") && text.contains("--table"));
 }
+
+fn bundled(file: &str) -> String {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fmu/resources")
+        .join(file)
+        .display()
+        .to_string()
+}
+
+#[test]
+fn the_seed_case_from_a_geometry_file_alone() {
+    // The map of the seed's case (bundled table, crescent section) with m, J, L_e, γ0, D and
+    // R_δ(α), δ(α) all from the geometry file; it differs from the constant-R_δ map.
+    let geometry = bundled("crescent_illustrative.toml");
+    let dir = tmp_dir("geometry");
+    run_ok(
+        bin()
+            .args([
+                "--geometry",
+                &geometry,
+                "--alpha-step",
+                "5",
+                "--speeds",
+                "20",
+            ])
+            .args(["--quiet", "--no-required", "--out"])
+            .arg(&dir),
+    );
+    let with_geometry = std::fs::read_to_string(dir.join("stability.csv")).unwrap();
+    assert!(dir.join("stability_map.png").is_file());
+    let g =
+        icedsection::physics::geometry::SectionGeometry::from_file(Path::new(&geometry)).unwrap();
+    let dir2 = tmp_dir("explicit");
+    let (m, j, le) = (
+        g.mass.to_string(),
+        g.inertia.to_string(),
+        g.eccentricity.to_string(),
+    );
+    run_ok(
+        bin()
+            .args([
+                "--m",
+                &m,
+                "--J",
+                &j,
+                "--L-e",
+                &le,
+                "--alpha-step",
+                "5",
+                "--speeds",
+                "20",
+            ])
+            .args(["--quiet", "--no-required", "--out"])
+            .arg(&dir2),
+    );
+    let constant = std::fs::read_to_string(dir2.join("stability.csv")).unwrap();
+    assert_ne!(with_geometry, constant, "R_δ(α) must change the map");
+}
+
+#[test]
+fn geometry_conflicts_and_bad_geometry_are_one_error_line() {
+    let geometry = bundled("crescent_illustrative.toml");
+    let e = one_error_line(&["--geometry", &geometry, "--m", "3", "--no-plot"]);
+    assert!(
+        e.contains("m = 3 conflicts with geometry_file") && e.contains("crescent"),
+        "{e}"
+    );
+    let dir = tmp_dir("badgeom");
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "[conductor]\ndiameter = 0.03\nmass_per_length = 1\n[ice]\nshape = \"polygon\"\ndensity = 900\npoints = [[0.0, 0.0], [0.05, 0.05], [0.05, 0.0], [0.0, 0.05]]\n").unwrap();
+    let e = one_error_line(&["--geometry", bad.to_str().unwrap(), "--no-plot"]);
+    assert!(
+        e.contains("bad.toml") && e.contains("ice.points") && e.contains("self-intersection"),
+        "{e}"
+    );
+}
