@@ -16,7 +16,7 @@ ROTORCRAFT_FMU := out/TetheredRotorcraft.fmu
 FMU_PATHS := ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) \
     CABLESPAN_FMU=$(abspath $(SPAN_FMU)) ROTORCRAFT_FMU=$(abspath $(ROTORCRAFT_FMU))
 
-.PHONY: setup fmu run cosim span-study study bench-study test test-rust test-python lint bench clean
+.PHONY: setup fmu run cosim span-study geometry-docs study bench-study test test-rust test-python lint bench clean
 
 setup:
 	@scripts/setup.sh
@@ -38,6 +38,14 @@ span-study: setup
 	$(CARGO) run --release --quiet --bin cable-span -- wind --out out/span_study
 	$(CARGO) run --release --quiet --bin cable-span -- support --out out/span_study
 
+# docs/geometry.md's figures: two bundled sections and the seed's case from the crescent geometry.
+geometry-docs: setup
+	$(CARGO) run --release --quiet --bin section-geometry -- fmu/resources/crescent_illustrative.toml --out out/geometry --name geometry_crescent
+	$(CARGO) run --release --quiet --bin section-geometry -- fmu/resources/square_prism.toml --out out/geometry --name geometry_square_prism
+	$(CARGO) run --release --quiet --bin gallop-stability -- --geometry fmu/resources/crescent_illustrative.toml --alpha-step 0.5 --speed-range 2:30:15 --quiet --out out/geometry/stability
+	cp out/geometry/geometry_crescent.png out/geometry/geometry_square_prism.png docs/
+	cp out/geometry/stability/stability_map.png docs/geometry_crescent_stability_map.png
+
 study: fmu
 	.venv/bin/gallop-study run examples/studies/section_wind.toml --workers 2
 
@@ -58,6 +66,7 @@ test: lint test-rust test-python
 
 bench: setup
 	$(CARGO) bench --bench doStep
+	$(CARGO) bench --bench table_parse
 	scripts/bench_stability.sh
 
 clean:
