@@ -265,3 +265,47 @@ def test_fmpy_command_line_validates_and_simulates(fmu_path, tmp_path):
     assert float(rows[0]["y"]) == pytest.approx(0.01)
     assert float(rows[-1]["time"]) == pytest.approx(2.0)
     assert abs(float(rows[-1]["y"]) - 0.01) > 1e-4
+
+
+def test_geometry_file_gives_mass_properties_and_bad_geometry_is_an_error(fmu_path, unzipped,
+                                                                          tmp_path):
+    # The bundled crescent: a 10 mm glaze crescent (density 900) on a 28.6 mm, 1.3 kg/m conductor:
+    # outer circle r + 5 mm centred 5 mm towards +x (docs/geometry.md), closed forms below.
+    r, t, rho_ice = 0.0143, 0.010, 900.0
+    r_o, e = r + t / 2, t / 2
+    m = 1.3 + rho_ice * math.pi * (r_o**2 - r**2)
+    l_e = rho_ice * math.pi * r_o**2 * e / m
+    fmu, vr = slave_section(fmu_path, unzipped)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.setString([vr["geometry_file"]], ["crescent_illustrative.toml"])
+    fmu.setReal([vr["U"], vr["omega0"]], [12.0, 1.0])
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    got_m, got_le, got_g0 = fmu.getReal([vr["m"], vr["L_e"], vr["gamma0"]])
+    assert got_m == pytest.approx(m, rel=1e-12)
+    assert got_le == pytest.approx(l_e, rel=1e-12)
+    assert got_g0 == 0.0
+    for i in range(20):
+        fmu.doStep(currentCommunicationPoint=0.01 * i, communicationStepSize=0.01)
+    assert all(math.isfinite(v) for v in fmu.getReal([vr["theta"], vr["F_y"]]))
+    fmu.terminate()
+    fmu.freeInstance()
+
+    bad = tmp_path / "bad_geometry.toml"
+    bad.write_text('[conductor]\ndiameter = 0.03\nmass_per_length = 1\n'
+                   '[ice]\nshape = "ring"\ndensity = -900\nthickness = 0.01\n')
+    for geometry, explicit, expected in [
+        (bad.as_uri(), {}, "ice.density = -900"),
+        ("crescent_illustrative.toml", {"m": 2.5}, "m = 2.5 conflicts with geometry_file"),
+    ]:
+        rec = Recorder()
+        fmu, vr = slave_section(fmu_path, unzipped, rec)
+        fmu.setupExperiment(startTime=0.0)
+        fmu.setString([vr["geometry_file"]], [geometry])
+        for name, value in explicit.items():
+            fmu.setReal([vr[name]], [value])
+        fmu.enterInitializationMode()
+        with pytest.raises(FMICallException):
+            fmu.exitInitializationMode()
+        assert any(expected in msg for _, _, msg in rec.messages), rec.messages
+        fmu.freeInstance()
