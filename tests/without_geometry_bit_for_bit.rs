@@ -34,18 +34,23 @@ fn probe() -> Vec<String> {
         ..Default::default()
     };
     let mut out: Vec<f64> = Vec::new();
-    for (psi_deg, phi_deg, speed, theta) in [
-        (0.0, 90.0, 12.0, 0.0),
-        (37.0, 90.0, 8.0, 0.1),
-        (-120.0, 70.0, 15.0, -0.3),
-        (200.0, 55.0, 20.0, 0.05),
-    ] {
+    // (ψ, ϕ) in degrees, U, θ: a grid of wind directions, yaw angles and speeds.
+    let cases = (0..12).map(|k| {
+        let k = f64::from(k);
+        (
+            30.0 * k - 170.0,
+            90.0 - 4.0 * k,
+            4.0 + 1.5 * k,
+            0.05 * k - 0.3,
+        )
+    });
+    for (psi_deg, phi_deg, speed, theta) in cases {
         let w = Wind {
             speed,
             psi: f64::to_radians(psi_deg),
             phi: f64::to_radians(phi_deg),
         };
-        for v in [[0.0; 3], [0.3, -0.2, 1.5]] {
+        for v in [[0.0; 3], [-0.1, 0.25, 0.8]] {
             let l = aero_loads(&p, &table, &w, theta, v);
             out.extend(l.load);
             out.extend([l.alpha, l.reynolds, l.flow.u_rel, l.flow.beta]);
