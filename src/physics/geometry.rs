@@ -244,6 +244,28 @@ pub struct LeadingEdge {
 }
 
 impl LeadingEdge {
+    /// Calls `f(point, centre of the arc it slides on)` for every point of the outline that can
+    /// minimise p·u for u = (cos α, sin α): the vertices, and for each arc its point at angle
+    /// α + π when the arc covers it and its two ends.
+    fn candidates(&self, alpha: f64, mut f: impl FnMut([f64; 2], Option<[f64; 2]>)) {
+        for piece in &self.pieces {
+            match *piece {
+                Extreme::Point(p) => f(p, None),
+                Extreme::Arc { c, r, from, sweep } => {
+                    let on = |t: f64| [c[0] + r * t.cos(), c[1] + r * t.sin()];
+                    let t = alpha + PI;
+                    if (t - from).rem_euclid(TAU) <= sweep {
+                        f(on(t), Some(c));
+                    }
+                    if sweep < TAU {
+                        f(on(from), None);
+                        f(on(from + sweep), None);
+                    }
+                }
+            }
+        }
+    }
+
     /// The leading edge for wind blowing along u = (cos α, sin α) in the body frame: the point p
     /// of the outline minimising p·u. When several points tie (a face normal to the wind, within
     /// 1e-9 of the outline size), the middle of the tied face. a = −p·u, b = −p·u⊥ with
@@ -254,38 +276,27 @@ impl LeadingEdge {
         let u = [c, s];
         let up = [-s, c];
         let dot = |p: [f64; 2], v: [f64; 2]| p[0] * v[0] + p[1] * v[1];
-        // (projection, point, centre of the arc it slides on if any)
-        let mut best: Vec<(f64, [f64; 2], Option<[f64; 2]>)> = Vec::new();
-        let mut consider = |p: [f64; 2], centre: Option<[f64; 2]>| {
-            best.push((dot(p, u), p, centre));
-        };
-        for piece in &self.pieces {
-            match *piece {
-                Extreme::Point(p) => consider(p, None),
-                Extreme::Arc { c, r, from, sweep } => {
-                    let on = |t: f64| [c[0] + r * t.cos(), c[1] + r * t.sin()];
-                    // The arc's minimiser of p·u is at the angle α + π when the arc covers it.
-                    let t = alpha + PI;
-                    if (t - from).rem_euclid(TAU) <= sweep {
-                        consider(on(t), Some(c));
-                    }
-                    if sweep < TAU {
-                        consider(on(from), None);
-                        consider(on(from + sweep), None);
-                    }
-                }
+        // Two passes over the candidates (no allocation: this runs in every right-hand side).
+        let mut min = f64::INFINITY;
+        let mut best = ([0.0; 2], None);
+        self.candidates(alpha, |p, centre| {
+            let v = dot(p, u);
+            if v < min {
+                min = v;
+                best = (p, centre);
             }
-        }
-        let min = best.iter().map(|b| b.0).fold(f64::INFINITY, f64::min);
+        });
         let tol = 1e-9 * self.scale;
-        let tied: Vec<_> = best.into_iter().filter(|b| b.0 <= min + tol).collect();
-        let (lo, hi) = tied
-            .iter()
-            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), b| {
-                (lo.min(dot(b.1, up)), hi.max(dot(b.1, up)))
-            });
-        let (p, centre) = if tied.len() == 1 || hi - lo <= tol {
-            (tied[0].1, tied[0].2)
+        let (mut lo, mut hi, mut tied) = (f64::INFINITY, f64::NEG_INFINITY, 0);
+        self.candidates(alpha, |p, _| {
+            if dot(p, u) <= min + tol {
+                tied += 1;
+                lo = lo.min(dot(p, up));
+                hi = hi.max(dot(p, up));
+            }
+        });
+        let (p, centre) = if tied == 1 || hi - lo <= tol {
+            best
         } else {
             // The middle of the leading face.
             let t = 0.5 * (lo + hi);
