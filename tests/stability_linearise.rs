@@ -536,3 +536,48 @@ fn section_sweep_extended_criterion_is_the_fmu_jacobian_with_the_support_turned_
         assert_close(&a_ext, &j, 1e-6);
     }
 }
+
+#[test]
+fn a_geometry_with_a_constant_leading_edge_gives_the_constant_reference_point_results() {
+    // A concentric ring: the leading edge is always at R_δ = r + t, δ = 0. Its sweep must equal
+    // the sweep with those constants and the ring's m, J given explicitly (to round-off: R_δ
+    // comes out of r (cos² + sin²)).
+    use icedsection::stability::sweep::{run_sweep, SweepConfig};
+    let text = "[conductor]\ndiameter = 0.0286\nmass_per_length = 1.3\n\
+                [ice]\nshape = \"ring\"\ndensity = 900\nthickness = 0.006\n";
+    let g = SectionGeometry::parse(text, Path::new("ring.toml")).unwrap();
+    let base = SectionParams {
+        r_delta: 0.0143 + 0.006,
+        delta: 0.0,
+        ..Default::default()
+    };
+    let p = g.apply(&base, &[]).unwrap();
+    assert_eq!(p.eccentricity, 0.0);
+    let t = table(&[]);
+    let edged = t
+        .clone()
+        .with_leading_edge(Arc::new(g.leading_edge.clone()));
+    let cfg = SweepConfig::full_turn(p, 36, vec![8.0, 20.0]);
+    let (a, b) = (
+        run_sweep(&edged, &cfg, None).unwrap(),
+        run_sweep(&t, &cfg, None).unwrap(),
+    );
+    for (x, y) in a.iter().zip(&b) {
+        assert!((x.seed.least_damping - y.seed.least_damping).abs() < 1e-12);
+        assert!((x.extended.least_damping - y.extended.least_damping).abs() < 1e-12);
+        assert!((x.seed.required - y.seed.required).abs() < 1e-6);
+    }
+    // And the loads at a moving state.
+    let w = Wind {
+        speed: 12.0,
+        psi: 0.4,
+        phi: FRAC_PI_2,
+    };
+    let (la, lb) = (
+        aero_loads(&p, &edged, &w, 0.1, [0.1, 0.2, 3.0]),
+        aero_loads(&p, &t, &w, 0.1, [0.1, 0.2, 3.0]),
+    );
+    for i in 0..3 {
+        assert!((la.load[i] - lb.load[i]).abs() <= 1e-14 * lb.load[i].abs().max(1.0));
+    }
+}
