@@ -127,6 +127,12 @@
     <ScalarVariable name="R_theta" valueReference="25" description="Reaction moment on the support: k_theta (theta - theta_s) + c_theta (omega - omega_s)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m/m"/>
     </ScalarVariable>
+    <ScalarVariable name="R_delta_now" valueReference="150" description="Reference-point distance R_delta in use: the geometry&apos;s leading edge at the angle of attack psi - theta, or the constant R_delta" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="delta_now" valueReference="151" description="Reference-point angle delta in use, counter-clockwise from upstream: the geometry&apos;s leading edge at psi - theta, or the constant delta" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
+    </ScalarVariable>
     <ScalarVariable name="m" valueReference="100" description="Mass per unit length m_tot (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m" start="1.8"/>
     </ScalarVariable>
@@ -230,6 +236,8 @@
       <Unknown index="23" dependencies="4 5 6 7 8 9"/>
       <Unknown index="24" dependencies="4 5 6 7 8 9"/>
       <Unknown index="25" dependencies="4 5 6 7 8 9"/>
+      <Unknown index="26" dependencies="2"/>
+      <Unknown index="27" dependencies="2"/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="10"/>
@@ -248,6 +256,8 @@
       <Unknown index="23"/>
       <Unknown index="24"/>
       <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

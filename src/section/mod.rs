@@ -30,6 +30,8 @@ struct Outputs {
     reynolds: f64,
     energy: f64,
     reaction: [f64; 3],
+    /// R_δ, δ of the reference point in use.
+    reference: [f64; 2],
 }
 
 #[derive(Debug, Clone)]
@@ -263,6 +265,7 @@ impl SectionModel {
             reynolds: e.aero.reynolds,
             energy: mechanical_energy_with_support(params, &self.state, &support),
             reaction: support_reaction(params, &self.state, &support),
+            reference: [e.aero.reference.r_delta, e.aero.reference.delta],
         };
         Ok(())
     }
@@ -362,6 +365,7 @@ impl Model for SectionModel {
             vr::RE => o.reynolds,
             vr::ENERGY => o.energy,
             vr::R_X..=vr::R_THETA => o.reaction[(r - vr::R_X) as usize],
+            vr::R_DELTA_NOW | vr::DELTA_NOW => o.reference[(r - vr::R_DELTA_NOW) as usize],
             vr::MASS => p.mass,
             vr::INERTIA => p.inertia,
             vr::DIAMETER => p.diameter,
@@ -705,6 +709,9 @@ mod tests {
         let at_edge = crate::physics::aero_loads(&p, &edged, &w, 0.0, [0.0, 0.0, 2.0]);
         let fixed = crate::physics::aero_loads(&p, &table, &w, 0.0, [0.0, 0.0, 2.0]);
         assert_eq!(m.get_real(vr::FY).unwrap(), at_edge.load[1]);
+        let edge = g.leading_edge.at(0.6);
+        assert_eq!(m.get_real(vr::R_DELTA_NOW).unwrap(), edge.r_delta());
+        assert_eq!(m.get_real(vr::DELTA_NOW).unwrap(), edge.delta());
         assert_ne!(at_edge.load[1], fixed.load[1]);
         m.do_step(0.0, 0.1).unwrap();
         assert!(m.get_real(vr::THETA).unwrap().is_finite());

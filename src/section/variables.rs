@@ -33,6 +33,8 @@ pub mod vr {
     pub const R_X: u32 = 23;
     pub const R_Y: u32 = 24;
     pub const R_THETA: u32 = 25;
+    pub const R_DELTA_NOW: u32 = 150;
+    pub const DELTA_NOW: u32 = 151;
     // Real parameters
     pub const MASS: u32 = 100;
     pub const INERTIA: u32 = 101;
@@ -68,6 +70,7 @@ pub mod vr {
 }
 
 const WIND_INPUTS: &[u32] = &[vr::U, vr::PSI, vr::PHI];
+const PSI_INPUT: &[u32] = &[vr::PSI];
 const SUPPORT_INPUTS: &[u32] = &[
     vr::X_S,
     vr::Y_S,
@@ -146,6 +149,13 @@ pub static VARIABLES: &[Variable] = &[
     V::output("R_theta", vr::R_THETA, "N.m/m",
         "Reaction moment on the support: k_theta (theta - theta_s) + c_theta (omega - omega_s)")
         .with_dependencies(SUPPORT_INPUTS),
+    V::output("R_delta_now", vr::R_DELTA_NOW, "m",
+        "Reference-point distance R_delta in use: the geometry's leading edge at the angle of attack psi - theta, or the constant R_delta")
+        .with_dependencies(PSI_INPUT),
+    V::output("delta_now", vr::DELTA_NOW, "rad",
+        "Reference-point angle delta in use, counter-clockwise from upstream: the geometry's leading edge at psi - theta, or the constant delta")
+        .with_display("deg")
+        .with_dependencies(PSI_INPUT),
     // --- structural and aerodynamic parameters ---
     V::parameter("m", vr::MASS, 1.8, "kg/m", "Mass per unit length m_tot (> 0)"),
     V::parameter("J", vr::INERTIA, 2.0e-4, "kg.m2/m",

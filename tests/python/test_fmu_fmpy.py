@@ -278,13 +278,17 @@ def test_geometry_file_gives_mass_properties_and_bad_geometry_is_an_error(fmu_pa
     fmu, vr = slave_section(fmu_path, unzipped)
     fmu.setupExperiment(startTime=0.0)
     fmu.setString([vr["geometry_file"]], ["crescent_illustrative.toml"])
-    fmu.setReal([vr["U"], vr["omega0"]], [12.0, 1.0])
+    # Wind along -x (psi = 180 deg) meets the thick side first: R_delta = r + t, delta = 0.
+    fmu.setReal([vr["U"], vr["omega0"], vr["psi"]], [12.0, 1.0, math.pi])
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
     got_m, got_le, got_g0 = fmu.getReal([vr["m"], vr["L_e"], vr["gamma0"]])
     assert got_m == pytest.approx(m, rel=1e-12)
     assert got_le == pytest.approx(l_e, rel=1e-12)
     assert got_g0 == 0.0
+    r_delta, delta = fmu.getReal([vr["R_delta_now"], vr["delta_now"]])
+    assert r_delta == pytest.approx(r + t, rel=1e-12)
+    assert abs(delta) < 1e-12
     for i in range(20):
         fmu.doStep(currentCommunicationPoint=0.01 * i, communicationStepSize=0.01)
     assert all(math.isfinite(v) for v in fmu.getReal([vr["theta"], vr["F_y"]]))
