@@ -260,7 +260,7 @@ mod tests {
         assert!(xml.contains(&unknown(10, "")), "{xml}");
         assert!(xml.contains(&unknown(16, "1 2 3")));
         assert!(xml.contains(&unknown(23, "4 5 6 7 8 9")));
-        assert_eq!(xml.matches("<Unknown ").count(), 2 * 16);
+        assert_eq!(xml.matches("<Unknown ").count(), 2 * 18);
         // Unique value references per type.
         let mut seen = std::collections::HashSet::new();
         for v in INFO.variables {
