@@ -5,8 +5,10 @@
 
 use std::f64::consts::FRAC_PI_2;
 use std::path::Path;
+use std::sync::Arc;
 
 use icedsection::physics::dynamics::state_derivative;
+use icedsection::physics::geometry::SectionGeometry;
 use icedsection::physics::{aero_loads, AeroTable, LoadFormulation, SectionParams, Wind};
 use icedsection::stability::linearise::static_equilibrium;
 use icedsection::stability::{aero_derivatives, Criterion, LinearModel, OperatingPoint};
@@ -131,6 +133,85 @@ fn aerodynamic_damping_matches_central_differences_with_and_without_reynolds_axi
 }
 
 #[test]
+fn derivatives_with_a_leading_edge_reference_point_match_central_differences() {
+    // R_δ(ψ − θ), δ(ψ − θ) from a crescent (its outer circle holds the leading edge at every α,
+    // so R_δ, δ are smooth) and a D-shape (arc and corners): the extra ∂/∂θ terms through
+    // d(R_δ cos δ)/dα, d(R_δ sin δ)/dα must be there when θ̇ ≠ 0.
+    let p = params();
+    let crescent = "[conductor]\ndiameter = 0.0286\nmass_per_length = 1.6\n[ice]\nshape = \"crescent\"\n\
+                    density = 900\nthickness = 0.02\norientation_deg = 150\nmin_thickness = 0.004\n";
+    let d_shape =
+        "[conductor]\ndiameter = 0.0286\nmass_per_length = 1.6\n[ice]\nshape = \"sector\"\n\
+                   density = 900\nthickness = 0.02\norientation_deg = 180\nwidth_deg = 120\n";
+    for text in [crescent, d_shape] {
+        let g = SectionGeometry::parse(text, Path::new("g.toml")).unwrap();
+        let t = table(&[]).with_leading_edge(Arc::new(g.leading_edge.clone()));
+        let (mut checked, mut any_differs) = (0, false);
+        for (psi_deg, theta) in [
+            (0.0, 0.1),
+            (37.0, -0.4),
+            (100.0, 0.2),
+            (250.0, 0.05),
+            (-60.0, 0.3),
+        ] {
+            let w = Wind {
+                speed: 12.0,
+                psi: f64::to_radians(psi_deg),
+                phi: f64::to_radians(80.0),
+            };
+            let v = [0.3, -0.2, 40.0];
+            let exact = aero_derivatives(&p, &t, &w, theta, v).unwrap();
+            let h = 1e-6;
+            let at = |th: f64| aero_loads(&p, &t, &w, th, v);
+            let (lp, lm) = (at(theta + h), at(theta - h));
+            if (lp.reference.r_delta - lm.reference.r_delta).abs() > 1e-6 {
+                continue; // a switch of the leading edge between pieces inside the stencil
+            }
+            checked += 1;
+            let scale = exact.d_theta.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+            let mut differs = false;
+            for i in 0..3 {
+                let fd = (lp.load[i] - lm.load[i]) / (2.0 * h);
+                assert!(
+                    (exact.d_theta[i] - fd).abs() <= 1e-6 * scale,
+                    "dF{i}/dθ: exact {} fd {fd} (psi {psi_deg})",
+                    exact.d_theta[i]
+                );
+                // The closed form without the R_δ(α) terms (∂α/∂θ = −1 only) would be wrong here.
+                differs |= (fd - column_alpha_only(&exact, &w, &p)[i]).abs() > 1e-4 * scale;
+            }
+            any_differs |= differs;
+            let fd = fd_velocity(&p, &t, &w, theta, v);
+            let scale = max_abs(&fd);
+            for i in 0..3 {
+                for j in 0..3 {
+                    assert!((exact.d_velocity[i][j] - fd[i][j]).abs() <= 1e-6 * scale);
+                }
+            }
+        }
+        assert!(checked >= 3);
+        assert!(any_differs, "the R_δ(α) terms matter at θ̇ ≠ 0");
+    }
+}
+
+/// ∂F/∂θ through α alone (∂α/∂θ = −1): what the derivative would be without R_δ(ψ − θ).
+fn column_alpha_only(
+    d: &icedsection::stability::linearise::AeroDerivatives,
+    w: &Wind,
+    p: &SectionParams,
+) -> [f64; 3] {
+    let f = d.loads.flow;
+    let c = d.loads.coeffs;
+    let q = 0.5 * p.air_density * f.u_rel * f.u_rel * p.diameter;
+    let (s, co) = (w.psi + f.beta).sin_cos();
+    [
+        -q * (c.dcd_dalpha * co - c.dcl_dalpha * s),
+        -q * (c.dcd_dalpha * s + c.dcl_dalpha * co),
+        -q * p.diameter * c.dcm_dalpha,
+    ]
+}
+
+#[test]
 fn reynolds_terms_are_present_and_matter() {
     // The Re derivative of the unified approach changes C_xx: without it the FD check fails.
     let p = params();
@@ -212,7 +293,11 @@ fn closed_forms_den_hartog_davenport_and_two_dof_off_diagonals() {
         // α0 = ψ − θ0.
         let theta0 = -f64::to_radians(alpha_deg);
         let d = aero_derivatives(&p, &t, &w, theta0, [0.0; 3]).unwrap();
-        let c = t.eval(f64::to_radians(alpha_deg), d.loads.reynolds);
+        let c = t.eval(
+            f64::to_radians(alpha_deg),
+            d.loads.reynolds,
+            std::f64::consts::FRAC_PI_2,
+        );
         let ca = d.damping();
         let h = 0.5 * p.air_density * w.speed * p.diameter;
         let tol = 1e-12 * h * 10.0;
@@ -499,5 +584,50 @@ fn section_sweep_extended_criterion_is_the_fmu_jacobian_with_the_support_turned_
             }
         }
         assert_close(&a_ext, &j, 1e-6);
+    }
+}
+
+#[test]
+fn a_geometry_with_a_constant_leading_edge_gives_the_constant_reference_point_results() {
+    // A concentric ring: the leading edge is always at R_δ = r + t, δ = 0. Its sweep must equal
+    // the sweep with those constants and the ring's m, J given explicitly (to round-off: R_δ
+    // comes out of r (cos² + sin²)).
+    use icedsection::stability::sweep::{run_sweep, SweepConfig};
+    let text = "[conductor]\ndiameter = 0.0286\nmass_per_length = 1.3\n\
+                [ice]\nshape = \"ring\"\ndensity = 900\nthickness = 0.006\n";
+    let g = SectionGeometry::parse(text, Path::new("ring.toml")).unwrap();
+    let base = SectionParams {
+        r_delta: 0.0143 + 0.006,
+        delta: 0.0,
+        ..Default::default()
+    };
+    let p = g.apply(&base, &[]).unwrap();
+    assert_eq!(p.eccentricity, 0.0);
+    let t = table(&[]);
+    let edged = t
+        .clone()
+        .with_leading_edge(Arc::new(g.leading_edge.clone()));
+    let cfg = SweepConfig::full_turn(p, 36, vec![8.0, 20.0]);
+    let (a, b) = (
+        run_sweep(&edged, &cfg, None).unwrap(),
+        run_sweep(&t, &cfg, None).unwrap(),
+    );
+    for (x, y) in a.iter().zip(&b) {
+        assert!((x.seed.least_damping - y.seed.least_damping).abs() < 1e-12);
+        assert!((x.extended.least_damping - y.extended.least_damping).abs() < 1e-12);
+        assert!((x.seed.required - y.seed.required).abs() < 1e-6);
+    }
+    // And the loads at a moving state.
+    let w = Wind {
+        speed: 12.0,
+        psi: 0.4,
+        phi: FRAC_PI_2,
+    };
+    let (la, lb) = (
+        aero_loads(&p, &edged, &w, 0.1, [0.1, 0.2, 3.0]),
+        aero_loads(&p, &t, &w, 0.1, [0.1, 0.2, 3.0]),
+    );
+    for i in 0..3 {
+        assert!((la.load[i] - lb.load[i]).abs() <= 1e-14 * lb.load[i].abs().max(1.0));
     }
 }

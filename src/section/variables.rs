@@ -33,6 +33,8 @@ pub mod vr {
     pub const R_X: u32 = 23;
     pub const R_Y: u32 = 24;
     pub const R_THETA: u32 = 25;
+    pub const R_DELTA_NOW: u32 = 150;
+    pub const DELTA_NOW: u32 = 151;
     // Real parameters
     pub const MASS: u32 = 100;
     pub const INERTIA: u32 = 101;
@@ -62,12 +64,14 @@ pub mod vr {
     pub const LOCK_THETA: u32 = 122;
     // String parameter
     pub const TABLE: u32 = 140;
+    pub const GEOMETRY: u32 = 143;
     // Integer parameters
     pub const MAX_STEPS: u32 = 142;
     pub const LOAD_FORMULATION: u32 = 144;
 }
 
 const WIND_INPUTS: &[u32] = &[vr::U, vr::PSI, vr::PHI];
+const PSI_INPUT: &[u32] = &[vr::PSI];
 const SUPPORT_INPUTS: &[u32] = &[
     vr::X_S,
     vr::Y_S,
@@ -99,7 +103,7 @@ pub const fn load_formulation_parameter(vr: u32) -> Variable {
 /// The `coefficient_table` parameter of every model with quasi-steady loads (section, span).
 pub const fn coefficient_table_parameter(vr: u32) -> Variable {
     V::string_parameter("coefficient_table", vr, "",
-        "Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re]): absolute path or file URI; a relative path is resolved in the FMU's resources folder; empty = bundled illustrative table")
+        "Aerodynamic coefficient CSV (alpha_deg, CD, CL, CM[, Re][, phi_deg]): absolute path or file URI; a relative path is resolved in the FMU's resources folder; empty = bundled illustrative table")
 }
 
 pub static VARIABLES: &[Variable] = &[
@@ -154,6 +158,13 @@ pub static VARIABLES: &[Variable] = &[
     V::output("R_theta", vr::R_THETA, "N.m/m",
         "Reaction moment on the support: k_theta (theta - theta_s) + c_theta (omega - omega_s)")
         .with_dependencies(SUPPORT_INPUTS),
+    V::output("R_delta_now", vr::R_DELTA_NOW, "m",
+        "Reference-point distance R_delta in use: the geometry's leading edge at the angle of attack psi - theta, or the constant R_delta")
+        .with_dependencies(PSI_INPUT),
+    V::output("delta_now", vr::DELTA_NOW, "rad",
+        "Reference-point angle delta in use, counter-clockwise from upstream: the geometry's leading edge at psi - theta, or the constant delta")
+        .with_display("deg")
+        .with_dependencies(PSI_INPUT),
     // --- structural and aerodynamic parameters ---
     V::parameter("m", vr::MASS, 1.8, "kg/m", "Mass per unit length m_tot (> 0)"),
     V::parameter("J", vr::INERTIA, 2.0e-4, "kg.m2/m",
@@ -197,6 +208,8 @@ pub static VARIABLES: &[Variable] = &[
     V::parameter("omega0", vr::OMEGA0, 0.0, "rad/s", "Initial dtheta/dt"),
     // --- data and numerics ---
     coefficient_table_parameter(vr::TABLE),
+    V::string_parameter("geometry_file", vr::GEOMETRY, "",
+        "Section geometry TOML (conductor and ice shape, docs/geometry.md); when given, m, J, L_e, gamma0 and D come from it (an explicit value that differs is an error naming both) and R_delta, delta become the leading edge as functions of the angle of attack psi - theta; absolute path or file URI, a relative path is resolved in the FMU's resources folder; empty = none"),
     V::rel_tol(vr::REL_TOL, DEFAULT_REL_TOL),
     V::max_steps(vr::MAX_STEPS, DEFAULT_MAX_STEPS),
     load_formulation_parameter(vr::LOAD_FORMULATION),
