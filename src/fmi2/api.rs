@@ -9,13 +9,13 @@ use std::ffi::{c_char, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 use super::sys::{
-    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2FMUstate, fmi2Integer,
-    fmi2Real, fmi2Status, fmi2StatusKind, fmi2StatusKind_fmi2LastSuccessfulTime,
+    fmi2Boolean, fmi2Byte, fmi2CallbackFunctions, fmi2Component, fmi2EventInfo, fmi2FMUstate,
+    fmi2Integer, fmi2Real, fmi2Status, fmi2StatusKind, fmi2StatusKind_fmi2LastSuccessfulTime,
     fmi2StatusKind_fmi2Terminated, fmi2Status_fmi2Error, fmi2String, fmi2Type,
-    fmi2Type_fmi2CoSimulation, fmi2ValueReference,
+    fmi2Type_fmi2CoSimulation, fmi2Type_fmi2ModelExchange, fmi2ValueReference,
 };
 
-use super::instance::{Call, Instance, Snapshot, Status};
+use super::instance::{Call, Instance, Interface, MachineState, Snapshot, Status};
 use super::model::{Model, VarType};
 use super::uri::file_uri_to_path;
 
@@ -105,8 +105,15 @@ pub unsafe fn instantiate<M: Model>(
         let name = unsafe { c_str(instance_name) }.unwrap_or("");
         let resources = unsafe { c_str(resource_location) }.and_then(file_uri_to_path);
         // SAFETY: `functions` is null or valid per the FMI contract.
-        let inst = unsafe { Instance::<M>::new(name, resources, functions, logging_on != 0) };
         let info = M::info();
+        let interface = if fmu_type == fmi2Type_fmi2ModelExchange && info.model_exchange {
+            Interface::ModelExchange
+        } else {
+            Interface::CoSimulation
+        };
+        let inst = unsafe {
+            Instance::<M>::new(name, resources, functions, logging_on != 0, interface)
+        };
         if instance_name.is_null() || name.is_empty() {
             inst.log(
                 Status::Error,
@@ -115,13 +122,20 @@ pub unsafe fn instantiate<M: Model>(
             );
             return std::ptr::null_mut();
         }
-        if fmu_type != fmi2Type_fmi2CoSimulation {
+        let supported = fmu_type == fmi2Type_fmi2CoSimulation
+            || (fmu_type == fmi2Type_fmi2ModelExchange && info.model_exchange);
+        if !supported {
             inst.log(
                 Status::Error,
                 "logStatusError",
                 &format!(
-                    "fmi2Instantiate: {} supports co-simulation only (fmuType = {fmu_type})",
-                    info.model_identifier
+                    "fmi2Instantiate: {} does not support fmuType = {fmu_type} ({})",
+                    info.model_identifier,
+                    if info.model_exchange {
+                        "it supports Model Exchange (0) and co-simulation (1)"
+                    } else {
+                        "it supports co-simulation (1) only"
+                    }
                 ),
             );
             return std::ptr::null_mut();
@@ -438,6 +452,189 @@ pub unsafe fn cancel_step<M: Model>(c: fmi2Component) -> fmi2Status {
 }
 
 /// Entry points for optional capabilities this FMU does not declare.
+pub unsafe fn get_directional_derivative<M: Model>(
+    c: fmi2Component,
+    unknowns: *const fmi2ValueReference,
+    n_unknown: usize,
+    knowns: *const fmi2ValueReference,
+    n_known: usize,
+    seed: *const fmi2Real,
+    out: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetDirectionalDerivative";
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            inst.log_call(&format!("{F}(nUnknown = {n_unknown}, nKnown = {n_known})"));
+            if let Err(s) = inst.check(Call::GetDirectionalDerivative, F) {
+                return s;
+            }
+            let (Some(u), Some(k), Some(dk), Some(du)) = (
+                slice(unknowns, n_unknown),
+                slice(knowns, n_known),
+                slice(seed, n_known),
+                slice_mut(out, n_unknown),
+            ) else {
+                return inst.fail(&format!("{F}: an array argument is NULL"));
+            };
+            inst.directional_derivative(u, k, dk, du)
+        })
+    }
+}
+
+/// A Model Exchange mode change (`fmi2EnterEventMode`, `fmi2EnterContinuousTimeMode`).
+pub unsafe fn enter_mode<M: Model>(
+    c: fmi2Component,
+    fname: &str,
+    call: Call,
+    state: MachineState,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, fname, |inst| {
+            inst.log_call(&format!("{fname}()"));
+            if let Err(s) = inst.check(call, fname) {
+                return s;
+            }
+            inst.enter_mode(state)
+        })
+    }
+}
+
+/// `fmi2NewDiscreteStates`: the models have no discrete states and no events.
+pub unsafe fn new_discrete_states<M: Model>(
+    c: fmi2Component,
+    info: *mut fmi2EventInfo,
+) -> fmi2Status {
+    const F: &str = "fmi2NewDiscreteStates";
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            inst.log_call(&format!("{F}()"));
+            if let Err(s) = inst.check(Call::NewDiscreteStates, F) {
+                return s;
+            }
+            if info.is_null() {
+                return inst.fail(&format!("{F}: fmi2EventInfo is NULL"));
+            }
+            // SAFETY: non-null, the master's struct.
+            *info = fmi2EventInfo {
+                newDiscreteStatesNeeded: 0,
+                terminateSimulation: 0,
+                nominalsOfContinuousStatesChanged: 0,
+                valuesOfContinuousStatesChanged: 0,
+                nextEventTimeDefined: 0,
+                nextEventTime: 0.0,
+            };
+            Status::Ok
+        })
+    }
+}
+
+pub unsafe fn completed_integrator_step<M: Model>(
+    c: fmi2Component,
+    enter_event_mode: *mut fmi2Boolean,
+    terminate: *mut fmi2Boolean,
+) -> fmi2Status {
+    const F: &str = "fmi2CompletedIntegratorStep";
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            if let Err(s) = inst.check(Call::CompletedIntegratorStep, F) {
+                return s;
+            }
+            if enter_event_mode.is_null() || terminate.is_null() {
+                return inst.fail(&format!("{F}: an output argument is NULL"));
+            }
+            let (event, stop) = inst.completed_integrator_step();
+            // SAFETY: both checked non-null.
+            *enter_event_mode = fmi2Boolean::from(event);
+            *terminate = fmi2Boolean::from(stop);
+            Status::Ok
+        })
+    }
+}
+
+pub unsafe fn set_time<M: Model>(c: fmi2Component, t: fmi2Real) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, "fmi2SetTime", |inst| {
+            inst.log_call(&format!("fmi2SetTime({t})"));
+            if let Err(s) = inst.check(Call::SetTime, "fmi2SetTime") {
+                return s;
+            }
+            inst.set_time(t)
+        })
+    }
+}
+
+pub unsafe fn set_continuous_states<M: Model>(
+    c: fmi2Component,
+    x: *const fmi2Real,
+    n: usize,
+) -> fmi2Status {
+    const F: &str = "fmi2SetContinuousStates";
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            if let Err(s) = inst.check(Call::SetContinuousStates, F) {
+                return s;
+            }
+            let Some(x) = slice(x, n) else {
+                return inst.fail(&format!("{F}: x is NULL"));
+            };
+            inst.set_continuous_states(x)
+        })
+    }
+}
+
+/// What a state-sized getter reads.
+#[derive(Clone, Copy)]
+pub enum StateVector {
+    States,
+    Derivatives,
+    Nominals,
+}
+
+/// `fmi2GetContinuousStates`, `fmi2GetDerivatives`, `fmi2GetNominalsOfContinuousStates`.
+pub unsafe fn get_state_vector<M: Model>(
+    c: fmi2Component,
+    what: StateVector,
+    out: *mut fmi2Real,
+    n: usize,
+) -> fmi2Status {
+    let (fname, call) = match what {
+        StateVector::States => ("fmi2GetContinuousStates", Call::GetContinuous),
+        StateVector::Derivatives => ("fmi2GetDerivatives", Call::GetContinuous),
+        StateVector::Nominals => ("fmi2GetNominalsOfContinuousStates", Call::GetNominals),
+    };
+    unsafe {
+        with_instance::<M>(c, fname, |inst| {
+            if let Err(s) = inst.check(call, fname) {
+                return s;
+            }
+            let Some(out) = slice_mut(out, n) else {
+                return inst.fail(&format!("{fname}: the array is NULL"));
+            };
+            inst.get_vector(fname, out, |m| match what {
+                StateVector::States => m.continuous_states(),
+                StateVector::Derivatives => m.derivatives(),
+                StateVector::Nominals => m.nominals(),
+            })
+        })
+    }
+}
+
+/// `fmi2GetEventIndicators`: the models have none, so only `ni = 0` is valid.
+pub unsafe fn get_event_indicators<M: Model>(c: fmi2Component, ni: usize) -> fmi2Status {
+    const F: &str = "fmi2GetEventIndicators";
+    unsafe {
+        with_instance::<M>(c, F, |inst| {
+            if let Err(s) = inst.check(Call::GetContinuous, F) {
+                return s;
+            }
+            if ni != 0 {
+                return inst.fail(&format!("{F}: ni = {ni}, but the model has no event indicators"));
+            }
+            Status::Ok
+        })
+    }
+}
+
 pub unsafe fn unsupported<M: Model>(c: fmi2Component, fname: &str, why: &str) -> fmi2Status {
     unsafe {
         with_instance::<M>(c, fname, |inst| {
@@ -854,20 +1051,14 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 c: fmi2Component,
-                _u: *const fmi2ValueReference,
-                _nu: usize,
-                _k: *const fmi2ValueReference,
-                _nk: usize,
-                _dk: *const fmi2Real,
-                _du: *mut fmi2Real,
+                u: *const fmi2ValueReference,
+                nu: usize,
+                k: *const fmi2ValueReference,
+                nk: usize,
+                dk: *const fmi2Real,
+                du: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe {
-                    api::unsupported::<M>(
-                        c,
-                        "fmi2GetDirectionalDerivative",
-                        "providesDirectionalDerivative is false",
-                    )
-                }
+                unsafe { api::get_directional_derivative::<M>(c, u, nu, k, nk, dk, du) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
@@ -953,6 +1144,81 @@ macro_rules! export_fmi2 {
                 _v: *mut fmi2String,
             ) -> fmi2Status {
                 unsafe { api::no_status::<M>(c, "fmi2GetStringStatus") }
+            }
+
+            // Model Exchange.
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterEventMode(c: fmi2Component) -> fmi2Status {
+                use $crate::fmi2::instance::{Call, MachineState};
+                let (call, state) = (Call::EnterEventMode, MachineState::EventMode);
+                unsafe { api::enter_mode::<M>(c, "fmi2EnterEventMode", call, state) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2NewDiscreteStates(
+                c: fmi2Component,
+                info: *mut fmi2EventInfo,
+            ) -> fmi2Status {
+                unsafe { api::new_discrete_states::<M>(c, info) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
+                use $crate::fmi2::instance::{Call, MachineState};
+                let (call, state) = (Call::EnterContinuousTimeMode, MachineState::ContinuousTimeMode);
+                unsafe { api::enter_mode::<M>(c, "fmi2EnterContinuousTimeMode", call, state) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2CompletedIntegratorStep(
+                c: fmi2Component,
+                no_set_state_prior: fmi2Boolean,
+                enter_event_mode: *mut fmi2Boolean,
+                terminate: *mut fmi2Boolean,
+            ) -> fmi2Status {
+                let _ = no_set_state_prior;
+                unsafe { api::completed_integrator_step::<M>(c, enter_event_mode, terminate) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetTime(c: fmi2Component, t: fmi2Real) -> fmi2Status {
+                unsafe { api::set_time::<M>(c, t) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2SetContinuousStates(
+                c: fmi2Component,
+                x: *const fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { api::set_continuous_states::<M>(c, x, nx) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetDerivatives(
+                c: fmi2Component,
+                dx: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { api::get_state_vector::<M>(c, api::StateVector::Derivatives, dx, nx) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetEventIndicators(
+                c: fmi2Component,
+                _z: *mut fmi2Real,
+                ni: usize,
+            ) -> fmi2Status {
+                unsafe { api::get_event_indicators::<M>(c, ni) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { api::get_state_vector::<M>(c, api::StateVector::States, x, nx) }
+            }
+            #[no_mangle]
+            pub unsafe extern "C" fn fmi2GetNominalsOfContinuousStates(
+                c: fmi2Component,
+                x: *mut fmi2Real,
+                nx: usize,
+            ) -> fmi2Status {
+                unsafe { api::get_state_vector::<M>(c, api::StateVector::Nominals, x, nx) }
             }
         }
     };

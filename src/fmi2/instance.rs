@@ -42,7 +42,7 @@ impl Status {
     }
 }
 
-/// Co-simulation states of FMI 2.0 §4.2.4 (Fig. 10).
+/// States of FMI 2.0: co-simulation §4.2.4 (Fig. 10) and Model Exchange §3.2.3 (Fig. 6).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum MachineState {
     Instantiated,
@@ -51,6 +51,15 @@ pub enum MachineState {
     StepFailed,
     Terminated,
     Error,
+    EventMode,
+    ContinuousTimeMode,
+}
+
+/// The interface an instance was created for (`fmi2Instantiate`'s fmuType).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Interface {
+    ModelExchange,
+    CoSimulation,
 }
 
 impl MachineState {
@@ -66,6 +75,8 @@ impl MachineState {
             StepFailed,
             Terminated,
             Error,
+            EventMode,
+            ContinuousTimeMode,
         ]
         .into_iter()
         .find(|s| s.code() == c)
@@ -86,6 +97,17 @@ pub enum Call {
     GetFmuState,
     SetFmuState,
     GetStatus,
+    GetDirectionalDerivative,
+    // Model Exchange only.
+    EnterEventMode,
+    NewDiscreteStates,
+    EnterContinuousTimeMode,
+    CompletedIntegratorStep,
+    SetTime,
+    SetContinuousStates,
+    /// fmi2GetContinuousStates, fmi2GetDerivatives, fmi2GetEventIndicators.
+    GetContinuous,
+    GetNominals,
 }
 
 impl Call {
@@ -94,10 +116,15 @@ impl Call {
         match self {
             Call::SetupExperiment | Call::EnterInitializationMode => s == Instantiated,
             Call::ExitInitializationMode => s == InitializationMode,
-            Call::Terminate => matches!(s, StepComplete | StepFailed),
+            Call::Terminate => {
+                matches!(s, StepComplete | StepFailed | EventMode | ContinuousTimeMode)
+            }
             Call::Reset => true,
             Call::Get => !matches!(s, Instantiated),
-            Call::Set => matches!(s, Instantiated | InitializationMode | StepComplete),
+            Call::Set => matches!(
+                s,
+                Instantiated | InitializationMode | StepComplete | EventMode | ContinuousTimeMode
+            ),
             Call::DoStep => s == StepComplete,
             // FMI 2.0 §2.1.3 (fmi2Error): a simulation may be restarted with fmi2SetFMUstate "if
             // fmi2GetFMUstate was called before in non-erroneous state": a state taken in the
@@ -106,7 +133,31 @@ impl Call {
             Call::GetFmuState => !matches!(s, Error),
             Call::SetFmuState => true,
             Call::GetStatus => matches!(s, StepComplete | StepFailed | Terminated),
+            // FMI 2.0 Table 3.2.3 and §4.2.4: at communication points, and in every ME mode.
+            Call::GetDirectionalDerivative => !matches!(s, Instantiated | Error),
+            Call::EnterEventMode | Call::SetTime => matches!(s, EventMode | ContinuousTimeMode),
+            Call::NewDiscreteStates | Call::EnterContinuousTimeMode => s == EventMode,
+            Call::CompletedIntegratorStep | Call::SetContinuousStates => s == ContinuousTimeMode,
+            Call::GetContinuous => {
+                matches!(s, InitializationMode | EventMode | ContinuousTimeMode | Terminated)
+            }
+            Call::GetNominals => !matches!(s, Error),
         }
+    }
+
+    /// Calls of the Model Exchange interface only.
+    fn model_exchange_only(self) -> bool {
+        matches!(
+            self,
+            Call::EnterEventMode
+                | Call::NewDiscreteStates
+                | Call::EnterContinuousTimeMode
+                | Call::CompletedIntegratorStep
+                | Call::SetTime
+                | Call::SetContinuousStates
+                | Call::GetContinuous
+                | Call::GetNominals
+        )
     }
 }
 
@@ -128,6 +179,7 @@ pub struct Snapshot<M: Model> {
 /// One FMU instance. Owns everything it uses: instances never share mutable state.
 pub struct Instance<M: Model> {
     pub name: String,
+    pub interface: Interface,
     model: M,
     resources: Option<std::path::PathBuf>,
     pub state: MachineState,
@@ -189,6 +241,7 @@ impl<M: Model> Instance<M> {
         resources: Option<std::path::PathBuf>,
         functions: *const fmi2CallbackFunctions,
         logging_on: bool,
+        interface: Interface,
     ) -> Self {
         let callbacks = if functions.is_null() {
             None
@@ -204,6 +257,7 @@ impl<M: Model> Instance<M> {
         Self::apply_default_logging(&mut log_enabled, logging_on);
         Self {
             name: name.to_owned(),
+            interface,
             model: M::new(resources.clone()),
             resources,
             state: MachineState::Instantiated,
@@ -268,6 +322,14 @@ impl<M: Model> Instance<M> {
     /// Checks that `call` is legal now; logs and returns Error otherwise (state unchanged, since
     /// an illegal call sequence is the master's mistake, not a corrupted instance).
     pub fn check(&mut self, call: Call, fname: &str) -> Result<(), Status> {
+        if call.model_exchange_only() && self.interface != Interface::ModelExchange {
+            self.log(
+                Status::Error,
+                "logStatusError",
+                &format!("{fname}: a Model Exchange function, but the instance is co-simulation"),
+            );
+            return Err(Status::Error);
+        }
         if call.allowed(self.state) {
             Ok(())
         } else {
@@ -363,7 +425,10 @@ impl<M: Model> Instance<M> {
                 for e in events {
                     self.log(Status::Ok, "logEvents", &e);
                 }
-                self.state = MachineState::StepComplete;
+                self.state = match self.interface {
+                    Interface::CoSimulation => MachineState::StepComplete,
+                    Interface::ModelExchange => MachineState::EventMode,
+                };
                 self.outputs_stale = false;
                 self.last_successful_time = self.model.time();
                 Status::Ok
@@ -591,6 +656,99 @@ impl<M: Model> Instance<M> {
             }
             Err(StepError::Error(msg)) => self.fail(&format!("fmi2DoStep: {msg}")),
         }
+    }
+
+    /// `fmi2EnterEventMode` / `fmi2EnterContinuousTimeMode`.
+    pub fn enter_mode(&mut self, state: MachineState) -> Status {
+        self.state = state;
+        Status::Ok
+    }
+
+    /// `fmi2CompletedIntegratorStep`: the model has no events, so (enterEventMode,
+    /// terminateSimulation) = (false, false); the accepted point is the last successful time.
+    pub fn completed_integrator_step(&mut self) -> (bool, bool) {
+        self.last_successful_time = self.model.time();
+        (false, false)
+    }
+
+    /// `fmi2SetTime`.
+    pub fn set_time(&mut self, t: f64) -> Status {
+        match self.model.set_time(t) {
+            Ok(()) => {
+                self.outputs_stale = true;
+                Status::Ok
+            }
+            Err(e) => self.fail(&format!("fmi2SetTime: {e}")),
+        }
+    }
+
+    /// `fmi2SetContinuousStates`: refused as a whole (instance unchanged) if any value is invalid.
+    pub fn set_continuous_states(&mut self, x: &[f64]) -> Status {
+        match self.model.set_continuous_states(x) {
+            Ok(()) => {
+                self.outputs_stale = true;
+                Status::Ok
+            }
+            Err(e) => self.fail(&format!("fmi2SetContinuousStates: {e}")),
+        }
+    }
+
+    /// Copies one of the model's state-sized vectors (states, derivatives, nominals) into `out`,
+    /// whose length must be the number of states.
+    pub fn get_vector(
+        &mut self,
+        fname: &str,
+        out: &mut [f64],
+        read: impl Fn(&M) -> Result<Vec<f64>, super::model::ModelError>,
+    ) -> Status {
+        let n = M::info().number_of_states();
+        if out.len() != n {
+            return self.fail(&format!("{fname}: nx = {} but the model has {n} states", out.len()));
+        }
+        match read(&self.model) {
+            Ok(v) if v.iter().all(|x| x.is_finite()) => {
+                out.copy_from_slice(&v);
+                Status::Ok
+            }
+            Ok(_) => self.fail(&format!("{fname}: the values are not finite")),
+            Err(e) => self.fail(&format!("{fname}: {e}")),
+        }
+    }
+
+    /// `fmi2GetDirectionalDerivative`: the exact derivative of the `unknowns` (outputs, state
+    /// derivatives) along `seed` on the `knowns` (states, Real inputs), any subset in any order.
+    pub fn directional_derivative(
+        &mut self,
+        unknowns: &[u32],
+        knowns: &[u32],
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Status {
+        const F: &str = "fmi2GetDirectionalDerivative";
+        if let Some(bad) = seed.iter().find(|v| !v.is_finite()) {
+            return self.fail(&format!("{F}: seed value {bad} is not finite"));
+        }
+        if let Err(s) = self.refresh() {
+            return s;
+        }
+        let seeds: Vec<(u32, f64)> = knowns.iter().copied().zip(seed.iter().copied()).collect();
+        let derivative = match self.model.directional_derivative(&seeds) {
+            Ok(d) => d,
+            Err(e) => return self.fail(&format!("{F}: {e}")),
+        };
+        for (slot, &u) in out.iter_mut().zip(unknowns) {
+            match derivative.iter().find(|(vr, _)| *vr == u) {
+                Some(&(_, v)) if v.is_finite() => *slot = v,
+                Some(_) => return self.fail(&format!("{F}: the derivative of {u} is not finite")),
+                None => {
+                    return self.fail(&format!(
+                        "{F}: value reference {u} ({}) is not an output or a state derivative",
+                        super::model::variable_name(M::info().variables, u)
+                    ))
+                }
+            }
+        }
+        Status::Ok
     }
 
     pub fn last_successful_time(&self) -> f64 {

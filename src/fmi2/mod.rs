@@ -5,6 +5,7 @@
 pub mod api;
 pub mod bytes;
 pub mod clock;
+pub mod continuous;
 pub mod data_file;
 pub mod hold;
 pub mod instance;

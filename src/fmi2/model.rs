@@ -17,6 +17,8 @@ pub enum Causality {
     Parameter,
     Input,
     Output,
+    /// A calculated local: the state derivatives `der(·)` of Model Exchange.
+    Local,
 }
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -50,8 +52,11 @@ pub struct Variable {
     pub min: Option<f64>,
     pub max: Option<f64>,
     pub description: &'static str,
-    /// For outputs: value references of the inputs this output depends on directly.
+    /// For outputs and derivatives: value references of the inputs (and, in a model with
+    /// continuous states, the states) it depends on directly.
     pub depends_on: &'static [u32],
+    /// For a state derivative `der(x)`: the value reference of the state x.
+    pub derivative_of: Option<u32>,
 }
 
 impl Variable {
@@ -76,6 +81,7 @@ impl Variable {
             max: None,
             description,
             depends_on: &[],
+            derivative_of: None,
         }
     }
 
@@ -100,6 +106,20 @@ impl Variable {
     ) -> Self {
         let kind = (VarType::Real, Causality::Output, Variability::Continuous);
         Self::new(name, vr, kind, Start::None, Some(unit), description)
+    }
+
+    /// The derivative `der(state)` of a continuous state (a calculated local, FMI 2.0 §2.2.7).
+    pub const fn derivative(
+        name: &'static str,
+        vr: u32,
+        state: u32,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        let kind = (VarType::Real, Causality::Local, Variability::Continuous);
+        let mut v = Self::new(name, vr, kind, Start::None, Some(unit), description);
+        v.derivative_of = Some(state);
+        v
     }
 
     /// A fixed Real parameter (see [`Variable::tunable`]).
@@ -203,14 +223,16 @@ impl Variable {
         match self.causality {
             Causality::Parameter => Some("exact"),
             Causality::Input => None,
-            Causality::Output => Some("calculated"),
+            Causality::Output | Causality::Local => Some("calculated"),
         }
     }
 
     /// True when the variable may be set in the given phase (FMI 2.0 §4.2.4 state table).
     pub fn settable(&self, phase: Phase) -> bool {
         match phase {
-            Phase::Instantiated | Phase::Initialization => self.causality != Causality::Output,
+            Phase::Instantiated | Phase::Initialization => {
+                matches!(self.causality, Causality::Parameter | Causality::Input)
+            }
             Phase::Stepping => {
                 self.causality == Causality::Input || self.variability == Variability::Tunable
             }
@@ -291,6 +313,23 @@ pub struct ModelInfo {
     pub units: &'static [UnitDef],
     /// (start, stop, tolerance, step size).
     pub default_experiment: (f64, f64, f64, f64),
+    /// The model also has a continuous-state view: FMI 2.0 Model Exchange and exact directional
+    /// derivatives (its states are the variables its `der(·)` variables point to, in their order).
+    pub model_exchange: bool,
+}
+
+impl ModelInfo {
+    /// The state derivatives `der(x)` in state order, each with its state's value reference.
+    pub fn derivatives(&self) -> impl Iterator<Item = (&'static Variable, u32)> {
+        self.variables
+            .iter()
+            .filter_map(|v| v.derivative_of.map(|s| (v, s)))
+    }
+
+    /// Number of continuous states.
+    pub fn number_of_states(&self) -> usize {
+        self.derivatives().count()
+    }
 }
 
 /// Log categories declared by every FMU of this crate: (name, description).
@@ -389,6 +428,43 @@ pub trait Model: Clone + Send + 'static {
 
     /// Inverse of [`Model::serialize`]; on error the model must be unchanged.
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError>;
+
+    // The continuous-state view (Model Exchange, directional derivatives), for models whose
+    // `ModelInfo::model_exchange` is set; the defaults refuse, naming the missing capability.
+
+    /// The continuous states, in the order of the model's `der(·)` variables.
+    fn continuous_states(&self) -> Result<Vec<f64>, ModelError> {
+        Err(no_model_exchange::<Self>())
+    }
+    /// Sets the continuous states (`fmi2SetContinuousStates`); inputs keep their set values.
+    fn set_continuous_states(&mut self, _x: &[f64]) -> Result<(), ModelError> {
+        Err(no_model_exchange::<Self>())
+    }
+    /// Sets the model time (`fmi2SetTime`); states and inputs keep their values.
+    fn set_time(&mut self, _t: f64) -> Result<(), ModelError> {
+        Err(no_model_exchange::<Self>())
+    }
+    /// ẋ at the current time, states and inputs.
+    fn derivatives(&self) -> Result<Vec<f64>, ModelError> {
+        Err(no_model_exchange::<Self>())
+    }
+    /// Nominal magnitudes of the states (an ME integrator's absolute-tolerance scale).
+    fn nominals(&self) -> Result<Vec<f64>, ModelError> {
+        Err(no_model_exchange::<Self>())
+    }
+    /// Exact directional derivative (`fmi2GetDirectionalDerivative`): for seeds on the known
+    /// value references (states and inputs), the derivative of every output and state derivative
+    /// as (value reference, value) pairs.
+    fn directional_derivative(&self, _seeds: &[(u32, f64)]) -> Result<Vec<(u32, f64)>, ModelError> {
+        Err(no_model_exchange::<Self>())
+    }
+}
+
+fn no_model_exchange<M: Model>() -> ModelError {
+    ModelError(format!(
+        "{} provides co-simulation only (no continuous-state view)",
+        M::info().model_identifier
+    ))
 }
 
 /// `v` when finite, else an error naming the variable: "`name` = NaN is invalid: must be finite".
@@ -428,7 +504,7 @@ pub fn check_through_setters<M: Model>(m: &M) -> Result<(), ModelError> {
     for v in M::info()
         .variables
         .iter()
-        .filter(|v| v.causality != Causality::Output)
+        .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
     {
         let r = match v.ty {
             VarType::Real => m.get_real(v.vr).and_then(|x| trial.set_real(v.vr, x)),

@@ -64,6 +64,18 @@ pub struct fmi2CallbackFunctions {
     pub componentEnvironment: fmi2ComponentEnvironment,
 }
 
+/// Event information of Model Exchange (`fmi2NewDiscreteStates`).
+#[repr(C)]
+#[derive(Debug, Copy, Clone)]
+pub struct fmi2EventInfo {
+    pub newDiscreteStatesNeeded: fmi2Boolean,
+    pub terminateSimulation: fmi2Boolean,
+    pub nominalsOfContinuousStatesChanged: fmi2Boolean,
+    pub valuesOfContinuousStatesChanged: fmi2Boolean,
+    pub nextEventTimeDefined: fmi2Boolean,
+    pub nextEventTime: fmi2Real,
+}
+
 #[cfg(test)]
 mod tests {
     use std::mem::{align_of, offset_of, size_of};
@@ -126,7 +138,8 @@ mod tests {
             fmi2Type,
             fmi2StatusKind,
             fmi2CallbackLogger,
-            fmi2CallbackFunctions
+            fmi2CallbackFunctions,
+            fmi2EventInfo
         );
         macro_rules! field {
             ($($f:ident),*) => {$(
@@ -143,6 +156,10 @@ mod tests {
             freeMemory,
             stepFinished,
             componentEnvironment
+        );
+        assert_eq!(
+            offset_of!(super::fmi2EventInfo, nextEventTime),
+            offset_of!(official::fmi2EventInfo, nextEventTime)
         );
     }
 }

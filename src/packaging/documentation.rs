@@ -27,6 +27,7 @@ fn causality_name(v: &Variable) -> &'static str {
         Causality::Parameter => "parameter",
         Causality::Input => "input",
         Causality::Output => "output",
+        Causality::Local => "local",
     }
 }
 

@@ -14,6 +14,7 @@ fn causality(c: Causality) -> &'static str {
         Causality::Parameter => "parameter",
         Causality::Input => "input",
         Causality::Output => "output",
+        Causality::Local => "local",
     }
 }
 
@@ -35,12 +36,45 @@ fn type_element(t: VarType) -> &'static str {
 }
 
 /// 1-based index of a variable in ModelVariables, as ModelStructure refers to it.
-fn index_of(info: &ModelInfo, vr: u32) -> usize {
+fn index(info: &ModelInfo, vr: u32) -> usize {
     info.variables
         .iter()
-        .position(|v| v.vr == vr && v.causality == Causality::Input)
+        .position(|v| v.vr == vr)
         .map(|i| i + 1)
-        .unwrap_or_else(|| panic!("depends_on refers to {vr}, which is not an input"))
+        .unwrap_or_else(|| panic!("no variable with value reference {vr}"))
+}
+
+/// Index of a `depends_on` entry: an input or, with Model Exchange, a continuous state.
+fn dependency_index(info: &ModelInfo, vr: u32) -> usize {
+    let is_input = info
+        .variables
+        .iter()
+        .any(|v| v.vr == vr && v.causality == Causality::Input);
+    let is_state = info.model_exchange && info.derivatives().any(|(_, s)| s == vr);
+    assert!(
+        is_input || is_state,
+        "depends_on refers to {vr}, which is not an input or a continuous state"
+    );
+    index(info, vr)
+}
+
+/// `<Unknown index=… dependencies=…/>` for a variable and its direct dependencies.
+fn unknown_with_dependencies(w: &mut W, info: &ModelInfo, index: usize, v: &Variable) {
+    let mut deps: Vec<usize> = v
+        .depends_on
+        .iter()
+        .map(|&r| dependency_index(info, r))
+        .collect();
+    deps.sort_unstable();
+    let deps: Vec<String> = deps.iter().map(usize::to_string).collect();
+    empty(
+        w,
+        "Unknown",
+        &[
+            ("index", index.to_string()),
+            ("dependencies", deps.join(" ")),
+        ],
+    );
 }
 
 type W = Writer<Vec<u8>>;
@@ -70,7 +104,7 @@ fn num(v: f64) -> String {
     format!("{v:?}")
 }
 
-fn variable(w: &mut W, v: &Variable) {
+fn variable(w: &mut W, info: &ModelInfo, v: &Variable) {
     let mut attrs = vec![
         ("name", v.name.to_string()),
         ("valueReference", v.vr.to_string()),
@@ -103,6 +137,9 @@ fn variable(w: &mut W, v: &Variable) {
     }
     if let Some(m) = v.max {
         t.push(("max", fmt_bound(m)));
+    }
+    if let Some(state) = v.derivative_of {
+        t.push(("derivative", index(info, state).to_string()));
     }
     empty(w, type_element(v.ty), &t);
     close(w, "ScalarVariable");
@@ -186,6 +223,23 @@ pub fn model_description_xml_at(info: &ModelInfo, generated: Option<&str>) -> St
     );
     let yes = || "true".to_string();
     let no = || "false".to_string();
+    let flag = |b: bool| b.to_string();
+    if info.model_exchange {
+        empty(
+            &mut w,
+            "ModelExchange",
+            &[
+                ("modelIdentifier", info.model_identifier.into()),
+                ("needsExecutionTool", no()),
+                ("completedIntegratorStepNotNeeded", yes()),
+                ("canBeInstantiatedOnlyOncePerProcess", no()),
+                ("canNotUseMemoryManagementFunctions", yes()),
+                ("canGetAndSetFMUstate", yes()),
+                ("canSerializeFMUstate", yes()),
+                ("providesDirectionalDerivative", yes()),
+            ],
+        );
+    }
     empty(
         &mut w,
         "CoSimulation",
@@ -200,7 +254,7 @@ pub fn model_description_xml_at(info: &ModelInfo, generated: Option<&str>) -> St
             ("canNotUseMemoryManagementFunctions", yes()),
             ("canGetAndSetFMUstate", yes()),
             ("canSerializeFMUstate", yes()),
-            ("providesDirectionalDerivative", no()),
+            ("providesDirectionalDerivative", flag(info.model_exchange)),
         ],
     );
 
@@ -249,7 +303,7 @@ pub fn model_description_xml_at(info: &ModelInfo, generated: Option<&str>) -> St
 
     open(&mut w, "ModelVariables", &[]);
     for v in info.variables {
-        variable(&mut w, v);
+        variable(&mut w, info, v);
     }
     close(&mut w, "ModelVariables");
 
@@ -264,23 +318,31 @@ pub fn model_description_xml_at(info: &ModelInfo, generated: Option<&str>) -> St
     if !outputs.is_empty() {
         open(&mut w, "Outputs", &[]);
         for (index, v) in &outputs {
-            let mut deps: Vec<usize> = v.depends_on.iter().map(|&r| index_of(info, r)).collect();
-            deps.sort_unstable();
-            let deps: Vec<String> = deps.iter().map(usize::to_string).collect();
-            empty(
-                &mut w,
-                "Unknown",
-                &[
-                    ("index", index.to_string()),
-                    ("dependencies", deps.join(" ")),
-                ],
-            );
+            unknown_with_dependencies(&mut w, info, *index, v);
         }
         close(&mut w, "Outputs");
-        // Every output has initial="calculated": all are initial unknowns; they may depend on any
-        // parameter or input, so `dependencies` is omitted (FMI 2.0 §2.2.8: "depends on all").
+    }
+    let derivatives: Vec<(usize, &Variable)> = info
+        .derivatives()
+        .map(|(v, _)| (index(info, v.vr), v))
+        .collect();
+    if !derivatives.is_empty() {
+        open(&mut w, "Derivatives", &[]);
+        for (index, v) in &derivatives {
+            unknown_with_dependencies(&mut w, info, *index, v);
+        }
+        close(&mut w, "Derivatives");
+    }
+    // Every output, state and derivative has initial="calculated": all are initial unknowns (in
+    // ascending index order, FMI 2.0 §2.2.8); they may depend on any parameter or input, so
+    // `dependencies` is omitted ("depends on all").
+    let mut initial: Vec<usize> = outputs.iter().map(|(i, _)| *i).collect();
+    initial.extend(info.derivatives().flat_map(|(d, s)| [index(info, d.vr), index(info, s)]));
+    initial.sort_unstable();
+    initial.dedup();
+    if !initial.is_empty() {
         open(&mut w, "InitialUnknowns", &[]);
-        for (index, _) in &outputs {
+        for index in initial {
             empty(&mut w, "Unknown", &[("index", index.to_string())]);
         }
         close(&mut w, "InitialUnknowns");

@@ -126,4 +126,5 @@ pub static INFO: ModelInfo = ModelInfo {
     variables: VARIABLES,
     units: UNITS,
     default_experiment: (0.0, 20.0, 1e-10, 0.01),
+    model_exchange: false,
 };

@@ -241,4 +241,5 @@ pub static INFO: ModelInfo = ModelInfo {
     variables: VARIABLES,
     units: UNITS,
     default_experiment: (0.0, 60.0, 1e-6, 0.01),
+    model_exchange: false,
 };

@@ -263,4 +263,5 @@ pub static INFO: ModelInfo = ModelInfo {
     variables: VARIABLES,
     units: UNITS,
     default_experiment: (0.0, 120.0, 1e-6, 0.02),
+    model_exchange: false,
 };

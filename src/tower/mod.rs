@@ -6,9 +6,9 @@
 //! ```
 //! where R is the reaction per unit length the section transmits through its springs (its outputs
 //! R_x, R_y) and F a force applied directly (a span's end force F_A_*, F_B_*). Inputs are held
-//! constant over a communication step. The horizontal pair (x, y) and the vertical direction z
-//! are integrated by separate error-controlled solvers, so x and y do not depend on z in any bit
-//! (with F = 0 the two-direction support of state version 1 is reproduced exactly).
+//! constant over a communication step. The six states (x, y, ẋ, ẏ, z, ż) are one continuous
+//! view ([`Continuous`]): the same right-hand side serves Model Exchange and the error-controlled
+//! co-simulation step, and, being linear, is its own exact directional derivative.
 
 pub mod variables;
 
@@ -17,8 +17,9 @@ use std::path::PathBuf;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
 use crate::fmi2::clock::Clock;
-use crate::fmi2::model::{check_finite, Model, ModelError, ModelInfo, StepError};
-use crate::solver::{check_rel_tol, Dopri5};
+use crate::fmi2::continuous::{CoSim, Continuous};
+use crate::fmi2::model::{check_finite, variable_name, ModelError, ModelInfo};
+use crate::solver::check_rel_tol;
 use variables::vr;
 
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -83,47 +84,37 @@ impl TowerParams {
     }
 }
 
+/// The continuous states (x, y, ẋ, ẏ, z, ż), in the order of the `der(·)` variables.
+type States = [f64; 6];
+
 #[derive(Debug, Clone)]
-pub struct TowerModel {
+pub struct Tower {
     params: TowerParams,
     reaction: [f64; 2],
     /// Direct force inputs F_x, F_y, F_z [N].
     force: [f64; 3],
-    /// Initial and current (x, y, ẋ, ẏ).
-    initial: [f64; 4],
-    state: [f64; 4],
-    /// Initial and current (z, ż).
-    initial_z: [f64; 2],
-    state_z: [f64; 2],
+    initial: States,
+    state: States,
     clock: Clock,
-    solver: Dopri5<[f64; 4]>,
-    solver_z: Dopri5<[f64; 2]>,
 }
 
-impl TowerModel {
-    /// 2: the z direction and the force inputs F_x, F_y, F_z (appended to the version 1 layout).
-    const STATE_VERSION: u32 = 2;
+/// The support tower as an FMI model: co-simulation and Model Exchange from one continuous view.
+pub type TowerModel = CoSim<Tower>;
 
-    fn rtol(&self) -> f64 {
-        self.clock.rtol()
-    }
+impl Tower {
+    /// 3: one continuous state vector (x, y, ẋ, ẏ, z, ż), the solver step kept by `CoSim`.
+    const STATE_VERSION: u32 = 3;
 
-    fn new_solver(&self) -> Dopri5<[f64; 4]> {
-        let rtol = self.rtol();
-        let w = TAU * self.params.frequency[0].max(self.params.frequency[1]);
-        let a = 1e-6 * rtol;
-        Dopri5::new(rtol, [a, a, a * w, a * w])
-    }
-
-    fn new_solver_z(&self) -> Dopri5<[f64; 2]> {
-        let rtol = self.rtol();
-        let w = TAU * self.params.frequency[2];
-        let a = 1e-6 * rtol;
-        Dopri5::new(rtol, [a, a * w])
+    /// ṡ for the states `s` under the reactions `r` and direct forces `f`. Linear and homogeneous
+    /// in (s, r, f), so it is also its own exact directional derivative.
+    fn rhs(p: &TowerParams, s: &[f64], r: [f64; 2], f: [f64; 3]) -> States {
+        let h = p.derivative(&[s[0], s[1], s[2], s[3]], p.horizontal_force(r, [f[0], f[1], 0.0]));
+        let z = p.derivative_z(&[s[4], s[5]], f[2]);
+        [h[0], h[1], h[2], h[3], z[0], z[1]]
     }
 }
 
-impl Model for TowerModel {
+impl Continuous for Tower {
     fn info() -> &'static ModelInfo {
         &variables::INFO
     }
@@ -138,13 +129,9 @@ impl Model for TowerModel {
             },
             reaction: [0.0; 2],
             force: [0.0; 3],
-            initial: [0.0; 4],
-            state: [0.0; 4],
-            initial_z: [0.0; 2],
-            state_z: [0.0; 2],
+            initial: [0.0; 6],
+            state: [0.0; 6],
             clock: Clock::new(1e-8),
-            solver: Dopri5::new(1e-8, [0.0; 4]),
-            solver_z: Dopri5::new(1e-8, [0.0; 2]),
         }
     }
 
@@ -153,43 +140,34 @@ impl Model for TowerModel {
         Ok(match r {
             vr::R_X | vr::R_Y => self.reaction[(r - vr::R_X) as usize],
             vr::FORCE_X..=vr::FORCE_Z => self.force[(r - vr::FORCE_X) as usize],
-            vr::X..=vr::VY => self.state[(r - vr::X) as usize],
-            vr::Z | vr::VZ => self.state_z[(r - vr::Z) as usize],
+            vr::X..=vr::VZ => self.state[(r - vr::X) as usize],
+            vr::DER_X..=vr::DER_VZ => {
+                Self::rhs(p, &self.state, self.reaction, self.force)[(r - vr::DER_X) as usize]
+            }
             vr::MASS => p.mass,
             vr::F_X | vr::F_Y => p.frequency[(r - vr::F_X) as usize],
             vr::F_Z => p.frequency[2],
             vr::ZETA_X | vr::ZETA_Y => p.damping_ratio[(r - vr::ZETA_X) as usize],
             vr::ZETA_Z => p.damping_ratio[2],
             vr::SPAN => p.span_length,
-            vr::X0..=vr::VY0 => self.initial[(r - vr::X0) as usize],
-            vr::Z0 | vr::VZ0 => self.initial_z[(r - vr::Z0) as usize],
+            vr::X0..=vr::VZ0 => self.initial[(r - vr::X0) as usize],
             vr::REL_TOL => self.clock.rel_tol,
             _ => return Err(format!("no Real variable with value reference {r}").into()),
         })
     }
 
     fn set_real(&mut self, r: u32, v: f64) -> Result<(), ModelError> {
-        let name = variables::VARIABLES
-            .iter()
-            .find(|x| x.vr == r)
-            .map_or("?", |x| x.name);
+        let name = variable_name(variables::VARIABLES, r);
         match r {
             vr::R_X | vr::R_Y => self.reaction[(r - vr::R_X) as usize] = check_finite(name, v)?,
             vr::FORCE_X..=vr::FORCE_Z => {
                 self.force[(r - vr::FORCE_X) as usize] = check_finite(name, v)?;
             }
-            vr::X0..=vr::VY0 => {
+            vr::X0..=vr::VZ0 => {
                 let i = (r - vr::X0) as usize;
                 self.initial[i] = check_finite(name, v)?;
                 if !self.clock.initialized {
                     self.state[i] = self.initial[i];
-                }
-            }
-            vr::Z0 | vr::VZ0 => {
-                let i = (r - vr::Z0) as usize;
-                self.initial_z[i] = check_finite(name, v)?;
-                if !self.clock.initialized {
-                    self.state_z[i] = self.initial_z[i];
                 }
             }
             vr::REL_TOL => self.clock.rel_tol = check_rel_tol(v)?,
@@ -217,86 +195,88 @@ impl Model for TowerModel {
     }
 
     fn update_outputs(&mut self) -> Result<(), ModelError> {
-        // Outputs are states: nothing to compute.
+        // Outputs are states, derivatives are computed when read: nothing to cache.
         self.params.validate()
     }
 
     fn exit_initialization(&mut self) -> Result<Vec<String>, ModelError> {
         self.params.validate()?;
         self.state = self.initial;
-        self.state_z = self.initial_z;
         self.clock.time = self.clock.start_time;
-        self.solver = self.new_solver();
-        self.solver_z = self.new_solver_z();
         self.clock.initialized = true;
-        Ok(vec![format!(
-            "initialised at t = {} with rtol = {:e}",
-            self.clock.time,
-            self.rtol()
-        )])
+        Ok(vec![self.clock.describe()])
     }
 
     fn time(&self) -> f64 {
         self.clock.time
     }
 
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
-        let p = self.params;
-        let (force, force_z) = (p.horizontal_force(self.reaction, self.force), self.force[2]);
-        let (mut solver, mut solver_z) = (self.solver, self.solver_z);
-        let horizontal = solver.integrate(
-            |_, s| Some(p.derivative(s, force)),
-            self.clock.time,
-            self.state,
-            t + h,
-        );
-        let vertical = solver_z.integrate(
-            |_, s| Some(p.derivative_z(s, force_z)),
-            self.clock.time,
-            self.state_z,
-            t + h,
-        );
-        match (horizontal, vertical) {
-            (Ok((state, _)), Ok((state_z, _))) => {
-                self.state = state;
-                self.state_z = state_z;
-                self.clock.time = t + h;
-                self.solver = solver;
-                self.solver_z = solver_z;
-                Ok(())
+    fn states(&self) -> Vec<f64> {
+        self.state.to_vec()
+    }
+
+    /// 1 mm and 1 mm/s scaled by the natural frequencies (the tolerance scale of state version 2).
+    fn nominals(&self) -> Vec<f64> {
+        let p = &self.params;
+        let w_h = TAU * p.frequency[0].max(p.frequency[1]);
+        let w_z = TAU * p.frequency[2];
+        let a = 1e-3;
+        vec![a, a, a * w_h, a * w_h, a, a * w_z]
+    }
+
+    fn rtol(&self) -> f64 {
+        self.clock.rtol()
+    }
+
+    fn max_steps(&self) -> usize {
+        100_000
+    }
+
+    /// Inputs are held constant over a communication step.
+    fn derivatives_at(&self, _t: f64, x: &[f64]) -> Option<Vec<f64>> {
+        Some(Self::rhs(&self.params, x, self.reaction, self.force).to_vec())
+    }
+
+    fn set_point(&mut self, t: f64, x: &[f64], _advance_inputs: bool) {
+        self.clock.time = t;
+        self.state.copy_from_slice(x);
+    }
+
+    fn directional_derivative(&self, seeds: &[(u32, f64)]) -> Result<Vec<(u32, f64)>, ModelError> {
+        let (mut ds, mut dr, mut df) = ([0.0; 6], [0.0; 2], [0.0; 3]);
+        for &(known, seed) in seeds {
+            match known {
+                vr::X..=vr::VZ => ds[(known - vr::X) as usize] += seed,
+                vr::R_X | vr::R_Y => dr[(known - vr::R_X) as usize] += seed,
+                vr::FORCE_X..=vr::FORCE_Z => df[(known - vr::FORCE_X) as usize] += seed,
+                _ => return Err(not_a_known(known)),
             }
-            (Err(e), _) | (_, Err(e)) => Err(StepError::Discard(format!(
-                "integration from t = {t} to {} failed: {e}; state kept at t = {t}",
-                t + h
-            ))),
         }
+        let d_der = Self::rhs(&self.params, &ds, dr, df);
+        Ok((0..6)
+            .map(|i| (vr::X + i as u32, ds[i]))
+            .chain((0..6).map(|i| (vr::DER_X + i as u32, d_der[i])))
+            .collect())
     }
 
     fn serialize(&self) -> Vec<u8> {
         let mut w = ByteWriter::default();
         let p = &self.params;
         w.u32(Self::STATE_VERSION).f64(p.mass);
-        for i in 0..2 {
-            w.f64(p.frequency[i])
-                .f64(p.damping_ratio[i])
-                .f64(self.reaction[i]);
+        for i in 0..3 {
+            w.f64(p.frequency[i]).f64(p.damping_ratio[i]);
         }
         w.f64(p.span_length);
-        for v in self.initial.iter().chain(&self.state) {
-            w.f64(*v);
-        }
-        self.clock.write(&mut w, self.solver.h_next);
-        // Version 2: the z direction and the force inputs.
-        w.f64(p.frequency[2]).f64(p.damping_ratio[2]);
         for v in self
-            .force
+            .reaction
             .iter()
-            .chain(&self.initial_z)
-            .chain(&self.state_z)
+            .chain(&self.force)
+            .chain(&self.initial)
+            .chain(&self.state)
         {
             w.f64(*v);
         }
-        w.f64(self.solver_z.h_next);
+        self.clock.write(&mut w, 0.0);
         w.bytes
     }
 
@@ -305,47 +285,48 @@ impl Model for TowerModel {
         r.expect_version("model state version", Self::STATE_VERSION)?;
         let mut m = self.clone();
         m.params.mass = r.f64("M")?;
-        for i in 0..2 {
+        for i in 0..3 {
             m.params.frequency[i] = r.f64("frequency")?;
             m.params.damping_ratio[i] = r.f64("damping ratio")?;
-            m.reaction[i] = r.f64("reaction")?;
         }
         m.params.span_length = r.f64("span_length")?;
-        for v in m.initial.iter_mut().chain(m.state.iter_mut()) {
+        for v in m
+            .reaction
+            .iter_mut()
+            .chain(m.force.iter_mut())
+            .chain(m.initial.iter_mut())
+            .chain(m.state.iter_mut())
+        {
             *v = r.f64("state")?;
         }
-        let (clock, h_next) = Clock::read(&mut r)?;
+        let (clock, _) = Clock::read(&mut r)?;
         m.clock = clock;
-        m.params.frequency[2] = r.f64("f_z")?;
-        m.params.damping_ratio[2] = r.f64("zeta_z")?;
-        for v in m.force.iter_mut() {
-            *v = r.f64("force")?;
-        }
-        for v in m.initial_z.iter_mut().chain(m.state_z.iter_mut()) {
-            *v = r.f64("z state")?;
-        }
-        let h_next_z = r.f64("z solver step")?;
         r.finish()?;
         m.params.validate()?;
-        m.solver = m.new_solver();
-        m.solver.h_next = h_next;
-        m.solver_z = m.new_solver_z();
-        m.solver_z.h_next = h_next_z;
         *self = m;
         Ok(())
     }
 }
 
+/// The error for a directional-derivative known that is neither a state nor a Real input.
+fn not_a_known(vr: u32) -> ModelError {
+    ModelError(format!(
+        "fmi2GetDirectionalDerivative: value reference {vr} ({}) is not a state or a Real input",
+        variable_name(variables::VARIABLES, vr)
+    ))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi2::model::Model;
 
     #[test]
     fn constant_reaction_gives_the_static_deflection_and_damped_frequency() {
         let mut m = TowerModel::new(None);
         m.set_real(vr::R_X, 10.0).unwrap();
         m.exit_initialization().unwrap();
-        let p = m.params;
+        let p = m.inner().params;
         let w = TAU * p.frequency[0];
         let x_static = p.span_length * 10.0 / (p.mass * w * w);
         // Step response of a damped oscillator from rest: x(t) = x_s (1 − e^{−ζωt}(cos ω_d t +
@@ -387,9 +368,10 @@ mod tests {
             assert_eq!(m.get_real(r).unwrap(), n.get_real(r).unwrap());
         }
         assert!(m.get_real(vr::Z).unwrap() < 0.0);
-        // A version-1 state (the two-direction tower) is refused with its version named.
+        // A version-2 state (separate x-y and z solvers) is refused with its version named: the
+        // model's bytes follow the 8-byte length of the blob `CoSim` wraps them in.
         let mut v1 = bytes.clone();
-        v1[..4].copy_from_slice(&1u32.to_le_bytes());
+        v1[8..12].copy_from_slice(&2u32.to_le_bytes());
         assert!(n.deserialize(&v1).unwrap_err().0.contains("version"));
         assert!(n.deserialize(&bytes[..bytes.len() - 1]).is_err());
         let e = n.set_real(vr::MASS, 0.0).unwrap_err();
@@ -491,7 +473,8 @@ mod tests {
         base(&mut a);
         a.exit_initialization().unwrap();
         let ra = run(&mut a, 200, 0.01);
-        // A vertical force, a vertical initial condition and another f_z leave x, y bit for bit.
+        // A vertical force, a vertical initial condition and another f_z leave x, y unchanged
+        // to the integration tolerance (one error-controlled solver carries all six states).
         let mut b = TowerModel::new(None);
         base(&mut b);
         for (r, v) in [(vr::FORCE_Z, -900.0), (vr::Z0, 0.02), (vr::F_Z, 7.0)] {
@@ -499,8 +482,9 @@ mod tests {
         }
         b.exit_initialization().unwrap();
         let rb = run(&mut b, 200, 0.01);
+        let scale = ra.iter().map(|p| p[1].abs()).fold(0.0, f64::max);
         for (p, q) in ra.iter().zip(&rb) {
-            assert_eq!((p[1], p[2]), (q[1], q[2]));
+            assert!((p[1] - q[1]).abs() < 1e-7 * scale && (p[2] - q[2]).abs() < 1e-7 * scale);
             assert_eq!(p[3], 0.0);
         }
         assert!(rb.iter().any(|r| r[3] != 0.0));

@@ -14,6 +14,12 @@ pub mod vr {
     pub const VY: u32 = 13;
     pub const Z: u32 = 14;
     pub const VZ: u32 = 15;
+    pub const DER_X: u32 = 20;
+    pub const DER_Y: u32 = 21;
+    pub const DER_VX: u32 = 22;
+    pub const DER_VY: u32 = 23;
+    pub const DER_Z: u32 = 24;
+    pub const DER_VZ: u32 = 25;
     pub const MASS: u32 = 100;
     pub const F_X: u32 = 101;
     pub const F_Y: u32 = 102;
@@ -44,12 +50,12 @@ pub static VARIABLES: &[Variable] = &[
         "Force applied directly to the support along y, added to span_length * R_y (connect CableSpan.F_A_Y or F_B_Y)"),
     V::input("F_z", vr::FORCE_Z, 0.0, "N",
         "Force applied directly to the support along z (up; connect CableSpan.F_A_Z or F_B_Z, negative: the weight carried)"),
-    V::output("x", vr::X, "m", "Displacement of the support point along x (connect to IcedSection.x_s, or CableSpan.X_A or X_B)"),
-    V::output("y", vr::Y, "m", "Displacement of the support point along y (connect to IcedSection.y_s, or CableSpan.Y_A or Y_B)"),
-    V::output("vx", vr::VX, "m/s", "Velocity of the support point along x (connect to IcedSection.vx_s, or CableSpan.vX_A or vX_B)"),
-    V::output("vy", vr::VY, "m/s", "Velocity of the support point along y (connect to IcedSection.vy_s, or CableSpan.vY_A or vY_B)"),
-    V::output("z", vr::Z, "m", "Displacement of the support point along z (up; connect to CableSpan.Z_A or Z_B)"),
-    V::output("vz", vr::VZ, "m/s", "Velocity of the support point along z (connect to CableSpan.vZ_A or vZ_B)"),
+    V::output("x", vr::X, "m", "Displacement of the support point along x (connect to IcedSection.x_s, or CableSpan.X_A or X_B)").with_dependencies(&[vr::X]),
+    V::output("y", vr::Y, "m", "Displacement of the support point along y (connect to IcedSection.y_s, or CableSpan.Y_A or Y_B)").with_dependencies(&[vr::Y]),
+    V::output("vx", vr::VX, "m/s", "Velocity of the support point along x (connect to IcedSection.vx_s, or CableSpan.vX_A or vX_B)").with_dependencies(&[vr::VX]),
+    V::output("vy", vr::VY, "m/s", "Velocity of the support point along y (connect to IcedSection.vy_s, or CableSpan.vY_A or vY_B)").with_dependencies(&[vr::VY]),
+    V::output("z", vr::Z, "m", "Displacement of the support point along z (up; connect to CableSpan.Z_A or Z_B)").with_dependencies(&[vr::Z]),
+    V::output("vz", vr::VZ, "m/s", "Velocity of the support point along z (connect to CableSpan.vZ_A or vZ_B)").with_dependencies(&[vr::VZ]),
     V::parameter("M", vr::MASS, 500.0, "kg", "Modal mass of the support (tower top) (> 0)"),
     V::parameter("f_x", vr::F_X, 2.0, "Hz", "Natural frequency of the support along x (> 0)"),
     V::parameter("f_y", vr::F_Y, 2.0, "Hz", "Natural frequency of the support along y (> 0)"),
@@ -66,6 +72,16 @@ pub static VARIABLES: &[Variable] = &[
     V::parameter("z0", vr::Z0, 0.0, "m", "Initial z"),
     V::parameter("vz0", vr::VZ0, 0.0, "m/s", "Initial dz/dt"),
     V::rel_tol(vr::REL_TOL, 1e-8),
+    // Model Exchange: the state derivatives, with the states and inputs each depends on.
+    V::derivative("der(x)", vr::DER_X, vr::X, "m/s", "dx/dt").with_dependencies(&[vr::VX]),
+    V::derivative("der(y)", vr::DER_Y, vr::Y, "m/s", "dy/dt").with_dependencies(&[vr::VY]),
+    V::derivative("der(vx)", vr::DER_VX, vr::VX, "m/s2", "d(vx)/dt")
+        .with_dependencies(&[vr::R_X, vr::FORCE_X, vr::X, vr::VX]),
+    V::derivative("der(vy)", vr::DER_VY, vr::VY, "m/s2", "d(vy)/dt")
+        .with_dependencies(&[vr::R_Y, vr::FORCE_Y, vr::Y, vr::VY]),
+    V::derivative("der(z)", vr::DER_Z, vr::Z, "m/s", "dz/dt").with_dependencies(&[vr::VZ]),
+    V::derivative("der(vz)", vr::DER_VZ, vr::VZ, "m/s2", "d(vz)/dt")
+        .with_dependencies(&[vr::FORCE_Z, vr::Z, vr::VZ]),
 ];
 
 pub static UNITS: &[UnitDef] = &[
@@ -76,6 +92,7 @@ pub static UNITS: &[UnitDef] = &[
     units::HZ,
     units::N_PER_M,
     units::N,
+    units::M_PER_S2,
 ];
 
 pub static INFO: ModelInfo = ModelInfo {
@@ -89,4 +106,5 @@ pub static INFO: ModelInfo = ModelInfo {
     variables: VARIABLES,
     units: UNITS,
     default_experiment: (0.0, 60.0, 1e-8, 0.01),
+    model_exchange: true,
 };

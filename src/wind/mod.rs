@@ -11,7 +11,8 @@ use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
 use crate::fmi2::data_file::DataFile;
-use crate::fmi2::model::{variable_name, Model, ModelError, ModelInfo, StepError};
+use crate::fmi2::continuous::{CoSim, Continuous};
+use crate::fmi2::model::{variable_name, ModelError, ModelInfo};
 use series::{parse_steps, step_value, WindSeries};
 use spectrum::{Spectrum, Synthesis, TurbulenceParams};
 use variables::*;
@@ -116,7 +117,7 @@ enum Source {
 }
 
 #[derive(Debug, Clone)]
-pub struct WindModel {
+pub struct WindSource {
     resources: Option<PathBuf>,
     params: Params,
     /// The parameters the source was prepared for, and the source.
@@ -154,7 +155,7 @@ fn one_of(name: &str, value: &str, allowed: &[&str]) -> ModelError {
     ))
 }
 
-impl WindModel {
+impl WindSource {
     /// Model-state format version (bump on any layout change).
     const STATE_VERSION: u32 = 1;
 
@@ -298,7 +299,7 @@ impl WindModel {
 
     /// Reads the parameters back through the same checks as the setters.
     fn deserialize_params(r: &mut ByteReader) -> Result<Params, ModelError> {
-        let mut m = WindModel::new(None);
+        let mut m = WindSource::new(None);
         let ctx = |e: ModelError| ModelError(format!("serialized state: {e}"));
         m.set_string(vr::MODE, &r.str("mode")?).map_err(ctx)?;
         for vref in [
@@ -328,7 +329,7 @@ impl WindModel {
     }
 }
 
-impl Model for WindModel {
+impl Continuous for WindSource {
     fn info() -> &'static ModelInfo {
         &INFO
     }
@@ -336,7 +337,7 @@ impl Model for WindModel {
     fn new(resources: Option<PathBuf>) -> Self {
         let params = Params::default();
         let outputs = [params.u_mean, params.psi_mean, 0.0];
-        WindModel {
+        WindSource {
             resources,
             params,
             prepared: None,
@@ -471,11 +472,42 @@ impl Model for WindModel {
         self.time
     }
 
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
-        // The outputs are a function of the time only: no state to integrate.
-        self.time = t + h;
-        self.outputs = self.evaluate(self.time);
-        Ok(())
+    // No continuous states: the outputs are a function of the time only.
+    fn states(&self) -> Vec<f64> {
+        Vec::new()
+    }
+
+    fn nominals(&self) -> Vec<f64> {
+        Vec::new()
+    }
+
+    fn rtol(&self) -> f64 {
+        1e-6
+    }
+
+    fn max_steps(&self) -> usize {
+        1
+    }
+
+    fn derivatives_at(&self, _t: f64, _x: &[f64]) -> Option<Vec<f64>> {
+        Some(Vec::new())
+    }
+
+    fn set_point(&mut self, t: f64, _x: &[f64], _advance_inputs: bool) {
+        self.time = t;
+        self.outputs = self.evaluate(t);
+    }
+
+    /// No states and no inputs: every seed names something that is not a known.
+    fn directional_derivative(&self, seeds: &[(u32, f64)]) -> Result<Vec<(u32, f64)>, ModelError> {
+        if let Some(&(known, _)) = seeds.first() {
+            return Err(format!(
+                "value reference {known} ({}) is not a known: WindSource has no states or inputs",
+                var_name(known)
+            )
+            .into());
+        }
+        Ok([vr::U, vr::PSI, vr::U_FLUCT].map(|r| (r, 0.0)).to_vec())
     }
 
     fn serialize(&self) -> Vec<u8> {
@@ -552,6 +584,9 @@ impl Model for WindModel {
         Ok(())
     }
 }
+
+/// The wind source as an FMI model (co-simulation and Model Exchange).
+pub type WindModel = CoSim<WindSource>;
 
 #[cfg(test)]
 mod tests;

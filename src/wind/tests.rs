@@ -1,6 +1,7 @@
 //! Unit tests of the wind-source model through the `Model` trait.
 
 use super::*;
+use crate::fmi2::model::Model;
 
 fn resources() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources/wind")
@@ -169,7 +170,7 @@ fn malformed_or_missing_table_fails_initialisation_naming_file_and_line() {
         .unwrap();
     let e = m.exit_initialization().unwrap_err();
     assert!(e.0.contains("/nonexistent/wind.csv"), "{e}");
-    assert!(!m.initialized);
+    assert!(!m.inner().initialized);
     let bad = temp_dir().join("bad.csv");
     std::fs::write(&bad, "time,U\n0,5\n1,6\n1,7\n").unwrap();
     m.set_string(vr::WIND_FILE, bad.to_str().unwrap()).unwrap();
@@ -312,7 +313,7 @@ fn turbulence_variance_matches_the_synthesis() {
     let rows = run(&mut m, 0.1, 6000);
     let x: Vec<f64> = rows[..6000].iter().map(|r| r[3]).collect();
     let var = x.iter().map(|v| v * v).sum::<f64>() / x.len() as f64;
-    let Some((_, Source::Turbulence(s))) = &m.prepared else {
+    let Some((_, Source::Turbulence(s))) = &m.inner().prepared else {
         panic!("not prepared")
     };
     assert!((var / s.variance() - 1.0).abs() < 1e-9);
@@ -379,12 +380,13 @@ fn corrupt_state_is_rejected_and_model_unchanged() {
     let mut longer = bytes.clone();
     longer.push(0);
     assert!(b.deserialize(&longer).unwrap_err().0.contains("trailing"));
-    bytes[0] = 99;
+    // The model's bytes follow the 8-byte length of the blob `CoSim` wraps them in.
+    bytes[8] = 99;
     assert!(b.deserialize(&bytes).unwrap_err().0.contains("version 99"));
     // A state with an invalid parameter value is rejected through the setters' checks.
     let mut bad = turbulence(5).serialize();
-    // mode string: 8-byte length + "turbulence"; then U_mean.
-    let off = 4 + 8 + "turbulence".len();
+    // blob length, version, mode string (8-byte length + "turbulence"); then U_mean.
+    let off = 8 + 4 + 8 + "turbulence".len();
     bad[off..off + 8].copy_from_slice(&(-1.0f64).to_le_bytes());
     let e = b.deserialize(&bad).unwrap_err();
     assert!(e.0.contains("U_mean = -1 is invalid"), "{e}");

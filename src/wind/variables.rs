@@ -127,4 +127,5 @@ pub static INFO: ModelInfo = ModelInfo {
     variables: VARIABLES,
     units: UNITS,
     default_experiment: (0.0, 600.0, 1e-6, 0.05),
+    model_exchange: true,
 };
