@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SupportTower" guid="{9a7c2e51-4b3d-4f6a-8e20-70e5a0b00001}" description="Three-direction (x, y, z) spring-mass-damper support (tower top) carrying the reaction of a span of cable (IcedSection coupling ports) or the end force of a CableSpan" version="0.1.0" author="icedsection contributors" copyright="Copyright (c) icedsection contributors, MIT license" license="MIT" generationTool="icedsection 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="SupportTower" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="SupportTower" guid="{9a7c2e51-4b3d-4f6a-8e20-70e5a0b00001}" description="Three-direction (x, y, z) spring-mass-damper support (tower top) carrying the reaction of a span of cable (IcedSection coupling ports) or the end force of a CableSpan" version="0.1.0" generationTool="icedsection 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="SupportTower" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="SupportTower" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -22,6 +23,9 @@
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -111,16 +115,42 @@
     <ScalarVariable name="rel_tol" valueReference="120" description="Relative tolerance of the Dormand-Prince 5(4) integrator, used unless fmi2SetupExperiment defines one (same range)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-8" min="1e-14" max="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="der(x)" valueReference="20" description="dx/dt" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="6"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y)" valueReference="21" description="dy/dt" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="7"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vx)" valueReference="22" description="d(vx)/dt" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="8"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vy)" valueReference="23" description="d(vy)/dt" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="9"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(z)" valueReference="24" description="dz/dt" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vz)" valueReference="25" description="d(vz)/dt" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="11"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies=""/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
+      <Unknown index="6" dependencies="6"/>
+      <Unknown index="7" dependencies="7"/>
+      <Unknown index="8" dependencies="8"/>
+      <Unknown index="9" dependencies="9"/>
+      <Unknown index="10" dependencies="10"/>
+      <Unknown index="11" dependencies="11"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="27" dependencies="8"/>
+      <Unknown index="28" dependencies="9"/>
+      <Unknown index="29" dependencies="1 3 6 8"/>
+      <Unknown index="30" dependencies="2 4 7 9"/>
+      <Unknown index="31" dependencies="11"/>
+      <Unknown index="32" dependencies="5 10 11"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="6"/>
       <Unknown index="7"/>
@@ -128,6 +158,12 @@
       <Unknown index="9"/>
       <Unknown index="10"/>
       <Unknown index="11"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

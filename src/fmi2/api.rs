@@ -111,9 +111,8 @@ pub unsafe fn instantiate<M: Model>(
         } else {
             Interface::CoSimulation
         };
-        let inst = unsafe {
-            Instance::<M>::new(name, resources, functions, logging_on != 0, interface)
-        };
+        let inst =
+            unsafe { Instance::<M>::new(name, resources, functions, logging_on != 0, interface) };
         if instance_name.is_null() || name.is_empty() {
             inst.log(
                 Status::Error,
@@ -628,7 +627,9 @@ pub unsafe fn get_event_indicators<M: Model>(c: fmi2Component, ni: usize) -> fmi
                 return s;
             }
             if ni != 0 {
-                return inst.fail(&format!("{F}: ni = {ni}, but the model has no event indicators"));
+                return inst.refuse(&format!(
+                    "{F}: ni = {ni}, but the model has no event indicators"
+                ));
             }
             Status::Ok
         })
@@ -1163,7 +1164,10 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterContinuousTimeMode(c: fmi2Component) -> fmi2Status {
                 use $crate::fmi2::instance::{Call, MachineState};
-                let (call, state) = (Call::EnterContinuousTimeMode, MachineState::ContinuousTimeMode);
+                let (call, state) = (
+                    Call::EnterContinuousTimeMode,
+                    MachineState::ContinuousTimeMode,
+                );
                 unsafe { api::enter_mode::<M>(c, "fmi2EnterContinuousTimeMode", call, state) }
             }
             #[no_mangle]

@@ -59,8 +59,7 @@ pub trait Continuous: Clone + Send + 'static {
     fn set_point(&mut self, t: f64, x: &[f64], advance_inputs: bool);
     /// Exact directional derivative at the current point: for seeds on known value references
     /// (states and Real inputs), the derivative of every output and `der(·)` variable.
-    fn directional_derivative(&self, seeds: &[(u32, f64)])
-        -> Result<Vec<(u32, f64)>, ModelError>;
+    fn directional_derivative(&self, seeds: &[(u32, f64)]) -> Result<Vec<(u32, f64)>, ModelError>;
 
     /// Explicit, versioned byte encoding of the model's state (without the co-simulation solver).
     fn serialize(&self) -> Vec<u8>;
@@ -96,7 +95,8 @@ impl<M: Continuous> CoSim<M> {
         }
         for ((der, state), v) in M::info().derivatives().zip(x) {
             let name = super::model::variable_name(M::info().variables, state);
-            check_finite(name, *v).map_err(|e| ModelError(format!("{e} (state of {})", der.name)))?;
+            check_finite(name, *v)
+                .map_err(|e| ModelError(format!("{e} (state of {})", der.name)))?;
         }
         Ok(())
     }
@@ -196,7 +196,9 @@ impl<M: Continuous> Model for CoSim<M> {
         let h_next = r.f64("solver step")?;
         r.finish()?;
         if !(h_next.is_finite() && h_next >= 0.0) {
-            return Err(format!("serialized state: solver step {h_next} must be finite and >= 0").into());
+            return Err(
+                format!("serialized state: solver step {h_next} must be finite and >= 0").into(),
+            );
         }
         let mut model = self.model.clone();
         model.deserialize(payload)?;

@@ -55,6 +55,18 @@ pub enum MachineState {
     ContinuousTimeMode,
 }
 
+impl MachineState {
+    /// True for the states an instance of `interface` can be in.
+    fn belongs_to(self, interface: Interface) -> bool {
+        use MachineState::*;
+        match self {
+            StepComplete | StepFailed => interface == Interface::CoSimulation,
+            EventMode | ContinuousTimeMode => interface == Interface::ModelExchange,
+            Instantiated | InitializationMode | Terminated | Error => true,
+        }
+    }
+}
+
 /// The interface an instance was created for (`fmi2Instantiate`'s fmuType).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Interface {
@@ -117,7 +129,10 @@ impl Call {
             Call::SetupExperiment | Call::EnterInitializationMode => s == Instantiated,
             Call::ExitInitializationMode => s == InitializationMode,
             Call::Terminate => {
-                matches!(s, StepComplete | StepFailed | EventMode | ContinuousTimeMode)
+                matches!(
+                    s,
+                    StepComplete | StepFailed | EventMode | ContinuousTimeMode
+                )
             }
             Call::Reset => true,
             Call::Get => !matches!(s, Instantiated),
@@ -139,7 +154,10 @@ impl Call {
             Call::NewDiscreteStates | Call::EnterContinuousTimeMode => s == EventMode,
             Call::CompletedIntegratorStep | Call::SetContinuousStates => s == ContinuousTimeMode,
             Call::GetContinuous => {
-                matches!(s, InitializationMode | EventMode | ContinuousTimeMode | Terminated)
+                matches!(
+                    s,
+                    InitializationMode | EventMode | ContinuousTimeMode | Terminated
+                )
             }
             Call::GetNominals => !matches!(s, Error),
         }
@@ -316,6 +334,13 @@ impl<M: Model> Instance<M> {
     pub fn fail(&mut self, msg: &str) -> Status {
         self.log(Status::Error, "logStatusError", msg);
         self.state = MachineState::Error;
+        Status::Error
+    }
+
+    /// Logs an error and returns Error, the instance unchanged and usable: for a call whose
+    /// arguments are wrong (the master's mistake) but that changed nothing.
+    pub fn refuse(&self, msg: &str) -> Status {
+        self.log(Status::Error, "logStatusError", msg);
         Status::Error
     }
 
@@ -703,7 +728,10 @@ impl<M: Model> Instance<M> {
     ) -> Status {
         let n = M::info().number_of_states();
         if out.len() != n {
-            return self.fail(&format!("{fname}: nx = {} but the model has {n} states", out.len()));
+            return self.refuse(&format!(
+                "{fname}: nx = {} but the model has {n} states",
+                out.len()
+            ));
         }
         match read(&self.model) {
             Ok(v) if v.iter().all(|x| x.is_finite()) => {
@@ -815,7 +843,13 @@ impl<M: Model> Instance<M> {
         }
         let code = r.u32("machine state")?;
         let state = MachineState::from_code(code)
-            .ok_or_else(|| format!("serialized state: unknown machine state {code}"))?;
+            .filter(|s| s.belongs_to(self.interface))
+            .ok_or_else(|| {
+                format!(
+                    "serialized state: machine state {code} is not one of a {:?} instance",
+                    self.interface
+                )
+            })?;
         let last_successful_time = r.f64("last successful time")?;
         if !last_successful_time.is_finite() {
             return Err(format!(

@@ -337,7 +337,10 @@ pub fn model_description_xml_at(info: &ModelInfo, generated: Option<&str>) -> St
     // ascending index order, FMI 2.0 §2.2.8); they may depend on any parameter or input, so
     // `dependencies` is omitted ("depends on all").
     let mut initial: Vec<usize> = outputs.iter().map(|(i, _)| *i).collect();
-    initial.extend(info.derivatives().flat_map(|(d, s)| [index(info, d.vr), index(info, s)]));
+    initial.extend(
+        info.derivatives()
+            .flat_map(|(d, s)| [index(info, d.vr), index(info, s)]),
+    );
     initial.sort_unstable();
     initial.dedup();
     if !initial.is_empty() {

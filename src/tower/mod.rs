@@ -108,7 +108,10 @@ impl Tower {
     /// ṡ for the states `s` under the reactions `r` and direct forces `f`. Linear and homogeneous
     /// in (s, r, f), so it is also its own exact directional derivative.
     fn rhs(p: &TowerParams, s: &[f64], r: [f64; 2], f: [f64; 3]) -> States {
-        let h = p.derivative(&[s[0], s[1], s[2], s[3]], p.horizontal_force(r, [f[0], f[1], 0.0]));
+        let h = p.derivative(
+            &[s[0], s[1], s[2], s[3]],
+            p.horizontal_force(r, [f[0], f[1], 0.0]),
+        );
         let z = p.derivative_z(&[s[4], s[5]], f[2]);
         [h[0], h[1], h[2], h[3], z[0], z[1]]
     }

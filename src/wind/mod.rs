@@ -10,8 +10,8 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
-use crate::fmi2::data_file::DataFile;
 use crate::fmi2::continuous::{CoSim, Continuous};
+use crate::fmi2::data_file::DataFile;
 use crate::fmi2::model::{variable_name, ModelError, ModelInfo};
 use series::{parse_steps, step_value, WindSeries};
 use spectrum::{Spectrum, Synthesis, TurbulenceParams};

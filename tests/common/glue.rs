@@ -9,8 +9,8 @@ use icedsection::fmi2::api;
 use icedsection::fmi2::instance::Instance;
 use icedsection::fmi2::model::{Causality, VarType, Variable};
 use icedsection::fmi2::sys::{
-    fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2FMUstate, fmi2Status, fmi2String,
-    fmi2Type_fmi2CoSimulation,
+    fmi2CallbackFunctions, fmi2CallbackLogger, fmi2Component, fmi2EventInfo, fmi2FMUstate,
+    fmi2Status, fmi2String, fmi2Type, fmi2Type_fmi2CoSimulation, fmi2Type_fmi2ModelExchange,
 };
 use icedsection::fmi2::Model;
 
@@ -50,7 +50,18 @@ fn status(s: fmi2Status) -> i32 {
 }
 
 impl<M: Model> Glue<M> {
+    /// A co-simulation instance.
     pub fn new() -> Self {
+        Self::try_new(fmi2Type_fmi2CoSimulation).expect("instantiated")
+    }
+
+    /// A Model Exchange instance.
+    pub fn model_exchange() -> Self {
+        Self::try_new(fmi2Type_fmi2ModelExchange).expect("instantiated")
+    }
+
+    /// An instance of the given fmuType, `None` when fmi2Instantiate returns NULL.
+    pub fn try_new(fmu_type: fmi2Type) -> Option<Self> {
         let log = Box::new(Mutex::new(Vec::new()));
         type Plain =
             unsafe extern "C" fn(*mut c_void, fmi2String, fmi2Status, fmi2String, fmi2String);
@@ -76,7 +87,7 @@ impl<M: Model> Glue<M> {
         let c = unsafe {
             api::instantiate::<M>(
                 name.as_ptr(),
-                fmi2Type_fmi2CoSimulation,
+                fmu_type,
                 guid.as_ptr(),
                 res.as_ptr(),
                 &functions,
@@ -84,12 +95,11 @@ impl<M: Model> Glue<M> {
                 0,
             )
         };
-        assert!(!c.is_null());
-        Self {
+        (!c.is_null()).then_some(Self {
             c,
             log,
             _model: PhantomData,
-        }
+        })
     }
 
     /// The instance behind the component (its machine state and last successful time).
@@ -169,6 +179,78 @@ impl<M: Model> Glue<M> {
             ]
         }
     }
+    // Model Exchange.
+    pub fn event_mode(&self) -> i32 {
+        use icedsection::fmi2::instance::{Call, MachineState};
+        let (call, state) = (Call::EnterEventMode, MachineState::EventMode);
+        status(unsafe { api::enter_mode::<M>(self.c, "fmi2EnterEventMode", call, state) })
+    }
+    pub fn continuous_time_mode(&self) -> i32 {
+        use icedsection::fmi2::instance::{Call, MachineState};
+        let (call, state) = (
+            Call::EnterContinuousTimeMode,
+            MachineState::ContinuousTimeMode,
+        );
+        status(unsafe { api::enter_mode::<M>(self.c, "fmi2EnterContinuousTimeMode", call, state) })
+    }
+    /// fmi2NewDiscreteStates: (status, newDiscreteStatesNeeded, terminateSimulation,
+    /// nextEventTimeDefined).
+    pub fn new_discrete_states(&self) -> (i32, [i32; 3]) {
+        let mut info = fmi2EventInfo {
+            newDiscreteStatesNeeded: 7,
+            terminateSimulation: 7,
+            nominalsOfContinuousStatesChanged: 7,
+            valuesOfContinuousStatesChanged: 7,
+            nextEventTimeDefined: 7,
+            nextEventTime: f64::NAN,
+        };
+        let s = status(unsafe { api::new_discrete_states::<M>(self.c, &mut info) });
+        let flags = [
+            info.newDiscreteStatesNeeded,
+            info.terminateSimulation,
+            info.nextEventTimeDefined,
+        ];
+        (s, flags)
+    }
+    pub fn completed_integrator_step(&self) -> (i32, [i32; 2]) {
+        let (mut event, mut stop) = (7, 7);
+        let s =
+            status(unsafe { api::completed_integrator_step::<M>(self.c, &mut event, &mut stop) });
+        (s, [event, stop])
+    }
+    pub fn set_time(&self, t: f64) -> i32 {
+        status(unsafe { api::set_time::<M>(self.c, t) })
+    }
+    pub fn set_states(&self, x: &[f64]) -> i32 {
+        status(unsafe { api::set_continuous_states::<M>(self.c, x.as_ptr(), x.len()) })
+    }
+    /// fmi2GetContinuousStates / fmi2GetDerivatives / fmi2GetNominalsOfContinuousStates into a
+    /// vector of `n` values.
+    pub fn state_vector(&self, what: api::StateVector, n: usize) -> (i32, Vec<f64>) {
+        let mut v = vec![f64::NAN; n];
+        let s = status(unsafe { api::get_state_vector::<M>(self.c, what, v.as_mut_ptr(), n) });
+        (s, v)
+    }
+    pub fn event_indicators(&self, n: usize) -> i32 {
+        status(unsafe { api::get_event_indicators::<M>(self.c, n) })
+    }
+    /// fmi2GetDirectionalDerivative.
+    pub fn directional(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> (i32, Vec<f64>) {
+        let mut out = vec![f64::NAN; unknowns.len()];
+        let s = status(unsafe {
+            api::get_directional_derivative::<M>(
+                self.c,
+                unknowns.as_ptr(),
+                unknowns.len(),
+                knowns.as_ptr(),
+                knowns.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        });
+        (s, out)
+    }
+
     pub fn get_state(&self) -> (i32, fmi2FMUstate) {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
         (

@@ -1,0 +1,213 @@
+//! FMI 2.0 Model Exchange and exact directional derivatives through the C API, driven in-process
+//! as a master calls them: the call sequence and its state machine, states and derivatives
+//! against the closed form, and fmi2GetDirectionalDerivative against central differences of the
+//! same instance for any subset of unknowns and knowns in any order.
+
+mod common;
+
+use std::f64::consts::TAU;
+
+use common::glue::{Glue, ERROR, OK};
+use icedsection::fmi2::api::StateVector;
+use icedsection::fmi2::sys::fmi2Type_fmi2ModelExchange;
+use icedsection::section::SectionModel;
+use icedsection::tower::variables::vr;
+use icedsection::tower::TowerModel;
+use icedsection::wind::variables::vr as wind_vr;
+use icedsection::wind::WindModel;
+
+const STATES: [u32; 6] = [vr::X, vr::Y, vr::VX, vr::VY, vr::Z, vr::VZ];
+const DERIVATIVES: [u32; 6] = [
+    vr::DER_X,
+    vr::DER_Y,
+    vr::DER_VX,
+    vr::DER_VY,
+    vr::DER_Z,
+    vr::DER_VZ,
+];
+const INPUTS: [u32; 5] = [vr::R_X, vr::R_Y, vr::FORCE_X, vr::FORCE_Y, vr::FORCE_Z];
+
+/// A Model Exchange tower in continuous-time mode at a non-trivial state and input.
+fn tower_in_continuous_time_mode() -> Glue<TowerModel> {
+    let g = Glue::<TowerModel>::model_exchange();
+    for (r, v) in [
+        (vr::X0, 0.01),
+        (vr::VZ0, -0.03),
+        (vr::R_X, 3.0),
+        (vr::FORCE_Z, -900.0),
+    ] {
+        assert_eq!(g.set_real(r, v), OK);
+    }
+    assert_eq!(g.initialise(0.0), OK);
+    assert_eq!(g.new_discrete_states(), (OK, [0, 0, 0]), "no events");
+    assert_eq!(g.continuous_time_mode(), OK);
+    let x = [0.012, -0.004, 0.05, 0.02, -0.003, 0.01];
+    assert_eq!(g.set_states(&x), OK);
+    g
+}
+
+#[test]
+fn tower_model_exchange_call_sequence_states_and_derivatives() {
+    let g = tower_in_continuous_time_mode();
+    let (s, x) = g.state_vector(StateVector::States, 6);
+    assert_eq!((s, x), (OK, vec![0.012, -0.004, 0.05, 0.02, -0.003, 0.01]));
+    // Closed form with the default parameters (M = 500 kg, f = 2 Hz, ζ = 0.02, L = 100 m):
+    // ẍ = (L R_x + F_x)/M − 2ζω ẋ − ω² x, z̈ = F_z/M − 2ζω ż − ω² z.
+    let w = TAU * 2.0;
+    let expected = [
+        0.05,
+        0.02,
+        100.0 * 3.0 / 500.0 - 2.0 * 0.02 * w * 0.05 - w * w * 0.012,
+        -2.0 * 0.02 * w * 0.02 + w * w * 0.004,
+        0.01,
+        -900.0 / 500.0 - 2.0 * 0.02 * w * 0.01 + w * w * 0.003,
+    ];
+    let (s, dx) = g.state_vector(StateVector::Derivatives, 6);
+    assert_eq!(s, OK);
+    for (a, b) in dx.iter().zip(expected) {
+        assert!(
+            (a - b).abs() <= 1e-14 * b.abs().max(1.0),
+            "{dx:?} vs {expected:?}"
+        );
+    }
+    // The der(·) variables read the same values.
+    for (r, d) in DERIVATIVES.iter().zip(&dx) {
+        assert_eq!(g.get_real(*r), (OK, *d));
+    }
+    let (s, nominals) = g.state_vector(StateVector::Nominals, 6);
+    assert!(s == OK && nominals.iter().all(|n| *n > 0.0));
+    assert_eq!(g.event_indicators(0), OK);
+    assert_eq!(g.completed_integrator_step(), (OK, [0, 0]));
+    assert_eq!(g.set_time(0.25), OK);
+    assert_eq!(g.get_real(vr::X), (OK, 0.012));
+    // Co-simulation calls are illegal in Model Exchange, and wrong sizes are errors.
+    assert_eq!(g.step(0.25, 0.01), ERROR);
+    assert_eq!(g.state_vector(StateVector::States, 5).0, ERROR);
+    assert!(g.take_log().contains("nx = 5 but the model has 6 states"));
+    assert_eq!(g.event_indicators(1), ERROR);
+    // Back to event mode and out: the full sequence a master runs.
+    assert_eq!(g.event_mode(), OK);
+    assert_eq!(g.new_discrete_states().0, OK);
+    assert_eq!(g.continuous_time_mode(), OK);
+    assert_eq!(g.terminate(), OK);
+}
+
+#[test]
+fn a_non_finite_state_is_refused_naming_the_state() {
+    let g = tower_in_continuous_time_mode();
+    assert_eq!(g.set_states(&[0.0, 0.0, f64::NAN, 0.0, 0.0, 0.0]), ERROR);
+    let log = g.take_log();
+    assert!(log.contains("vx = NaN"), "{log}");
+}
+
+/// The derivative of every unknown (states, then der(·)) from central differences of the instance
+/// in state `x` along known `k`.
+fn central_difference(g: &Glue<TowerModel>, x: &[f64; 6], k: u32) -> Vec<f64> {
+    let unknowns: Vec<u32> = STATES.iter().chain(&DERIVATIVES).copied().collect();
+    let read =
+        |g: &Glue<TowerModel>| -> Vec<f64> { unknowns.iter().map(|&u| g.get_real(u).1).collect() };
+    let eps = 1e-4;
+    let at = |d: f64| {
+        if let Some(i) = STATES.iter().position(|&s| s == k) {
+            let mut y = *x;
+            y[i] += d;
+            assert_eq!(g.set_states(&y), OK);
+        } else {
+            let v = g.get_real(k).1;
+            assert_eq!(g.set_real(k, v + d), OK);
+            let r = read(g);
+            assert_eq!(g.set_real(k, v), OK);
+            return r;
+        }
+        let r = read(g);
+        assert_eq!(g.set_states(x), OK);
+        r
+    };
+    let (plus, minus) = (at(eps), at(-eps));
+    plus.iter()
+        .zip(&minus)
+        .map(|(p, m)| (p - m) / (2.0 * eps))
+        .collect()
+}
+
+#[test]
+fn directional_derivatives_equal_central_differences_for_any_subset_and_order() {
+    let g = tower_in_continuous_time_mode();
+    let x = [0.012, -0.004, 0.05, 0.02, -0.003, 0.01];
+    let unknowns: Vec<u32> = STATES.iter().chain(&DERIVATIVES).copied().collect();
+    let mut columns = Vec::new();
+    for &k in STATES.iter().chain(&INPUTS) {
+        let (s, exact) = g.directional(&unknowns, &[k], &[1.0]);
+        assert_eq!(s, OK);
+        let fd = central_difference(&g, &x, k);
+        let scale = fd.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+        for (i, (e, f)) in exact.iter().zip(&fd).enumerate() {
+            assert!(
+                (e - f).abs() <= 1e-6 * scale,
+                "∂{}/∂{k}: exact {e}, central difference {f}",
+                unknowns[i]
+            );
+        }
+        columns.push((k, exact));
+    }
+    let column = |k: u32| &columns.iter().find(|(c, _)| *c == k).unwrap().1;
+    let at = |u: u32| unknowns.iter().position(|&v| v == u).unwrap();
+    // A subset of unknowns in reverse order, two knowns with a combined seed, as a master passes
+    // them: the result is the same linear combination of the single columns.
+    let some = [vr::DER_VX, vr::X, vr::DER_X];
+    let (s, d) = g.directional(&some, &[vr::FORCE_X, vr::X], &[0.5, -2.0]);
+    assert_eq!(s, OK);
+    for (u, v) in some.iter().zip(&d) {
+        let expected = 0.5 * column(vr::FORCE_X)[at(*u)] - 2.0 * column(vr::X)[at(*u)];
+        assert!(
+            (v - expected).abs() <= 1e-15 * expected.abs().max(1.0),
+            "{u}: {v}"
+        );
+    }
+    // Parameters are not knowns and cannot be unknowns.
+    assert_eq!(g.directional(&[vr::DER_VX], &[vr::MASS], &[1.0]).0, ERROR);
+    assert!(g.take_log().contains("(M) is not a state or a Real input"));
+}
+
+#[test]
+fn co_simulation_instances_give_directional_derivatives_at_communication_points() {
+    let g = Glue::<TowerModel>::new();
+    assert_eq!(g.set_real(vr::X0, 0.02), OK);
+    assert_eq!(g.initialise(0.0), OK);
+    assert_eq!(g.step(0.0, 0.1), OK);
+    let w = TAU * 2.0;
+    let (s, d) = g.directional(&[vr::DER_VX, vr::X], &[vr::X], &[1.0]);
+    assert_eq!(s, OK);
+    assert!((d[0] + w * w).abs() < 1e-12 && d[1] == 1.0, "{d:?}");
+    // Model Exchange functions are refused in a co-simulation instance.
+    assert_eq!(g.event_mode(), ERROR);
+    assert!(g.take_log().contains("a Model Exchange function"));
+}
+
+#[test]
+fn models_without_a_continuous_view_refuse_model_exchange() {
+    assert!(Glue::<SectionModel>::try_new(fmi2Type_fmi2ModelExchange).is_none());
+}
+
+#[test]
+fn wind_model_exchange_has_no_states_and_follows_the_time() {
+    let me = Glue::<WindModel>::model_exchange();
+    let cs = Glue::<WindModel>::new();
+    for g in [&me, &cs] {
+        assert_eq!(g.set_string(wind_vr::MODE, "ramp"), OK);
+        assert_eq!(g.initialise(0.0), OK);
+    }
+    assert_eq!(me.new_discrete_states(), (OK, [0, 0, 0]));
+    assert_eq!(me.continuous_time_mode(), OK);
+    assert_eq!(me.state_vector(StateVector::States, 0).0, OK);
+    assert_eq!(me.state_vector(StateVector::Derivatives, 0).0, OK);
+    let mut t = 0.0;
+    for _ in 0..8 {
+        assert_eq!(cs.step(t, 2.5), OK);
+        t += 2.5;
+        assert_eq!(me.set_time(t), OK);
+        assert_eq!(me.get_real(wind_vr::U), cs.get_real(wind_vr::U), "t = {t}");
+    }
+    // No knowns: the derivative of every output is zero.
+    assert_eq!(me.directional(&[wind_vr::U], &[], &[]), (OK, vec![0.0]));
+}
