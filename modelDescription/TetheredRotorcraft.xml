@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="TetheredRotorcraft" guid="{5b1d7c3e-2f40-4e8a-9c61-7a0e3b1c0008}" description="Linear 2DOF (pitch theta, cable angle alpha_c) longitudinal model of a rotorcraft hovering on a straight, inextensible tether (seed 001, Eq. 24 in seconds), rotor derivatives from blade-element/momentum theory" version="0.1.0" author="icedsection contributors" copyright="Copyright (c) icedsection contributors, MIT license" license="MIT" generationTool="icedsection 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="TetheredRotorcraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="TetheredRotorcraft" guid="{5b1d7c3e-2f40-4e8a-9c61-7a0e3b1c0008}" description="Linear 2DOF (pitch theta, cable angle alpha_c) longitudinal model of a rotorcraft hovering on a straight, inextensible tether (seed 001, Eq. 24 in seconds), rotor derivatives from blade-element/momentum theory" version="0.1.0" generationTool="icedsection 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="TetheredRotorcraft" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="TetheredRotorcraft" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -32,6 +33,9 @@
     </Unit>
     <Unit name="1/s">
       <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -148,18 +152,36 @@
     <ScalarVariable name="standard_atmosphere" valueReference="150" description="Density from the US Standard Atmosphere 1976 at altitude l_c R (seed Fig. 7) instead of rho" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
+    <ScalarVariable name="der(theta)" valueReference="20" description="d theta/dt" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(alpha_c)" valueReference="21" description="d alpha_c/dt" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="4"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(omega_theta)" valueReference="22" description="d omega_theta/dt (seed Eq. 24)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(omega_alpha)" valueReference="23" description="d omega_alpha/dt (seed Eq. 24)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="6"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="3" dependencies=""/>
-      <Unknown index="4" dependencies=""/>
-      <Unknown index="5" dependencies=""/>
-      <Unknown index="6" dependencies=""/>
-      <Unknown index="7" dependencies="1 2"/>
-      <Unknown index="8" dependencies=""/>
-      <Unknown index="9" dependencies=""/>
+      <Unknown index="3" dependencies="3"/>
+      <Unknown index="4" dependencies="4"/>
+      <Unknown index="5" dependencies="5"/>
+      <Unknown index="6" dependencies="6"/>
+      <Unknown index="7" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="8" dependencies="3 4"/>
+      <Unknown index="9" dependencies="3 4"/>
       <Unknown index="10" dependencies=""/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="36" dependencies="5"/>
+      <Unknown index="37" dependencies="6"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="3"/>
       <Unknown index="4"/>
@@ -169,6 +191,10 @@
       <Unknown index="8"/>
       <Unknown index="9"/>
       <Unknown index="10"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

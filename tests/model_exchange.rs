@@ -10,6 +10,9 @@ use std::f64::consts::TAU;
 use common::glue::{Glue, ERROR, OK};
 use icedsection::fmi2::api::StateVector;
 use icedsection::fmi2::sys::fmi2Type_fmi2ModelExchange;
+use icedsection::fmi2::Model;
+use icedsection::rotorcraft::variables::vr as rc;
+use icedsection::rotorcraft::RotorcraftModel;
 use icedsection::section::SectionModel;
 use icedsection::tower::variables::vr;
 use icedsection::tower::TowerModel;
@@ -100,28 +103,31 @@ fn a_non_finite_state_is_refused_naming_the_state() {
     assert!(log.contains("vx = NaN"), "{log}");
 }
 
-/// The derivative of every unknown (states, then der(·)) from central differences of the instance
-/// in state `x` along known `k`.
-fn central_difference(g: &Glue<TowerModel>, x: &[f64; 6], k: u32) -> Vec<f64> {
-    let unknowns: Vec<u32> = STATES.iter().chain(&DERIVATIVES).copied().collect();
-    let read =
-        |g: &Glue<TowerModel>| -> Vec<f64> { unknowns.iter().map(|&u| g.get_real(u).1).collect() };
-    let eps = 1e-4;
+/// The derivative of every unknown from central differences of the instance in state `x` along
+/// known `k` (a state in `states`, else a Real input).
+fn central_difference<M: Model>(
+    g: &Glue<M>,
+    (states, unknowns): (&[u32], &[u32]),
+    x: &[f64],
+    k: u32,
+    eps: f64,
+) -> Vec<f64> {
+    let read = |g: &Glue<M>| -> Vec<f64> { unknowns.iter().map(|&u| g.get_real(u).1).collect() };
     let at = |d: f64| {
-        if let Some(i) = STATES.iter().position(|&s| s == k) {
-            let mut y = *x;
+        if let Some(i) = states.iter().position(|&s| s == k) {
+            let mut y = x.to_vec();
             y[i] += d;
             assert_eq!(g.set_states(&y), OK);
+            let r = read(g);
+            assert_eq!(g.set_states(x), OK);
+            r
         } else {
             let v = g.get_real(k).1;
             assert_eq!(g.set_real(k, v + d), OK);
             let r = read(g);
             assert_eq!(g.set_real(k, v), OK);
-            return r;
+            r
         }
-        let r = read(g);
-        assert_eq!(g.set_states(x), OK);
-        r
     };
     let (plus, minus) = (at(eps), at(-eps));
     plus.iter()
@@ -130,17 +136,20 @@ fn central_difference(g: &Glue<TowerModel>, x: &[f64; 6], k: u32) -> Vec<f64> {
         .collect()
 }
 
-#[test]
-fn directional_derivatives_equal_central_differences_for_any_subset_and_order() {
-    let g = tower_in_continuous_time_mode();
-    let x = [0.012, -0.004, 0.05, 0.02, -0.003, 0.01];
-    let unknowns: Vec<u32> = STATES.iter().chain(&DERIVATIVES).copied().collect();
+/// Every column ∂(unknowns)/∂k for the knowns (states, then inputs) by fmi2GetDirectionalDerivative,
+/// checked against central differences to 1e-6 of the column's largest entry.
+fn checked_columns<M: Model>(
+    g: &Glue<M>,
+    (states, inputs, unknowns): (&[u32], &[u32], &[u32]),
+    x: &[f64],
+    eps: f64,
+) -> Vec<(u32, Vec<f64>)> {
     let mut columns = Vec::new();
-    for &k in STATES.iter().chain(&INPUTS) {
-        let (s, exact) = g.directional(&unknowns, &[k], &[1.0]);
+    for &k in states.iter().chain(inputs) {
+        let (s, exact) = g.directional(unknowns, &[k], &[1.0]);
         assert_eq!(s, OK);
-        let fd = central_difference(&g, &x, k);
-        let scale = fd.iter().fold(1.0f64, |m, v| m.max(v.abs()));
+        let fd = central_difference(g, (states, unknowns), x, k, eps);
+        let scale = fd.iter().fold(f64::MIN_POSITIVE, |m, v| m.max(v.abs()));
         for (i, (e, f)) in exact.iter().zip(&fd).enumerate() {
             assert!(
                 (e - f).abs() <= 1e-6 * scale,
@@ -150,6 +159,15 @@ fn directional_derivatives_equal_central_differences_for_any_subset_and_order() 
         }
         columns.push((k, exact));
     }
+    columns
+}
+
+#[test]
+fn directional_derivatives_equal_central_differences_for_any_subset_and_order() {
+    let g = tower_in_continuous_time_mode();
+    let x = [0.012, -0.004, 0.05, 0.02, -0.003, 0.01];
+    let unknowns: Vec<u32> = STATES.iter().chain(&DERIVATIVES).copied().collect();
+    let columns = checked_columns(&g, (&STATES, &INPUTS, &unknowns), &x, 1e-4);
     let column = |k: u32| &columns.iter().find(|(c, _)| *c == k).unwrap().1;
     let at = |u: u32| unknowns.iter().position(|&v| v == u).unwrap();
     // A subset of unknowns in reverse order, two knowns with a combined seed, as a master passes
@@ -210,4 +228,41 @@ fn wind_model_exchange_has_no_states_and_follows_the_time() {
     }
     // No knowns: the derivative of every output is zero.
     assert_eq!(me.directional(&[wind_vr::U], &[], &[]), (OK, vec![0.0]));
+}
+
+#[test]
+fn rotorcraft_jacobian_is_the_stability_state_matrix() {
+    let g = Glue::<RotorcraftModel>::model_exchange();
+    assert_eq!(g.set_real(rc::D_THETA0, 0.01), OK);
+    assert_eq!(g.initialise(0.0), OK);
+    assert_eq!(g.new_discrete_states().0, OK);
+    assert_eq!(g.continuous_time_mode(), OK);
+    let x = [0.002, -0.001, 0.004, 0.003];
+    assert_eq!(g.set_states(&x), OK);
+    let states = [rc::THETA, rc::ALPHA_C, rc::OMEGA_THETA, rc::OMEGA_ALPHA];
+    let inputs = [rc::D_THETA0, rc::D_ZETA];
+    let ders = [
+        rc::DER_THETA,
+        rc::DER_ALPHA_C,
+        rc::DER_OMEGA_THETA,
+        rc::DER_OMEGA_ALPHA,
+    ];
+    let unknowns: Vec<u32> = ders
+        .iter()
+        .chain(&[rc::D_F_C, rc::D_X, rc::D_Z])
+        .copied()
+        .collect();
+    let columns = checked_columns(&g, (&states, &inputs, &unknowns), &x, 1e-5);
+    // ∂ẋ/∂x and ∂ẋ/∂u are the A and B of the linear model the stability analysis uses, exactly.
+    let lin = g.instance_model().inner().linear().unwrap().clone();
+    for (j, (_, col)) in columns.iter().enumerate() {
+        for i in 0..4 {
+            let expected = if j < 4 {
+                lin.a[(i, j)]
+            } else {
+                lin.b[(i, j - 4)]
+            };
+            assert_eq!(col[i], expected, "({i}, {j})");
+        }
+    }
 }

@@ -779,6 +779,11 @@ impl<M: Model> Instance<M> {
         Status::Ok
     }
 
+    /// The model (for tests and diagnostics).
+    pub fn model(&self) -> &M {
+        &self.model
+    }
+
     pub fn last_successful_time(&self) -> f64 {
         self.last_successful_time
     }

@@ -19,14 +19,13 @@ use nalgebra::{Matrix2, SMatrix};
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
 use crate::fmi2::clock::Clock;
-use crate::fmi2::model::{
-    check_finite, no_variable, variable_name, Model, ModelError, ModelInfo, StepError,
-};
+use crate::fmi2::continuous::{CoSim, Continuous};
+use crate::fmi2::model::{check_finite, no_variable, variable_name, ModelError, ModelInfo};
 use crate::physics::atmosphere::standard_atmosphere;
 use crate::physics::rotorcraft::{
     cable_force, dimensional, displacement, matrices, Derivatives, Equilibrium, Rotorcraft,
 };
-use crate::solver::{check_rel_tol, Dopri5};
+use crate::solver::check_rel_tol;
 use variables::vr;
 
 /// The linear model of one parameter set, in seconds.
@@ -143,7 +142,7 @@ impl Linear {
 }
 
 #[derive(Debug, Clone)]
-pub struct RotorcraftModel {
+pub struct TetheredRotorcraft {
     params: Rotorcraft,
     standard_atmosphere: bool,
     tail: [f64; 3],
@@ -151,7 +150,6 @@ pub struct RotorcraftModel {
     initial: [f64; 4],
     state: [f64; 4],
     clock: Clock,
-    solver: Dopri5<[f64; 4]>,
     /// The linear model and the outputs (ΔF_c, Δx, Δz) last computed.
     linear: Option<Linear>,
     outputs: [f64; 3],
@@ -161,8 +159,9 @@ fn name_of(r: u32) -> &'static str {
     variable_name(variables::VARIABLES, r)
 }
 
-impl RotorcraftModel {
-    const STATE_VERSION: u32 = 1;
+impl TetheredRotorcraft {
+    /// 2: the solver step moved to `CoSim`.
+    const STATE_VERSION: u32 = 2;
 
     /// The machine with the density the model uses (standard atmosphere at ℓ_c R when chosen).
     pub fn effective_params(&self) -> Result<Rotorcraft, ModelError> {
@@ -178,16 +177,6 @@ impl RotorcraftModel {
 
     fn build_linear(&self) -> Result<Linear, ModelError> {
         Linear::new(&self.effective_params()?, self.tail).map_err(ModelError)
-    }
-
-    fn rtol(&self) -> f64 {
-        self.clock.rtol()
-    }
-
-    fn new_solver(&self) -> Dopri5<[f64; 4]> {
-        let a = 1e-3 * self.rtol();
-        // Angles and rates of order 1e-3: absolute tolerances well below the requested accuracy.
-        Dopri5::new(self.rtol(), [a * 1e-3; 4])
     }
 
     fn param_slot(p: &mut Rotorcraft, r: u32) -> Option<&mut f64> {
@@ -218,7 +207,7 @@ impl RotorcraftModel {
     }
 }
 
-impl Model for RotorcraftModel {
+impl Continuous for TetheredRotorcraft {
     fn info() -> &'static ModelInfo {
         &variables::INFO
     }
@@ -232,7 +221,6 @@ impl Model for RotorcraftModel {
             initial: [0.0; 4],
             state: [0.0; 4],
             clock: Clock::new(1e-10),
-            solver: Dopri5::new(1e-10, [0.0; 4]),
             linear: None,
             outputs: [0.0; 3],
         };
@@ -249,6 +237,9 @@ impl Model for RotorcraftModel {
             vr::D_THETA0 | vr::D_ZETA => self.inputs[(r - vr::D_THETA0) as usize],
             vr::THETA..=vr::OMEGA_ALPHA => self.state[(r - vr::THETA) as usize],
             vr::D_F_C..=vr::D_Z => self.outputs[(r - vr::D_F_C) as usize],
+            vr::DER_THETA..=vr::DER_OMEGA_ALPHA => self.linear.as_ref().map_or(f64::NAN, |lin| {
+                lin.derivative(&self.state, self.inputs)[(r - vr::DER_THETA) as usize]
+            }),
             vr::GROWTH_RATE => self.linear.as_ref().map_or(f64::NAN, Linear::growth_rate),
             vr::X_ZETA..=vr::M_ZETA => self.tail[(r - vr::X_ZETA) as usize],
             vr::THETA_START..=vr::OMEGA_ALPHA_START => self.initial[(r - vr::THETA_START) as usize],
@@ -321,7 +312,6 @@ impl Model for RotorcraftModel {
         let lin = self.build_linear()?;
         self.state = self.initial;
         self.clock.time = self.clock.start_time;
-        self.solver = self.new_solver();
         self.outputs = lin.outputs(&self.state, self.inputs);
         let msg = format!(
             "initialised at t = {} with rtol = {:e}: l_p = {:.4}, m_hat = {:.3}, rho = {:.4} kg/m3, \
@@ -342,35 +332,64 @@ impl Model for RotorcraftModel {
         self.clock.time
     }
 
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
+    fn states(&self) -> Vec<f64> {
+        self.state.to_vec()
+    }
+
+    /// Angles and rates of order 1e-3 (absolute tolerances well below the requested accuracy).
+    fn nominals(&self) -> Vec<f64> {
+        vec![1e-3; 4]
+    }
+
+    fn rtol(&self) -> f64 {
+        self.clock.rtol()
+    }
+
+    fn max_steps(&self) -> usize {
+        100_000
+    }
+
+    /// Inputs are held constant over a communication step; before initialisation (no linear
+    /// model of fixed parameters yet) there is nothing to evaluate.
+    fn derivatives_at(&self, _t: f64, x: &[f64]) -> Option<Vec<f64>> {
+        let z: &[f64; 4] = x.try_into().ok()?;
+        Some(self.linear.as_ref()?.derivative(z, self.inputs).to_vec())
+    }
+
+    fn set_point(&mut self, t: f64, x: &[f64], _advance_inputs: bool) {
+        self.clock.time = t;
+        self.state.copy_from_slice(x);
+    }
+
+    /// ż = A z + B u and the outputs are linear and homogeneous in (z, u): their directional
+    /// derivative is their value at the seed.
+    fn directional_derivative(&self, seeds: &[(u32, f64)]) -> Result<Vec<(u32, f64)>, ModelError> {
         let lin = self
             .linear
             .as_ref()
-            .ok_or_else(|| StepError::Error("doStep before initialisation".into()))?;
-        let u = self.inputs;
-        let mut solver = self.solver;
-        match solver.integrate(
-            |_, z| Some(lin.derivative(z, u)),
-            self.clock.time,
-            self.state,
-            t + h,
-        ) {
-            Ok((state, _)) if state.iter().all(|v| v.is_finite()) => {
-                self.outputs = lin.outputs(&state, u);
-                self.state = state;
-                self.clock.time = t + h;
-                self.solver = solver;
-                Ok(())
+            .ok_or("directional derivatives need the linear model of valid parameters")?;
+        let (mut dz, mut du) = ([0.0; 4], [0.0; 2]);
+        for &(known, seed) in seeds {
+            match known {
+                vr::THETA..=vr::OMEGA_ALPHA => dz[(known - vr::THETA) as usize] += seed,
+                vr::D_THETA0 | vr::D_ZETA => du[(known - vr::D_THETA0) as usize] += seed,
+                _ => {
+                    return Err(format!(
+                        "value reference {known} ({}) is not a state or a Real input",
+                        name_of(known)
+                    )
+                    .into())
+                }
             }
-            Ok(_) => Err(StepError::Discard(format!(
-                "the state overflowed between t = {t} and {}; state kept at t = {t}",
-                t + h
-            ))),
-            Err(e) => Err(StepError::Discard(format!(
-                "integration from t = {t} to {} failed: {e}; state kept at t = {t}",
-                t + h
-            ))),
         }
+        let d_der = lin.derivative(&dz, du);
+        let d_out = lin.outputs(&dz, du);
+        Ok((0..4)
+            .map(|i| (vr::THETA + i as u32, dz[i]))
+            .chain((0..4).map(|i| (vr::DER_THETA + i as u32, d_der[i])))
+            .chain((0..3).map(|i| (vr::D_F_C + i as u32, d_out[i])))
+            .chain([(vr::GROWTH_RATE, 0.0)])
+            .collect())
     }
 
     fn serialize(&self) -> Vec<u8> {
@@ -390,7 +409,7 @@ impl Model for RotorcraftModel {
         {
             w.f64(*v);
         }
-        self.clock.write(&mut w, self.solver.h_next);
+        self.clock.write(&mut w, 0.0);
         w.bytes
     }
 
@@ -411,7 +430,7 @@ impl Model for RotorcraftModel {
         {
             *v = r.f64("state")?;
         }
-        let (clock, h_next) = Clock::read(&mut r)?;
+        let (clock, _) = Clock::read(&mut r)?;
         m.clock = clock;
         r.finish()?;
         // Before initialisation the parameters may still be ones exit initialisation refuses:
@@ -424,12 +443,13 @@ impl Model for RotorcraftModel {
         if let Some(lin) = &m.linear {
             m.outputs = lin.outputs(&m.state, m.inputs);
         }
-        m.solver = m.new_solver();
-        m.solver.h_next = h_next;
         *self = m;
         Ok(())
     }
 }
+
+/// The tethered rotorcraft as an FMI model (co-simulation and Model Exchange).
+pub type RotorcraftModel = CoSim<TetheredRotorcraft>;
 
 #[cfg(test)]
 mod tests;

@@ -1,4 +1,5 @@
 use super::*;
+use crate::fmi2::model::Model;
 use nalgebra::DMatrix;
 
 /// e^{M} by scaling and squaring with a 24-term Taylor series (independent of the integrator).
@@ -23,7 +24,7 @@ fn model(p: Rotorcraft) -> RotorcraftModel {
     let mut m = RotorcraftModel::new(None);
     for r in vr::LIFT_SLOPE..=vr::RHO {
         let mut q = p;
-        let v = *RotorcraftModel::param_slot(&mut q, r).unwrap();
+        let v = *TetheredRotorcraft::param_slot(&mut q, r).unwrap();
         m.set_real(r, v).unwrap();
     }
     m
@@ -32,7 +33,7 @@ fn model(p: Rotorcraft) -> RotorcraftModel {
 #[test]
 fn variable_table_start_values_are_the_library_defaults() {
     let m = RotorcraftModel::new(None);
-    assert_eq!(m.params, Rotorcraft::default());
+    assert_eq!(m.inner().params, Rotorcraft::default());
     for v in variables::VARIABLES {
         if let crate::fmi2::model::Start::Real(s) = v.start {
             assert_eq!(m.get_real(v.vr).unwrap(), s, "{}", v.name);
@@ -52,7 +53,7 @@ fn step_response_equals_the_matrix_exponential_solution() {
         m.set_real(vr::D_THETA0, u[0]).unwrap();
         m.set_real(vr::THETA_START, 0.002).unwrap();
         m.exit_initialization().unwrap();
-        let lin = m.linear().unwrap().clone();
+        let lin = m.inner().linear().unwrap().clone();
         let mut aug = DMatrix::<f64>::zeros(5, 5);
         for i in 0..4 {
             for j in 0..4 {
@@ -69,7 +70,7 @@ fn step_response_equals_the_matrix_exponential_solution() {
             t += h;
             let exact = expm(&(&aug * t)) * &z0;
             for i in 0..4 {
-                worst = worst.max((m.state[i] - exact[i]).abs());
+                worst = worst.max((m.inner().state[i] - exact[i]).abs());
                 scale = scale.max(exact[i].abs());
             }
         }
@@ -83,7 +84,7 @@ fn step_response_equals_the_matrix_exponential_solution() {
 #[test]
 fn eigenvalues_of_the_state_matrix_are_the_quartic_roots_over_the_time_unit() {
     let m = RotorcraftModel::new(None);
-    let lin = m.linear().unwrap();
+    let lin = m.inner().linear().unwrap();
     let a = DMatrix::from_fn(4, 4, |i, j| lin.a[(i, j)]);
     let mut direct = crate::stability::eigen::eigenvalues(&a).unwrap();
     direct.sort_by(|a, b| b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im)));
@@ -113,7 +114,7 @@ fn steady_collective_step_ends_in_the_cable_as_thrust() {
         m.do_step(t, 1.0).unwrap();
         t += 1.0;
     }
-    let lin = m.linear().unwrap();
+    let lin = m.inner().linear().unwrap();
     let want = lin.derivatives.z_theta0 * 0.01 * lin.force_unit;
     let got = m.get_real(vr::D_F_C).unwrap();
     assert!((got - want).abs() < 1e-6 * want.abs(), "{got} vs {want}");
@@ -121,9 +122,10 @@ fn steady_collective_step_ends_in_the_cable_as_thrust() {
     let (mk, _, mf) = lin.second_order();
     let x = mk.try_inverse().unwrap() * mf * nalgebra::Vector2::new(0.01, 0.0);
     assert!(
-        (m.state[0] - x[0]).abs() < 1e-6 * x.norm() && (m.state[1] - x[1]).abs() < 1e-6 * x.norm(),
+        (m.inner().state[0] - x[0]).abs() < 1e-6 * x.norm()
+            && (m.inner().state[1] - x[1]).abs() < 1e-6 * x.norm(),
         "{:?} vs {x}",
-        m.state
+        m.inner().state
     );
 }
 
@@ -155,7 +157,7 @@ fn standard_atmosphere_uses_the_density_at_the_cable_length() {
     let mut m = RotorcraftModel::new(None);
     m.set_real(vr::L_C, 1000.0).unwrap();
     m.set_boolean(vr::STANDARD_ATMOSPHERE, true).unwrap();
-    let p = m.effective_params().unwrap();
+    let p = m.inner().effective_params().unwrap();
     assert_eq!(
         p.air_density,
         standard_atmosphere(1000.0 * 1.803).unwrap().density
@@ -170,12 +172,12 @@ fn serialized_state_round_trip_and_replay() {
     m.do_step(0.0, 0.3).unwrap();
     let bytes = m.serialize();
     m.do_step(0.3, 0.3).unwrap();
-    let after = m.state;
+    let after = m.inner().state;
     let mut n = RotorcraftModel::new(None);
     n.deserialize(&bytes).unwrap();
     assert_eq!(n.serialize(), bytes);
     n.do_step(0.3, 0.3).unwrap();
-    assert_eq!(n.state, after);
+    assert_eq!(n.inner().state, after);
     assert!(n.deserialize(&bytes[..bytes.len() - 2]).is_err());
-    assert_eq!(n.state, after);
+    assert_eq!(n.inner().state, after);
 }

@@ -16,6 +16,10 @@ pub mod vr {
     pub const D_X: u32 = 15;
     pub const D_Z: u32 = 16;
     pub const GROWTH_RATE: u32 = 17;
+    pub const DER_THETA: u32 = 20;
+    pub const DER_ALPHA_C: u32 = 21;
+    pub const DER_OMEGA_THETA: u32 = 22;
+    pub const DER_OMEGA_ALPHA: u32 = 23;
     pub const LIFT_SLOPE: u32 = 100;
     pub const BLADE_INERTIA: u32 = 101;
     pub const BLADES: u32 = 102;
@@ -45,6 +49,17 @@ pub mod vr {
 
 const D: Rotorcraft = DEFAULT_MACHINE;
 
+/// The direct dependencies of the accelerations and the cable force: every input and state.
+const INPUTS_AND_STATES: [u32; 6] = [
+    vr::D_THETA0,
+    vr::D_ZETA,
+    vr::THETA,
+    vr::ALPHA_C,
+    vr::OMEGA_THETA,
+    vr::OMEGA_ALPHA,
+];
+
+const RAD_PER_S2: UnitDef = UnitDef::new("rad/s2", 0, 0, -2, 1);
 const N: UnitDef = UnitDef::new("N", 1, 1, -2, 0);
 const KG_M2: UnitDef = UnitDef::new("kg.m2", 1, 2, 0, 0);
 const PER_RAD: UnitDef = UnitDef::new("1/rad", 0, 0, 0, -1);
@@ -59,16 +74,20 @@ pub static VARIABLES: &[Variable] = &[
         "Tailplane setting perturbation (seed control zeta; acts through x_zeta, z_zeta, m_zeta, zero in hover)")
         .with_display("deg"),
     V::output("theta", vr::THETA, "rad", "Pitch attitude perturbation (clockwise in the x-z plane, z up)")
-        .with_display("deg"),
+        .with_display("deg").with_dependencies(&[vr::THETA]),
     V::output("alpha_c", vr::ALPHA_C, "rad", "Cable angle perturbation (from the vertical equilibrium)")
-        .with_display("deg"),
-    V::output("omega_theta", vr::OMEGA_THETA, "rad/s", "Pitch rate d theta/dt"),
-    V::output("omega_alpha", vr::OMEGA_ALPHA, "rad/s", "Cable angular rate d alpha_c/dt"),
+        .with_display("deg").with_dependencies(&[vr::ALPHA_C]),
+    V::output("omega_theta", vr::OMEGA_THETA, "rad/s", "Pitch rate d theta/dt")
+        .with_dependencies(&[vr::OMEGA_THETA]),
+    V::output("omega_alpha", vr::OMEGA_ALPHA, "rad/s", "Cable angular rate d alpha_c/dt")
+        .with_dependencies(&[vr::OMEGA_ALPHA]),
     V::output("delta_F_c", vr::D_F_C, "N",
         "Cable tension perturbation (seed Eq. 23, from Eqs. 21-22; depends on the inputs directly)")
-        .with_dependencies(&[vr::D_THETA0, vr::D_ZETA]),
-    V::output("delta_x", vr::D_X, "m", "Horizontal displacement of the centre of gravity (seed Eq. 7)"),
-    V::output("delta_z", vr::D_Z, "m", "Vertical (upward) displacement of the centre of gravity (seed Eq. 8)"),
+        .with_dependencies(&INPUTS_AND_STATES),
+    V::output("delta_x", vr::D_X, "m", "Horizontal displacement of the centre of gravity (seed Eq. 7)")
+        .with_dependencies(&[vr::THETA, vr::ALPHA_C]),
+    V::output("delta_z", vr::D_Z, "m", "Vertical (upward) displacement of the centre of gravity (seed Eq. 8)")
+        .with_dependencies(&[vr::THETA, vr::ALPHA_C]),
     V::output("growth_rate", vr::GROWTH_RATE, "1/s",
         "Largest real part of the eigenvalues of Eq. 24 (> 0: the hover is unstable)"),
     V::parameter("a", vr::LIFT_SLOPE, D.lift_slope, "1/rad", "Blade lift-curve slope (> 0)"),
@@ -99,6 +118,15 @@ pub static VARIABLES: &[Variable] = &[
     V::rel_tol(vr::REL_TOL, 1e-10),
     V::boolean_parameter("standard_atmosphere", vr::STANDARD_ATMOSPHERE, false,
         "Density from the US Standard Atmosphere 1976 at altitude l_c R (seed Fig. 7) instead of rho"),
+    // Model Exchange: the state derivatives, with the states and inputs each depends on.
+    V::derivative("der(theta)", vr::DER_THETA, vr::THETA, "rad/s", "d theta/dt")
+        .with_dependencies(&[vr::OMEGA_THETA]),
+    V::derivative("der(alpha_c)", vr::DER_ALPHA_C, vr::ALPHA_C, "rad/s", "d alpha_c/dt")
+        .with_dependencies(&[vr::OMEGA_ALPHA]),
+    V::derivative("der(omega_theta)", vr::DER_OMEGA_THETA, vr::OMEGA_THETA, "rad/s2",
+        "d omega_theta/dt (seed Eq. 24)").with_dependencies(&INPUTS_AND_STATES),
+    V::derivative("der(omega_alpha)", vr::DER_OMEGA_ALPHA, vr::OMEGA_ALPHA, "rad/s2",
+        "d omega_alpha/dt (seed Eq. 24)").with_dependencies(&INPUTS_AND_STATES),
 ];
 
 pub static UNITS: &[UnitDef] = &[
@@ -112,6 +140,7 @@ pub static UNITS: &[UnitDef] = &[
     KG_M2,
     PER_RAD,
     PER_S,
+    RAD_PER_S2,
 ];
 
 pub static INFO: ModelInfo = ModelInfo {
@@ -126,5 +155,5 @@ pub static INFO: ModelInfo = ModelInfo {
     variables: VARIABLES,
     units: UNITS,
     default_experiment: (0.0, 20.0, 1e-10, 0.01),
-    model_exchange: false,
+    model_exchange: true,
 };

@@ -108,6 +108,11 @@ impl<M: Model> Glue<M> {
         unsafe { &*(self.c as *const Instance<M>) }
     }
 
+    /// The model inside the instance.
+    pub fn instance_model(&self) -> &M {
+        self.instance().model()
+    }
+
     pub fn set_string(&self, vr: u32, v: &str) -> i32 {
         let v = CString::new(v).unwrap();
         let p = v.as_ptr();

@@ -1,5 +1,6 @@
-"""FMI 2.0 Model Exchange of the FMUs with a continuous-state view (SupportTower, WindSource),
-run by fmpy's own integrators and compared with the same FMU's co-simulation."""
+"""FMI 2.0 Model Exchange of the FMUs with a continuous-state view (SupportTower, WindSource,
+TetheredRotorcraft), run by fmpy's own integrators and compared with the same FMU's
+co-simulation."""
 import pathlib
 
 import numpy as np
@@ -16,8 +17,13 @@ def tower_fmu(fmu_path):
     return str(pathlib.Path(fmu_path).parent / "SupportTower.fmu")
 
 
-def test_archives_carry_both_interfaces_with_derivatives(tower_fmu, wind_fmu):
-    for path in (tower_fmu, wind_fmu):
+@pytest.fixture(scope="module")
+def rotorcraft_fmu(fmu_path):
+    return str(pathlib.Path(fmu_path).parent / "TetheredRotorcraft.fmu")
+
+
+def test_archives_carry_both_interfaces_with_derivatives(tower_fmu, wind_fmu, rotorcraft_fmu):
+    for path in (tower_fmu, wind_fmu, rotorcraft_fmu):
         assert validate_fmu(path) == []
         md = read_model_description(path)
         assert md.modelExchange is not None and md.coSimulation is not None
@@ -44,6 +50,20 @@ def test_cvode_equals_co_simulation_within_the_tolerances(tower_fmu):
     for name in out:
         scale = np.max(np.abs(cs[name]))
         assert np.max(np.abs(me[name] - cs[name])) < 1e-7 * scale, name
+
+
+def test_rotorcraft_cvode_equals_co_simulation(rotorcraft_fmu):
+    """The unstable hover under a collective step: CVode (rtol 1e-11) against the FMU's own
+    Dormand-Prince (rtol 1e-10), relative to the response's range."""
+    out = ["theta", "alpha_c", "delta_F_c"]
+    kw = dict(stop_time=3.0, output_interval=0.01, output=out,
+              start_values={"theta_start": 0.001})
+    cs = simulate_fmu(rotorcraft_fmu, **kw)
+    me = simulate_fmu(rotorcraft_fmu, fmi_type="ModelExchange", solver="CVode",
+                      relative_tolerance=1e-11, **kw)
+    for name in out:
+        scale = np.max(np.abs(cs[name]))
+        assert scale > 0 and np.max(np.abs(me[name] - cs[name])) < 1e-6 * scale, name
 
 
 def test_euler_converges_to_co_simulation_at_first_order(tower_fmu):

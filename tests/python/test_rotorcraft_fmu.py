@@ -87,8 +87,10 @@ def test_model_description_declares_inputs_outputs_and_feedthrough(rotorcraft_fm
     by_name = {v.name: v for v in md.modelVariables}
     assert [n for n, v in by_name.items() if v.causality == "input"] == ["delta_theta0", "delta_zeta"]
     deps = {u.variable.name: sorted(d.name for d in u.dependencies) for u in md.outputs}
-    assert deps["delta_F_c"] == ["delta_theta0", "delta_zeta"]
-    assert deps["theta"] == [] and deps["delta_x"] == []
+    # With directional derivatives the dependencies include the states (FMI 2.0 §2.2.8).
+    assert deps["delta_F_c"] == sorted(["delta_theta0", "delta_zeta", "theta", "alpha_c",
+                                        "omega_theta", "omega_alpha"])
+    assert deps["theta"] == ["theta"] and deps["delta_x"] == ["alpha_c", "theta"]
     for name, value in DEFAULTS.items():
         assert float(by_name[name].start) == value, name
 
