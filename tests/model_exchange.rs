@@ -256,13 +256,13 @@ fn rotorcraft_jacobian_is_the_stability_state_matrix() {
     // ∂ẋ/∂x and ∂ẋ/∂u are the A and B of the linear model the stability analysis uses, exactly.
     let lin = g.instance_model().inner().linear().unwrap().clone();
     for (j, (_, col)) in columns.iter().enumerate() {
-        for i in 0..4 {
+        for (i, value) in col.iter().take(4).enumerate() {
             let expected = if j < 4 {
                 lin.a[(i, j)]
             } else {
                 lin.b[(i, j - 4)]
             };
-            assert_eq!(col[i], expected, "({i}, {j})");
+            assert_eq!(*value, expected, "({i}, {j})");
         }
     }
 }
