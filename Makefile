@@ -67,6 +67,7 @@ test: lint test-rust test-python
 bench: setup
 	$(CARGO) bench --bench doStep
 	$(CARGO) bench --bench table_parse
+	$(CARGO) bench --bench model_exchange
 	scripts/bench_stability.sh
 
 clean:

@@ -1,0 +1,64 @@
+//! Cost of the Model Exchange view natively: one derivative evaluation (`fmi2GetDerivatives`'s
+//! model call) and one exact directional-derivative column (`fmi2GetDirectionalDerivative` with
+//! one known), against the bare right-hand side of the same model in the same run.
+//! Run: `cargo bench --bench model_exchange`. Median of 7 runs of 10⁶ calls each.
+
+use std::hint::black_box;
+use std::time::Instant;
+
+use icedsection::fmi2::continuous::Continuous;
+use icedsection::fmi2::Model;
+use icedsection::rotorcraft::variables::vr as rc;
+use icedsection::rotorcraft::RotorcraftModel;
+use icedsection::tower::variables::vr as tw;
+use icedsection::tower::TowerModel;
+
+fn median_ns(mut f: impl FnMut()) -> f64 {
+    let n = 1_000_000;
+    let mut runs: Vec<f64> = (0..7)
+        .map(|_| {
+            let t0 = Instant::now();
+            for _ in 0..n {
+                f();
+            }
+            t0.elapsed().as_secs_f64() / n as f64 * 1e9
+        })
+        .collect();
+    runs.sort_by(f64::total_cmp);
+    runs[runs.len() / 2]
+}
+
+/// Prints the three costs of `m` and the ratios to its right-hand side.
+fn report<C: Continuous>(name: &str, m: &icedsection::fmi2::continuous::CoSim<C>, known: u32) {
+    let x = m.inner().states();
+    let t = m.time();
+    let rhs = median_ns(|| {
+        black_box(m.inner().derivatives_at(t, black_box(&x)));
+    });
+    let derivatives = median_ns(|| {
+        black_box(black_box(m).derivatives().unwrap());
+    });
+    let column = median_ns(|| {
+        black_box(black_box(m).directional_derivative(&[(known, 1.0)]).unwrap());
+    });
+    println!(
+        "{name}: right-hand side {rhs:.1} ns, ME derivatives {derivatives:.1} ns ({:.2}x), \
+         one directional-derivative column {column:.1} ns ({:.2}x)",
+        derivatives / rhs,
+        column / rhs
+    );
+}
+
+fn main() {
+    let mut tower = TowerModel::new(None);
+    for (r, v) in [(tw::X0, 0.01), (tw::R_X, 3.0), (tw::FORCE_Z, -900.0)] {
+        tower.set_real(r, v).unwrap();
+    }
+    tower.exit_initialization().unwrap();
+    report("SupportTower (6 states)", &tower, tw::X);
+
+    let mut rotorcraft = RotorcraftModel::new(None);
+    rotorcraft.set_real(rc::THETA_START, 0.001).unwrap();
+    rotorcraft.exit_initialization().unwrap();
+    report("TetheredRotorcraft (4 states)", &rotorcraft, rc::THETA);
+}
