@@ -14,7 +14,8 @@ SPAN_FMU := out/CableSpan.fmu
 ROTORCRAFT_FMU := out/TetheredRotorcraft.fmu
 # Where the tests find the packaged FMUs.
 FMU_PATHS := ICEDSECTION_FMU=$(abspath $(FMU)) WINDSOURCE_FMU=$(abspath $(WIND_FMU)) \
-    CABLESPAN_FMU=$(abspath $(SPAN_FMU)) ROTORCRAFT_FMU=$(abspath $(ROTORCRAFT_FMU))
+    CABLESPAN_FMU=$(abspath $(SPAN_FMU)) ROTORCRAFT_FMU=$(abspath $(ROTORCRAFT_FMU)) \
+    SUPPORTTOWER_FMU=$(abspath $(TOWER_FMU))
 
 .PHONY: setup fmu run cosim span-study geometry-docs study bench-study test test-rust test-python lint bench clean
 

@@ -39,7 +39,11 @@ fn report<C: Continuous>(name: &str, m: &icedsection::fmi2::continuous::CoSim<C>
         black_box(black_box(m).derivatives().unwrap());
     });
     let column = median_ns(|| {
-        black_box(black_box(m).directional_derivative(&[(known, 1.0)]).unwrap());
+        black_box(
+            black_box(m)
+                .directional_derivative(&[(known, 1.0)])
+                .unwrap(),
+        );
     });
     println!(
         "{name}: right-hand side {rhs:.1} ns, ME derivatives {derivatives:.1} ns ({:.2}x), \
