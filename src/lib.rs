@@ -9,6 +9,7 @@
 
 pub mod cli;
 pub mod fmi2;
+pub mod fmi3;
 pub mod packaging;
 pub mod physics;
 pub mod plotting;

@@ -22,7 +22,7 @@ use super::uri::file_uri_to_path;
 const ERROR: fmi2Status = fmi2Status_fmi2Error;
 
 /// Runs `f` on the instance behind `c`, turning null pointers and panics into fmi2Error.
-unsafe fn with_instance<M: Model>(
+pub(crate) unsafe fn with_instance<M: Model>(
     c: fmi2Component,
     fname: &str,
     f: impl FnOnce(&mut Instance<M>) -> Status,
@@ -52,7 +52,7 @@ unsafe fn with_instance<M: Model>(
 }
 
 /// Borrows a C string; `None` for null or non-UTF-8.
-unsafe fn c_str<'a>(s: fmi2String) -> Option<&'a str> {
+pub(crate) unsafe fn c_str<'a>(s: fmi2String) -> Option<&'a str> {
     if s.is_null() {
         None
     } else {
@@ -62,7 +62,7 @@ unsafe fn c_str<'a>(s: fmi2String) -> Option<&'a str> {
 }
 
 /// Builds a slice from a C array, accepting (null, 0).
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+pub(crate) unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     if n == 0 {
         Some(&[])
     } else if p.is_null() {
@@ -73,7 +73,7 @@ unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
     }
 }
 
-unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
+pub(crate) unsafe fn slice_mut<'a, T>(p: *mut T, n: usize) -> Option<&'a mut [T]> {
     if n == 0 {
         Some(&mut [])
     } else if p.is_null() {

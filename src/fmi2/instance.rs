@@ -179,11 +179,22 @@ impl Call {
     }
 }
 
-/// Callbacks given to `fmi2Instantiate`, copied (the caller's struct need not outlive the call).
-#[derive(Clone, Copy)]
-struct Callbacks {
-    logger: super::sys::fmi2CallbackLogger,
-    env: fmi2ComponentEnvironment,
+/// The master's logger as the interface calls it: (status, instance name, category, message).
+pub type LogSink = Box<dyn Fn(Status, &str, &str, &str)>;
+
+/// The FMI 2.0 logger of `fmi2Instantiate`'s callbacks (copied: the caller's struct need not
+/// outlive the call). FMI 2.0 messages are format strings with `#` escapes: both are escaped.
+fn fmi2_sink(logger: super::sys::fmi2CallbackLogger, env: fmi2ComponentEnvironment) -> LogSink {
+    Box::new(move |status, name, category, msg| {
+        let Some(logger) = logger else { return };
+        let name = escape_message(name);
+        let cat = escape_message(category);
+        // The message is the format string itself ('%' doubled), so loggers that print the format
+        // without expanding varargs (e.g. some Python masters) still show the right text.
+        let text = escape_message(&msg.replace('%', "%%"));
+        // SAFETY: all strings are NUL-terminated and outlive the call; no conversion specifiers.
+        unsafe { logger(env, name.as_ptr(), status.raw(), cat.as_ptr(), text.as_ptr()) };
+    })
 }
 
 /// A snapshot made by `fmi2GetFMUstate`.
@@ -201,7 +212,7 @@ pub struct Instance<M: Model> {
     model: M,
     resources: Option<std::path::PathBuf>,
     pub state: MachineState,
-    callbacks: Option<Callbacks>,
+    sink: Option<LogSink>,
     /// Enabled log categories, indexed like [`LOG_CATEGORIES`].
     log_enabled: [bool; LOG_CATEGORIES.len()],
     /// Outputs must be recomputed before the next read.
@@ -261,16 +272,24 @@ impl<M: Model> Instance<M> {
         logging_on: bool,
         interface: Interface,
     ) -> Self {
-        let callbacks = if functions.is_null() {
+        let sink = if functions.is_null() {
             None
         } else {
             // SAFETY: checked non-null; the caller promises a valid struct.
             let f = unsafe { &*functions };
-            Some(Callbacks {
-                logger: f.logger,
-                env: f.componentEnvironment,
-            })
+            Some(fmi2_sink(f.logger, f.componentEnvironment))
         };
+        Self::with_sink(name, resources, sink, logging_on, interface)
+    }
+
+    /// An instance logging through `sink` (FMI 3.0 builds its own).
+    pub fn with_sink(
+        name: &str,
+        resources: Option<std::path::PathBuf>,
+        sink: Option<LogSink>,
+        logging_on: bool,
+        interface: Interface,
+    ) -> Self {
         let mut log_enabled = [false; LOG_CATEGORIES.len()];
         Self::apply_default_logging(&mut log_enabled, logging_on);
         Self {
@@ -279,7 +298,7 @@ impl<M: Model> Instance<M> {
             model: M::new(resources.clone()),
             resources,
             state: MachineState::Instantiated,
-            callbacks,
+            sink,
             log_enabled,
             outputs_stale: true,
             last_successful_time: 0.0,
@@ -302,27 +321,8 @@ impl<M: Model> Instance<M> {
         if !enabled {
             return;
         }
-        let Some(Callbacks {
-            logger: Some(logger),
-            env,
-        }) = self.callbacks
-        else {
-            return;
-        };
-        let name = escape_message(&self.name);
-        let cat = escape_message(category);
-        // The message is the format string itself ('%' doubled), so loggers that print the format
-        // without expanding varargs (e.g. some Python masters) still show the right text.
-        let text = escape_message(&msg.replace('%', "%%"));
-        // SAFETY: all strings are NUL-terminated and outlive the call; no conversion specifiers.
-        unsafe {
-            logger(
-                env,
-                name.as_ptr(),
-                status.raw(),
-                cat.as_ptr(),
-                text.as_ptr(),
-            );
+        if let Some(sink) = &self.sink {
+            sink(status, &self.name, category, msg);
         }
     }
 
