@@ -113,4 +113,6 @@ while IFS=$'\t' read -r key id package; do
     lib_args+=(--lib "$p=target/$(triple "$p")/release/$(lib_file "$p" "$crate")")
   done
   target/release/fmu-pack package "$key" "${lib_args[@]}" --out "out/$id.fmu"
+  # The same libraries (they export both APIs) as an FMI 3.0 archive.
+  target/release/fmu-pack package "$key" --fmi3 "${lib_args[@]}" --out "out/$id-fmi3.fmu"
 done < <(target/release/fmu-pack list)

@@ -2,9 +2,9 @@
 //!
 //! ```text
 //! fmu-pack model-description <kind> [--write]   print (or write to modelDescription/) the XML
-//! fmu-pack package <kind> --lib [<platform>=]<library> ... --out <file.fmu>
+//! fmu-pack package <kind> [--fmi3] --lib [<platform>=]<library> ... --out <file.fmu>
 //!     one --lib per platform: linux64=<.so>, win64=<.dll>, aarch64-linux=<.so>, darwin64=<.dylib>;
-//!     a bare path is the linux64 library
+//!     a bare path is the linux64 library; --fmi3: an FMI 3.0 archive (binaries/x86_64-linux/, ...)
 //! fmu-pack variables-md <kind>                 Markdown variable table (for README.md)
 //! fmu-pack list
 //! ```
@@ -12,14 +12,14 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use icedsection::packaging::archive::{write_fmu, FmuSpec, Platform};
+use icedsection::packaging::archive::{write_fmu, FmiVersion, FmuSpec, Platform};
 use icedsection::packaging::documentation::variables_markdown;
 use icedsection::packaging::model_description::model_description_xml;
 use icedsection::packaging::{committed_model_description, fmu_kinds, FmuKind};
 
 const USAGE: &str =
     "usage: fmu-pack list | model-description <kind> [--write] | variables-md <kind> | \
-     package <kind> --lib [linux64|win64|aarch64-linux|darwin64=]<library> ... \
+     package <kind> [--fmi3] --lib [linux64|win64|aarch64-linux|darwin64=]<library> ... \
      --out <file.fmu>";
 
 /// The repository root (resources and committed modelDescription.xml files are found there).
@@ -103,8 +103,14 @@ fn run(args: &[String]) -> Result<(), String> {
         }
         Some("package") => {
             let k = kind(args.get(1))?;
+            let fmi_version = if args.iter().any(|a| a == "--fmi3") {
+                FmiVersion::V3
+            } else {
+                FmiVersion::V2
+            };
             let spec = FmuSpec {
                 info: k.info,
+                fmi_version,
                 libraries: libraries(args)?,
                 resources: k.resources.iter().map(|r| repo_root().join(r)).collect(),
                 documentation_intro: k.documentation_intro.to_string(),

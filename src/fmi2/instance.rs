@@ -193,7 +193,15 @@ fn fmi2_sink(logger: super::sys::fmi2CallbackLogger, env: fmi2ComponentEnvironme
         // without expanding varargs (e.g. some Python masters) still show the right text.
         let text = escape_message(&msg.replace('%', "%%"));
         // SAFETY: all strings are NUL-terminated and outlive the call; no conversion specifiers.
-        unsafe { logger(env, name.as_ptr(), status.raw(), cat.as_ptr(), text.as_ptr()) };
+        unsafe {
+            logger(
+                env,
+                name.as_ptr(),
+                status.raw(),
+                cat.as_ptr(),
+                text.as_ptr(),
+            )
+        };
     })
 }
 

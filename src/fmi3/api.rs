@@ -25,12 +25,14 @@ pub fn get_version() -> *const c_char {
 /// The FMI 3.0 logger: no instance name, the message is plain text (no format string).
 fn fmi3_sink(logger: fmi3LogMessageCallback, env: fmi3InstanceEnvironment) -> Option<LogSink> {
     let logger = logger?;
-    Some(Box::new(move |status: Status, _name: &str, category: &str, msg: &str| {
-        let text = |s: &str| CString::new(s.replace('\0', " ")).expect("NUL bytes removed");
-        let (cat, msg) = (text(category), text(msg));
-        // SAFETY: NUL-terminated strings that outlive the call, the master's callback.
-        unsafe { logger(env, status.raw(), cat.as_ptr(), msg.as_ptr()) };
-    }))
+    Some(Box::new(
+        move |status: Status, _name: &str, category: &str, msg: &str| {
+            let text = |s: &str| CString::new(s.replace('\0', " ")).expect("NUL bytes removed");
+            let (cat, msg) = (text(category), text(msg));
+            // SAFETY: NUL-terminated strings that outlive the call, the master's callback.
+            unsafe { logger(env, status.raw(), cat.as_ptr(), msg.as_ptr()) };
+        },
+    ))
 }
 
 /// The resource path of FMI 3.0 (an absolute directory path, with or without the trailing
@@ -44,13 +46,11 @@ fn resource_dir(path: Option<&str>) -> Option<PathBuf> {
 }
 
 /// `fmi3InstantiateModelExchange` / `fmi3InstantiateCoSimulation`.
+/// `ids` = (instanceName, instantiationToken, resourcePath), `log` = (environment, callback).
 pub unsafe fn instantiate<M: Model>(
-    name: fmi3String,
-    token: fmi3String,
-    resource_path: fmi3String,
+    (name, token, resource_path): (fmi3String, fmi3String, fmi3String),
     logging_on: bool,
-    env: fmi3InstanceEnvironment,
-    logger: fmi3LogMessageCallback,
+    (env, logger): (fmi3InstanceEnvironment, fmi3LogMessageCallback),
     interface: Interface,
     event_mode_used: bool,
 ) -> fmi3Instance {
@@ -87,7 +87,9 @@ pub unsafe fn instantiate<M: Model>(
                 info.guid
             ));
         }
-        inst.log_call(&format!("fmi3Instantiate(instanceName = '{instance_name}')"));
+        inst.log_call(&format!(
+            "fmi3Instantiate(instanceName = '{instance_name}')"
+        ));
         Box::into_raw(Box::new(inst)) as fmi3Instance
     }));
     result.unwrap_or(std::ptr::null_mut())
@@ -123,7 +125,9 @@ pub unsafe fn enter_initialization_mode<M: Model>(
     const F: &str = "fmi3EnterInitializationMode";
     unsafe {
         with_instance::<M>(c, F, |inst| {
-            inst.log_call(&format!("{F}(tolerance = {tolerance:?}, start = {start}, stop = {stop:?})"));
+            inst.log_call(&format!(
+                "{F}(tolerance = {tolerance:?}, start = {start}, stop = {stop:?})"
+            ));
             if let Err(s) = inst.check(Call::EnterInitializationMode, F) {
                 return s;
             }
@@ -234,7 +238,9 @@ pub unsafe fn set_boolean<M: Model>(
             let (Some(vrs), Some(vals)) = (slice(vr, n), slice(v, n)) else {
                 return inst.fail(&format!("{F}: valueReferences or values is NULL"));
             };
-            inst.set(F, VarType::Boolean, vrs, vals, |m, r, b| m.set_boolean(r, b))
+            inst.set(F, VarType::Boolean, vrs, vals, |m, r, b| {
+                m.set_boolean(r, b)
+            })
         })
     }
 }
@@ -301,11 +307,7 @@ pub unsafe fn no_variables_of_type<M: Model>(
 
 /// A function for a capability the FMU does not declare: logged, fmi3Error, instance unchanged.
 pub unsafe fn unsupported<M: Model>(c: fmi3Instance, fname: &str, why: &str) -> fmi3Status {
-    unsafe {
-        with_instance::<M>(c, fname, |inst| {
-            inst.refuse(&format!("{fname}: {why}"))
-        })
-    }
+    unsafe { with_instance::<M>(c, fname, |inst| inst.refuse(&format!("{fname}: {why}"))) }
 }
 
 pub unsafe fn get_fmu_state<M: Model>(c: fmi3Instance, s: *mut fmi3FMUState) -> fmi3Status {
@@ -347,7 +349,9 @@ pub unsafe fn derivative<M: Model>(
     };
     unsafe {
         with_instance::<M>(c, f, |inst| {
-            inst.log_call(&format!("{f}(nUnknowns = {n_unknown}, nKnowns = {n_known})"));
+            inst.log_call(&format!(
+                "{f}(nUnknowns = {n_unknown}, nKnowns = {n_known})"
+            ));
             if let Err(s) = inst.check(Call::GetDirectionalDerivative, f) {
                 return s;
             }
@@ -428,7 +432,11 @@ pub unsafe fn completed_integrator_step<M: Model>(
         }
     } else if status == fmi3Status_fmi3OK {
         return unsafe {
-            unsupported::<M>(c, "fmi3CompletedIntegratorStep", "an output argument is NULL")
+            unsupported::<M>(
+                c,
+                "fmi3CompletedIntegratorStep",
+                "an output argument is NULL",
+            )
         };
     }
     status
@@ -542,7 +550,7 @@ macro_rules! export_fmi3 {
                 logger: fmi3LogMessageCallback,
             ) -> fmi3Instance {
                 let me = Interface::ModelExchange;
-                unsafe { api::instantiate::<M>(name, token, resources, logging_on, env, logger, me, false) }
+                unsafe { api::instantiate::<M>((name, token, resources), logging_on, (env, logger), me, false) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
@@ -561,7 +569,7 @@ macro_rules! export_fmi3 {
             ) -> fmi3Instance {
                 let cs = Interface::CoSimulation;
                 unsafe {
-                    api::instantiate::<M>(name, token, resources, logging_on, env, logger, cs, event_mode_used)
+                    api::instantiate::<M>((name, token, resources), logging_on, (env, logger), cs, event_mode_used)
                 }
             }
             #[no_mangle]
@@ -775,7 +783,7 @@ macro_rules! export_fmi3 {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetIntervalFraction(
-                c: fmi3Instance, vr: Vr, n: usize, _c: *mut fmi3UInt64, _r: *mut fmi3UInt64,
+                c: fmi3Instance, vr: Vr, n: usize, _counters: *mut fmi3UInt64, _r: *mut fmi3UInt64,
                 _q: *mut fmi3IntervalQualifier,
             ) -> fmi3Status {
                 unsafe { api::no_variables_of_type::<M>(c, "fmi3GetIntervalFraction", vr, n) }
@@ -788,7 +796,7 @@ macro_rules! export_fmi3 {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetShiftFraction(
-                c: fmi3Instance, vr: Vr, n: usize, _c: *mut fmi3UInt64, _r: *mut fmi3UInt64,
+                c: fmi3Instance, vr: Vr, n: usize, _counters: *mut fmi3UInt64, _r: *mut fmi3UInt64,
             ) -> fmi3Status {
                 unsafe { api::no_variables_of_type::<M>(c, "fmi3GetShiftFraction", vr, n) }
             }
@@ -800,7 +808,7 @@ macro_rules! export_fmi3 {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetIntervalFraction(
-                c: fmi3Instance, vr: Vr, n: usize, _c: *const fmi3UInt64, _r: *const fmi3UInt64,
+                c: fmi3Instance, vr: Vr, n: usize, _counters: *const fmi3UInt64, _r: *const fmi3UInt64,
             ) -> fmi3Status {
                 unsafe { api::no_variables_of_type::<M>(c, "fmi3SetIntervalFraction", vr, n) }
             }
@@ -812,7 +820,7 @@ macro_rules! export_fmi3 {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3SetShiftFraction(
-                c: fmi3Instance, vr: Vr, n: usize, _c: *const fmi3UInt64, _r: *const fmi3UInt64,
+                c: fmi3Instance, vr: Vr, n: usize, _counters: *const fmi3UInt64, _r: *const fmi3UInt64,
             ) -> fmi3Status {
                 unsafe { api::no_variables_of_type::<M>(c, "fmi3SetShiftFraction", vr, n) }
             }

@@ -12,6 +12,7 @@ use zip::{CompressionMethod, ZipWriter};
 
 use super::documentation::documentation_html;
 use super::model_description::{generation_date_time, model_description_xml_at};
+use super::model_description3::model_description3_xml;
 use crate::fmi2::model::ModelInfo;
 
 /// A platform an FMU carries a binary for. FMI 2.0 (section 2.3) names `win32`, `win64`,
@@ -58,15 +59,37 @@ impl Platform {
         Platform::ALL.into_iter().find(|p| p.folder() == name)
     }
 
-    /// Where the library of model `id` goes in the archive.
-    pub fn archive_path(self, id: &str) -> String {
-        format!("binaries/{}/{id}.{}", self.folder(), self.extension())
+    /// The FMI 3.0 platform tuple (FMI 3.0 §2.5.1.1).
+    pub fn tuple(self) -> &'static str {
+        match self {
+            Platform::Linux64 => "x86_64-linux",
+            Platform::Win64 => "x86_64-windows",
+            Platform::Aarch64Linux => "aarch64-linux",
+            Platform::Darwin64 => "x86_64-darwin",
+        }
     }
+
+    /// Where the library of model `id` goes in an archive of FMI `version`.
+    pub fn archive_path(self, version: FmiVersion, id: &str) -> String {
+        let folder = match version {
+            FmiVersion::V2 => self.folder(),
+            FmiVersion::V3 => self.tuple(),
+        };
+        format!("binaries/{folder}/{id}.{}", self.extension())
+    }
+}
+
+/// The FMI version of an archive: the same library serves both (it exports both APIs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FmiVersion {
+    V2,
+    V3,
 }
 
 /// What goes into one FMU.
 pub struct FmuSpec<'a> {
     pub info: &'a ModelInfo,
+    pub fmi_version: FmiVersion,
     /// The built cdylib for each platform (at least one, each platform at most once).
     pub libraries: Vec<(Platform, PathBuf)>,
     /// Files copied into `resources/` (flat).
@@ -103,10 +126,12 @@ pub fn write_fmu(spec: &FmuSpec, out: &Path) -> Result<(), PackError> {
         return Err(PackError("no library given for any platform".into()));
     }
     let generated = generation_date_time().map_err(PackError)?;
-    let mut entries: Vec<(String, Vec<u8>)> = vec![(
-        "modelDescription.xml".into(),
-        model_description_xml_at(spec.info, generated.as_deref()).into_bytes(),
-    )];
+    let description = match spec.fmi_version {
+        FmiVersion::V2 => model_description_xml_at(spec.info, generated.as_deref()),
+        FmiVersion::V3 => model_description3_xml(spec.info, generated.as_deref()),
+    };
+    let mut entries: Vec<(String, Vec<u8>)> =
+        vec![("modelDescription.xml".into(), description.into_bytes())];
     for (i, (platform, path)) in spec.libraries.iter().enumerate() {
         if spec.libraries[..i].iter().any(|(p, _)| p == platform) {
             return Err(PackError(format!(
@@ -115,7 +140,7 @@ pub fn write_fmu(spec: &FmuSpec, out: &Path) -> Result<(), PackError> {
             )));
         }
         entries.push((
-            platform.archive_path(spec.info.model_identifier),
+            platform.archive_path(spec.fmi_version, spec.info.model_identifier),
             read(path)?,
         ));
     }
@@ -149,6 +174,7 @@ mod tests {
     fn spec(libraries: Vec<(Platform, PathBuf)>) -> FmuSpec<'static> {
         FmuSpec {
             info: &crate::tower::variables::INFO,
+            fmi_version: FmiVersion::V2,
             libraries,
             resources: vec![],
             documentation_intro: String::new(),
@@ -204,6 +230,18 @@ mod tests {
             assert_eq!(Platform::from_folder(p.folder()), Some(p));
         }
         assert_eq!(Platform::from_folder("linux32"), None);
-        assert_eq!(Platform::Win64.archive_path("M"), "binaries/win64/M.dll");
+        assert_eq!(
+            Platform::Win64.archive_path(FmiVersion::V2, "M"),
+            "binaries/win64/M.dll"
+        );
+        // FMI 3.0 names the folders by platform tuple (FMI 3.0 §2.5.1.1).
+        assert_eq!(
+            Platform::Win64.archive_path(FmiVersion::V3, "M"),
+            "binaries/x86_64-windows/M.dll"
+        );
+        assert_eq!(
+            Platform::Linux64.archive_path(FmiVersion::V3, "M"),
+            "binaries/x86_64-linux/M.so"
+        );
     }
 }

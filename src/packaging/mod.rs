@@ -4,6 +4,7 @@
 pub mod archive;
 pub mod documentation;
 pub mod model_description;
+pub mod model_description3;
 
 use std::path::{Path, PathBuf};
 

@@ -9,7 +9,7 @@ use crate::fmi2::model::{
     Causality, ModelInfo, Start, VarType, Variability, Variable, LOG_CATEGORIES,
 };
 
-fn causality(c: Causality) -> &'static str {
+pub(super) fn causality(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::Input => "input",
@@ -18,7 +18,7 @@ fn causality(c: Causality) -> &'static str {
     }
 }
 
-fn variability(v: Variability) -> &'static str {
+pub(super) fn variability(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
         Variability::Tunable => "tunable",
@@ -77,9 +77,9 @@ fn unknown_with_dependencies(w: &mut W, info: &ModelInfo, index: usize, v: &Vari
     );
 }
 
-type W = Writer<Vec<u8>>;
+pub(super) type W = Writer<Vec<u8>>;
 
-fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) {
+pub(super) fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) {
     let mut e = BytesStart::new(name);
     for (k, v) in attrs {
         e.push_attribute((*k, v.as_str()));
@@ -87,7 +87,7 @@ fn empty(w: &mut W, name: &str, attrs: &[(&str, String)]) {
     w.write_event(Event::Empty(e)).expect("write to Vec");
 }
 
-fn open(w: &mut W, name: &str, attrs: &[(&str, String)]) {
+pub(super) fn open(w: &mut W, name: &str, attrs: &[(&str, String)]) {
     let mut e = BytesStart::new(name);
     for (k, v) in attrs {
         e.push_attribute((*k, v.as_str()));
@@ -95,12 +95,12 @@ fn open(w: &mut W, name: &str, attrs: &[(&str, String)]) {
     w.write_event(Event::Start(e)).expect("write to Vec");
 }
 
-fn close(w: &mut W, name: &str) {
+pub(super) fn close(w: &mut W, name: &str) {
     w.write_event(Event::End(BytesEnd::new(name)))
         .expect("write to Vec");
 }
 
-fn num(v: f64) -> String {
+pub(super) fn num(v: f64) -> String {
     format!("{v:?}")
 }
 
@@ -185,6 +185,55 @@ pub fn generation_date_time() -> Result<Option<String>, String> {
     }
 }
 
+/// `UnitDefinitions`: the same in FMI 2.0 and 3.0.
+pub(super) fn unit_definitions(w: &mut W, info: &ModelInfo) {
+    open(w, "UnitDefinitions", &[]);
+    for u in info.units {
+        open(w, "Unit", &[("name", u.name.into())]);
+        let mut base = Vec::new();
+        for (k, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)] {
+            if e != 0 {
+                base.push((k, e.to_string()));
+            }
+        }
+        empty(w, "BaseUnit", &base);
+        for (name, factor) in u.display {
+            empty(
+                w,
+                "DisplayUnit",
+                &[("name", (*name).into()), ("factor", num(*factor))],
+            );
+        }
+        close(w, "Unit");
+    }
+    close(w, "UnitDefinitions");
+}
+
+/// `LogCategories` and `DefaultExperiment`: the same in FMI 2.0 and 3.0.
+pub(super) fn categories_and_experiment(w: &mut W, info: &ModelInfo) {
+    open(w, "LogCategories", &[]);
+    for (name, description) in LOG_CATEGORIES {
+        empty(
+            w,
+            "Category",
+            &[("name", name.into()), ("description", description.into())],
+        );
+    }
+    close(w, "LogCategories");
+
+    let (start, stop, tol, step) = info.default_experiment;
+    empty(
+        w,
+        "DefaultExperiment",
+        &[
+            ("startTime", num(start)),
+            ("stopTime", num(stop)),
+            ("tolerance", num(tol)),
+            ("stepSize", num(step)),
+        ],
+    );
+}
+
 /// The complete modelDescription.xml text, without `generationDateAndTime` (the committed copies
 /// in modelDescription/; see [`model_description_xml_at`]).
 pub fn model_description_xml(info: &ModelInfo) -> String {
@@ -258,48 +307,8 @@ pub fn model_description_xml_at(info: &ModelInfo, generated: Option<&str>) -> St
         ],
     );
 
-    open(&mut w, "UnitDefinitions", &[]);
-    for u in info.units {
-        open(&mut w, "Unit", &[("name", u.name.into())]);
-        let mut base = Vec::new();
-        for (k, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)] {
-            if e != 0 {
-                base.push((k, e.to_string()));
-            }
-        }
-        empty(&mut w, "BaseUnit", &base);
-        for (name, factor) in u.display {
-            empty(
-                &mut w,
-                "DisplayUnit",
-                &[("name", (*name).into()), ("factor", num(*factor))],
-            );
-        }
-        close(&mut w, "Unit");
-    }
-    close(&mut w, "UnitDefinitions");
-
-    open(&mut w, "LogCategories", &[]);
-    for (name, description) in LOG_CATEGORIES {
-        empty(
-            &mut w,
-            "Category",
-            &[("name", name.into()), ("description", description.into())],
-        );
-    }
-    close(&mut w, "LogCategories");
-
-    let (start, stop, tol, step) = info.default_experiment;
-    empty(
-        &mut w,
-        "DefaultExperiment",
-        &[
-            ("startTime", num(start)),
-            ("stopTime", num(stop)),
-            ("tolerance", num(tol)),
-            ("stepSize", num(step)),
-        ],
-    );
+    unit_definitions(&mut w, info);
+    categories_and_experiment(&mut w, info);
 
     open(&mut w, "ModelVariables", &[]);
     for v in info.variables {

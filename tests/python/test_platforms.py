@@ -116,7 +116,8 @@ def test_libraries_export_only_fmi_and_need_glibc_2_17(unpacked, platform):
         assert glibc, "no glibc symbol versions found"
         assert max(glibc) <= (2, 17), f"needs GLIBC_{max(glibc)}"
     assert len(exported) >= 30, exported  # the FMI 2.0 co-simulation API
-    assert all(s.startswith("fmi2") for s in exported), [s for s in exported if not s.startswith("fmi2")]
+    api = ("fmi2", "fmi3")
+    assert all(s.startswith(api) for s in exported), [s for s in exported if not s.startswith(api)]
     assert "fmi2DoStep" in exported and "callback_log" not in exported
     # The same API on every platform (win64: fmu/fmi2-win64.def).
     assert sorted(exported) == sorted(exports(dest, ident, "linux64")[0])
