@@ -185,6 +185,34 @@ pub fn generation_date_time() -> Result<Option<String>, String> {
     }
 }
 
+/// The root element's attributes: the FMI version, the identity (FMI 2.0 `guid`, FMI 3.0
+/// `instantiationToken`), authorship and tool, `generationDateAndTime` when given, then `tail`.
+pub(super) fn root_attributes(
+    info: &ModelInfo,
+    (version, identity): (&str, &'static str),
+    generated: Option<&str>,
+    tail: &[(&'static str, &str)],
+) -> Vec<(&'static str, String)> {
+    [
+        ("fmiVersion", version.to_string()),
+        ("modelName", info.model_name.into()),
+        (identity, info.guid.into()),
+        ("description", info.description.into()),
+        ("version", info.version.into()),
+        ("author", AUTHOR.into()),
+        ("copyright", COPYRIGHT.into()),
+        ("license", LICENSE.into()),
+        (
+            "generationTool",
+            format!("icedsection {}", env!("CARGO_PKG_VERSION")),
+        ),
+    ]
+    .into_iter()
+    .chain(generated.map(|g| ("generationDateAndTime", g.to_string())))
+    .chain(tail.iter().map(|(k, v)| (*k, v.to_string())))
+    .collect()
+}
+
 /// `UnitDefinitions`: the same in FMI 2.0 and 3.0.
 pub(super) fn unit_definitions(w: &mut W, info: &ModelInfo) {
     open(w, "UnitDefinitions", &[]);
@@ -245,31 +273,16 @@ pub fn model_description_xml_at(info: &ModelInfo, generated: Option<&str>) -> St
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
         .expect("write to Vec");
-    open(
-        &mut w,
-        "fmiModelDescription",
+    let root = root_attributes(
+        info,
+        ("2.0", "guid"),
+        generated,
         &[
-            ("fmiVersion", "2.0".into()),
-            ("modelName", info.model_name.into()),
-            ("guid", info.guid.into()),
-            ("description", info.description.into()),
-            ("version", info.version.into()),
-            ("author", AUTHOR.into()),
-            ("copyright", COPYRIGHT.into()),
-            ("license", LICENSE.into()),
-            (
-                "generationTool",
-                format!("icedsection {}", env!("CARGO_PKG_VERSION")),
-            ),
-        ]
-        .into_iter()
-        .chain(generated.map(|g| ("generationDateAndTime", g.to_string())))
-        .chain([
-            ("variableNamingConvention", "flat".into()),
-            ("numberOfEventIndicators", "0".into()),
-        ])
-        .collect::<Vec<_>>(),
+            ("variableNamingConvention", "flat"),
+            ("numberOfEventIndicators", "0"),
+        ],
     );
+    open(&mut w, "fmiModelDescription", &root);
     let yes = || "true".to_string();
     let no = || "false".to_string();
     let flag = |b: bool| b.to_string();

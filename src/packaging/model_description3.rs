@@ -6,8 +6,8 @@ use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
 use super::model_description::{
-    categories_and_experiment, causality, close, empty, num, open, unit_definitions, variability,
-    AUTHOR, COPYRIGHT, LICENSE, W,
+    categories_and_experiment, causality, close, empty, num, open, root_attributes,
+    unit_definitions, variability, W,
 };
 use crate::fmi2::model::{Causality, ModelInfo, Start, VarType, Variable};
 
@@ -129,24 +129,12 @@ pub fn model_description3_xml(info: &ModelInfo, generated: Option<&str>) -> Stri
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
         .expect("write to Vec");
-    let root: Vec<(&str, String)> = [
-        ("fmiVersion", "3.0".to_string()),
-        ("modelName", info.model_name.into()),
-        ("instantiationToken", info.guid.into()),
-        ("description", info.description.into()),
-        ("version", info.version.into()),
-        ("author", AUTHOR.into()),
-        ("copyright", COPYRIGHT.into()),
-        ("license", LICENSE.into()),
-        (
-            "generationTool",
-            format!("icedsection {}", env!("CARGO_PKG_VERSION")),
-        ),
-    ]
-    .into_iter()
-    .chain(generated.map(|g| ("generationDateAndTime", g.to_string())))
-    .chain([("variableNamingConvention", "flat".into())])
-    .collect();
+    let root = root_attributes(
+        info,
+        ("3.0", "instantiationToken"),
+        generated,
+        &[("variableNamingConvention", "flat")],
+    );
     open(&mut w, "fmiModelDescription", &root);
     let flag = |b: bool| b.to_string();
     let derivatives = flag(info.model_exchange);
