@@ -301,6 +301,29 @@ pub mod units {
     pub const JOULE: UnitDef = UnitDef::new("J", 1, 2, -2, 0);
 }
 
+/// A port a system editor connects as one: variables with the member names they match by in a
+/// terminal of the same kind on another FMU (FMI 3.0 `terminalsAndIcons.xml`, matching rule "bus").
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Terminal {
+    pub name: &'static str,
+    /// The `terminalKind` shared by the terminals that connect (e.g. a section's support and a
+    /// tower top).
+    pub kind: &'static str,
+    pub description: &'static str,
+    /// (variable name, member name).
+    pub members: &'static [(&'static str, &'static str)],
+}
+
+/// The terminal kinds of this crate's FMUs.
+pub mod terminal_kinds {
+    /// A section's support motion and reaction ↔ a support tower's top (x, y, vx, vy, R_x, R_y).
+    pub const SUPPORT: &str = "org.icedsection.Support";
+    /// A span end's motion and force ↔ a support tower (x, y, z, vx, vy, vz, F_x, F_y, F_z).
+    pub const SPAN_END: &str = "org.icedsection.SpanEnd";
+    /// The wind: U, psi (and phi).
+    pub const WIND: &str = "org.icedsection.Wind";
+}
+
 /// Identity and capabilities of a model, as written to `modelDescription.xml`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModelInfo {
@@ -316,6 +339,8 @@ pub struct ModelInfo {
     /// The model also has a continuous-state view: FMI 2.0 Model Exchange and exact directional
     /// derivatives (its states are the variables its `der(·)` variables point to, in their order).
     pub model_exchange: bool,
+    /// Ports for system editors (FMI 3.0 archives' `terminalsAndIcons.xml`).
+    pub terminals: &'static [Terminal],
 }
 
 impl ModelInfo {

@@ -12,7 +12,7 @@ use zip::{CompressionMethod, ZipWriter};
 
 use super::documentation::documentation_html;
 use super::model_description::{generation_date_time, model_description_xml_at};
-use super::model_description3::model_description3_xml;
+use super::model_description3::{model_description3_xml, terminals_and_icons_xml};
 use crate::fmi2::model::ModelInfo;
 
 /// A platform an FMU carries a binary for. FMI 2.0 (section 2.3) names `win32`, `win64`,
@@ -143,6 +143,14 @@ pub fn write_fmu(spec: &FmuSpec, out: &Path) -> Result<(), PackError> {
             platform.archive_path(spec.fmi_version, spec.info.model_identifier),
             read(path)?,
         ));
+    }
+    if spec.fmi_version == FmiVersion::V3 {
+        if let Some(xml) = terminals_and_icons_xml(spec.info) {
+            entries.push((
+                "terminalsAndIcons/terminalsAndIcons.xml".into(),
+                xml.into_bytes(),
+            ));
+        }
     }
     entries.push((
         "documentation/index.html".into(),

@@ -213,3 +213,85 @@ pub fn model_description3_xml(info: &ModelInfo, generated: Option<&str>) -> Stri
     text.push('\n');
     text
 }
+
+/// `terminalsAndIcons/terminalsAndIcons.xml` of the FMI 3.0 archive (FMI 3.0 §2.4.9): the model's
+/// terminals, matching rule "bus" (members connect by name to a terminal of the same kind), no
+/// icons. `None` for a model without terminals.
+pub fn terminals_and_icons_xml(info: &ModelInfo) -> Option<String> {
+    if info.terminals.is_empty() {
+        return None;
+    }
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))
+        .expect("write to Vec");
+    open(
+        &mut w,
+        "fmiTerminalsAndIcons",
+        &[("fmiVersion", "3.0".into())],
+    );
+    open(&mut w, "Terminals", &[]);
+    for t in info.terminals {
+        open(
+            &mut w,
+            "Terminal",
+            &[
+                ("name", t.name.into()),
+                ("matchingRule", "bus".into()),
+                ("terminalKind", t.kind.into()),
+                ("description", t.description.into()),
+            ],
+        );
+        for (variable, member) in t.members {
+            assert!(
+                info.variables.iter().any(|v| v.name == *variable),
+                "terminal {} names no variable {variable}",
+                t.name
+            );
+            empty(
+                &mut w,
+                "TerminalMemberVariable",
+                &[
+                    ("variableName", variable.to_string()),
+                    ("memberName", member.to_string()),
+                    ("variableKind", "signal".into()),
+                ],
+            );
+        }
+        close(&mut w, "Terminal");
+    }
+    close(&mut w, "Terminals");
+    close(&mut w, "fmiTerminalsAndIcons");
+    let mut text = String::from_utf8(w.into_inner()).expect("UTF-8");
+    text.push('\n');
+    Some(text)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::packaging::fmu_kinds;
+
+    #[test]
+    fn terminals_name_existing_variables_and_connect_by_kind() {
+        for k in fmu_kinds() {
+            if let Some(xml) = terminals_and_icons_xml(k.info) {
+                assert!(xml.contains(r#"matchingRule="bus""#), "{}", k.key);
+            }
+        }
+        // The section's support and the tower's top share their kind and the member names the
+        // tower has, so an editor connects x_s to x, R_x to R_x, ...
+        let member_names = |info: &ModelInfo, name: &str| -> Vec<&str> {
+            let t = info.terminals.iter().find(|t| t.name == name).unwrap();
+            t.members.iter().map(|(_, m)| *m).collect()
+        };
+        let section = member_names(&crate::section::variables::INFO, "support");
+        for m in member_names(&crate::tower::variables::INFO, "support") {
+            assert!(section.contains(&m), "{m}");
+        }
+        assert_eq!(
+            member_names(&crate::span::variables::INFO, "end_A"),
+            member_names(&crate::tower::variables::INFO, "span_end")
+        );
+        assert!(terminals_and_icons_xml(&crate::rotorcraft::variables::INFO).is_none());
+    }
+}

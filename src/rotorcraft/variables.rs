@@ -156,4 +156,5 @@ pub static INFO: ModelInfo = ModelInfo {
     units: UNITS,
     default_experiment: (0.0, 20.0, 1e-10, 0.01),
     model_exchange: true,
+    terminals: &[],
 };

@@ -1,7 +1,7 @@
 //! The section FMU's variable table: the single source of truth for `modelDescription.xml`,
 //! value-reference dispatch and start values.
 
-use crate::fmi2::model::{units, ModelInfo, UnitDef, Variable};
+use crate::fmi2::model::{terminal_kinds, units, ModelInfo, Terminal, UnitDef, Variable};
 
 /// Value references.
 pub mod vr {
@@ -231,6 +231,32 @@ pub static UNITS: &[UnitDef] = &[
     units::J_PER_M,
 ];
 
+/// The section's ports: its support (to a SupportTower's top) and its wind.
+pub static TERMINALS: &[Terminal] = &[
+    Terminal {
+        name: "support",
+        kind: terminal_kinds::SUPPORT,
+        description: "Attachment point: support motion in, reaction out",
+        members: &[
+            ("x_s", "x"),
+            ("y_s", "y"),
+            ("theta_s", "theta"),
+            ("vx_s", "vx"),
+            ("vy_s", "vy"),
+            ("omega_s", "omega"),
+            ("R_x", "R_x"),
+            ("R_y", "R_y"),
+            ("R_theta", "R_theta"),
+        ],
+    },
+    Terminal {
+        name: "wind",
+        kind: terminal_kinds::WIND,
+        description: "Wind speed and direction in",
+        members: &[("U", "U"), ("psi", "psi"), ("phi", "phi")],
+    },
+];
+
 pub static INFO: ModelInfo = ModelInfo {
     model_name: "IcedSection",
     model_identifier: "IcedSection",
@@ -242,4 +268,5 @@ pub static INFO: ModelInfo = ModelInfo {
     units: UNITS,
     default_experiment: (0.0, 60.0, 1e-6, 0.01),
     model_exchange: false,
+    terminals: TERMINALS,
 };

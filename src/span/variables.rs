@@ -1,7 +1,7 @@
 //! The cable-span FMU's variable table: the single source of truth for `modelDescription.xml`,
 //! value-reference dispatch, start values and the docs' variable table.
 
-use crate::fmi2::model::{units, ModelInfo, UnitDef, Variable};
+use crate::fmi2::model::{terminal_kinds, units, ModelInfo, Terminal, UnitDef, Variable};
 use crate::physics::span::MAX_MODES;
 use crate::section::variables::{coefficient_table_parameter, load_formulation_parameter};
 
@@ -252,6 +252,48 @@ pub static UNITS: &[UnitDef] = &[
     units::JOULE,
 ];
 
+/// The span's ports: its two ends (to SupportTowers) and its wind.
+pub static TERMINALS: &[Terminal] = &[
+    Terminal {
+        name: "end_A",
+        kind: terminal_kinds::SPAN_END,
+        description: "End A: support motion in, end force out",
+        members: &[
+            ("X_A", "x"),
+            ("Y_A", "y"),
+            ("Z_A", "z"),
+            ("vX_A", "vx"),
+            ("vY_A", "vy"),
+            ("vZ_A", "vz"),
+            ("F_A_X", "F_x"),
+            ("F_A_Y", "F_y"),
+            ("F_A_Z", "F_z"),
+        ],
+    },
+    Terminal {
+        name: "end_B",
+        kind: terminal_kinds::SPAN_END,
+        description: "End B: support motion in, end force out",
+        members: &[
+            ("X_B", "x"),
+            ("Y_B", "y"),
+            ("Z_B", "z"),
+            ("vX_B", "vx"),
+            ("vY_B", "vy"),
+            ("vZ_B", "vz"),
+            ("F_B_X", "F_x"),
+            ("F_B_Y", "F_y"),
+            ("F_B_Z", "F_z"),
+        ],
+    },
+    Terminal {
+        name: "wind",
+        kind: terminal_kinds::WIND,
+        description: "Wind speed and direction in",
+        members: &[("U", "U"), ("psi", "psi"), ("phi", "phi")],
+    },
+];
+
 pub static INFO: ModelInfo = ModelInfo {
     model_name: "CableSpan",
     model_identifier: "CableSpan",
@@ -264,4 +306,5 @@ pub static INFO: ModelInfo = ModelInfo {
     units: UNITS,
     default_experiment: (0.0, 120.0, 1e-6, 0.02),
     model_exchange: false,
+    terminals: TERMINALS,
 };

@@ -1,6 +1,6 @@
 //! Variable table of the support-tower FMU.
 
-use crate::fmi2::model::{units, ModelInfo, UnitDef, Variable};
+use crate::fmi2::model::{terminal_kinds, units, ModelInfo, Terminal, UnitDef, Variable};
 
 pub mod vr {
     pub const R_X: u32 = 0;
@@ -95,6 +95,39 @@ pub static UNITS: &[UnitDef] = &[
     units::M_PER_S2,
 ];
 
+/// The tower's ports: its top as a section's support, and as a span's end.
+pub static TERMINALS: &[Terminal] = &[
+    Terminal {
+        name: "support",
+        kind: terminal_kinds::SUPPORT,
+        description: "Top as an IcedSection's support: motion out, reaction in",
+        members: &[
+            ("x", "x"),
+            ("y", "y"),
+            ("vx", "vx"),
+            ("vy", "vy"),
+            ("R_x", "R_x"),
+            ("R_y", "R_y"),
+        ],
+    },
+    Terminal {
+        name: "span_end",
+        kind: terminal_kinds::SPAN_END,
+        description: "Top as a CableSpan's end: motion out, end force in",
+        members: &[
+            ("x", "x"),
+            ("y", "y"),
+            ("z", "z"),
+            ("vx", "vx"),
+            ("vy", "vy"),
+            ("vz", "vz"),
+            ("F_x", "F_x"),
+            ("F_y", "F_y"),
+            ("F_z", "F_z"),
+        ],
+    },
+];
+
 pub static INFO: ModelInfo = ModelInfo {
     model_name: "SupportTower",
     model_identifier: "SupportTower",
@@ -107,4 +140,5 @@ pub static INFO: ModelInfo = ModelInfo {
     units: UNITS,
     default_experiment: (0.0, 60.0, 1e-8, 0.01),
     model_exchange: true,
+    terminals: TERMINALS,
 };

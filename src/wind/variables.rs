@@ -1,7 +1,7 @@
 //! The wind-source FMU's variable table: the single source of truth for `modelDescription.xml`,
 //! value-reference dispatch and start values.
 
-use crate::fmi2::model::{units, ModelInfo, UnitDef, Variable};
+use crate::fmi2::model::{terminal_kinds, units, ModelInfo, Terminal, UnitDef, Variable};
 
 /// Value references.
 pub mod vr {
@@ -115,6 +115,14 @@ pub static UNITS: &[UnitDef] = &[
     units::HZ,
 ];
 
+/// The wind source's port.
+pub static TERMINALS: &[Terminal] = &[Terminal {
+    name: "wind",
+    kind: terminal_kinds::WIND,
+    description: "Wind speed and direction out",
+    members: &[("U", "U"), ("psi", "psi")],
+}];
+
 pub static INFO: ModelInfo = ModelInfo {
     model_name: "WindSource",
     model_identifier: "WindSource",
@@ -128,4 +136,5 @@ pub static INFO: ModelInfo = ModelInfo {
     units: UNITS,
     default_experiment: (0.0, 600.0, 1e-6, 0.05),
     model_exchange: true,
+    terminals: TERMINALS,
 };

@@ -136,3 +136,28 @@ def test_model_exchange_of_a_co_simulation_only_model_is_refused(out_dir, tmp_pa
                     modelIdentifier=md.coSimulation.modelIdentifier, instanceName="i")
     with pytest.raises(Exception):
         fmu.instantiate()
+
+
+@pytest.mark.parametrize("model, terminals", [
+    ("IcedSection", ["support", "wind"]),
+    ("CableSpan", ["end_A", "end_B", "wind"]),
+    ("SupportTower", ["support", "span_end"]),
+    ("WindSource", ["wind"]),
+])
+def test_terminals_and_icons_validate_and_name_the_ports(out_dir, model, terminals):
+    """terminalsAndIcons.xml against fmpy's copy of the FMI 3.0 schema, every member a variable."""
+    import zipfile
+
+    from lxml import etree
+
+    import fmpy
+
+    schema = pathlib.Path(fmpy.__file__).parent / "schema" / "fmi3" / "fmi3TerminalsAndIcons.xsd"
+    path = fmi3(out_dir, model)
+    with zipfile.ZipFile(path) as z:
+        doc = etree.fromstring(z.read("terminalsAndIcons/terminalsAndIcons.xml"))
+    etree.XMLSchema(etree.parse(str(schema))).assertValid(doc)
+    assert [t.get("name") for t in doc.iter("Terminal")] == terminals
+    names = {v.name for v in read_model_description(path).modelVariables}
+    for member in doc.iter("TerminalMemberVariable"):
+        assert member.get("variableName") in names
