@@ -9,7 +9,7 @@ use crate::fmi2::model::{
     Causality, ModelInfo, Start, VarType, Variability, Variable, LOG_CATEGORIES,
 };
 
-pub(super) fn causality(c: Causality) -> &'static str {
+fn causality(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
         Causality::Input => "input",
@@ -18,7 +18,7 @@ pub(super) fn causality(c: Causality) -> &'static str {
     }
 }
 
-pub(super) fn variability(v: Variability) -> &'static str {
+fn variability(v: Variability) -> &'static str {
     match v {
         Variability::Fixed => "fixed",
         Variability::Tunable => "tunable",
@@ -104,7 +104,9 @@ pub(super) fn num(v: f64) -> String {
     format!("{v:?}")
 }
 
-fn variable(w: &mut W, info: &ModelInfo, v: &Variable) {
+/// A variable's name, value reference, description, causality, variability and initial: the
+/// same attributes in FMI 2.0 (`ScalarVariable`) and 3.0 (the typed elements).
+pub(super) fn variable_attributes(v: &Variable) -> Vec<(&'static str, String)> {
     let mut attrs = vec![
         ("name", v.name.to_string()),
         ("valueReference", v.vr.to_string()),
@@ -115,7 +117,11 @@ fn variable(w: &mut W, info: &ModelInfo, v: &Variable) {
     if let Some(initial) = v.initial() {
         attrs.push(("initial", initial.to_string()));
     }
-    open(w, "ScalarVariable", &attrs);
+    attrs
+}
+
+fn variable(w: &mut W, info: &ModelInfo, v: &Variable) {
+    open(w, "ScalarVariable", &variable_attributes(v));
     let mut t = Vec::new();
     if let Some(u) = v.unit {
         t.push(("unit", u.to_string()));

@@ -6,8 +6,8 @@ use quick_xml::events::{BytesDecl, Event};
 use quick_xml::Writer;
 
 use super::model_description::{
-    categories_and_experiment, causality, close, empty, num, open, root_attributes,
-    unit_definitions, variability, W,
+    categories_and_experiment, close, empty, num, open, root_attributes, unit_definitions,
+    variable_attributes, W,
 };
 use crate::fmi2::model::{Causality, ModelInfo, Start, VarType, Variable};
 
@@ -24,16 +24,7 @@ fn type_element(t: VarType) -> &'static str {
 }
 
 fn variable(w: &mut W, v: &Variable) {
-    let mut attrs = vec![
-        ("name", v.name.to_string()),
-        ("valueReference", v.vr.to_string()),
-        ("description", v.description.to_string()),
-        ("causality", causality(v.causality).to_string()),
-        ("variability", variability(v.variability).to_string()),
-    ];
-    if let Some(initial) = v.initial() {
-        attrs.push(("initial", initial.to_string()));
-    }
+    let mut attrs = variable_attributes(v);
     let int = v.ty == VarType::Integer;
     let fmt_bound = |x: f64| if int { format!("{}", x as i64) } else { num(x) };
     let mut string_start = None;
