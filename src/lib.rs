@@ -8,6 +8,7 @@
 //! [`packaging`] (modelDescription.xml and the .fmu archive).
 
 pub mod cli;
+pub mod files;
 pub mod fmi2;
 pub mod fmi3;
 pub mod packaging;

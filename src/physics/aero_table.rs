@@ -304,7 +304,8 @@ fn block_key(phi: f64, re: f64) -> (u64, u64) {
 impl AeroTable {
     /// Reads and validates a table file.
     pub fn from_file(path: &Path) -> Result<Self, TableError> {
-        let text = std::fs::read_to_string(path).map_err(|e| TableError {
+        // Regular files only, size-limited (a FIFO would block, /dev/zero fill the memory).
+        let text = crate::files::read_regular_file(path).map_err(|e| TableError {
             file: path.to_path_buf(),
             line: None,
             message: format!("cannot read coefficient table: {e}"),
@@ -1046,6 +1047,22 @@ mod properties {
                 }
                 Err(e) => prop_assert!(e.to_string().starts_with("mutated.csv"), "{}", e),
             }
+        }
+    }
+
+    /// Issue 13, defect 7, on the CLI path too: special files are refused before they are read
+    /// (a FIFO would block, /dev/zero would fill the memory).
+    #[test]
+    fn special_files_are_refused_naming_them() {
+        for special in ["/dev/zero", "/tmp"] {
+            let e = AeroTable::from_file(std::path::Path::new(special))
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains("is not a regular file") && e.contains(special),
+                "{e}"
+            );
+            assert!(e.contains("coefficient table"), "{e}");
         }
     }
 }

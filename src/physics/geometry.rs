@@ -359,7 +359,8 @@ fn arc_points(c: [f64; 2], r: f64, from: f64, sweep: f64, n: usize) -> Vec<[f64;
 impl SectionGeometry {
     /// Reads and validates a geometry file.
     pub fn from_file(path: &Path) -> Result<Self, GeometryError> {
-        let text = std::fs::read_to_string(path).map_err(|e| GeometryError {
+        // Regular files only, size-limited (a FIFO would block, /dev/zero fill the memory).
+        let text = crate::files::read_regular_file(path).map_err(|e| GeometryError {
             file: path.to_path_buf(),
             message: format!("cannot read section geometry: {e}"),
         })?;
@@ -972,6 +973,22 @@ mod tests {
             let e = SectionGeometry::parse(text, Path::new("bad.toml")).unwrap_err();
             assert!(e.to_string().starts_with("bad.toml: "), "{e}");
             assert!(e.message.contains(msg), "{msg}: {e}");
+        }
+    }
+
+    /// Issue 13, defect 7, on the CLI path too: special files are refused before they are read
+    /// (a FIFO would block, /dev/zero would fill the memory).
+    #[test]
+    fn special_files_are_refused_naming_them() {
+        for special in ["/dev/zero", "/tmp"] {
+            let e = SectionGeometry::from_file(std::path::Path::new(special))
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains("is not a regular file") && e.contains(special),
+                "{e}"
+            );
+            assert!(e.contains("section geometry"), "{e}");
         }
     }
 }
