@@ -82,21 +82,20 @@ impl Clock {
         }
     }
 
-    /// Appends rel_tol, tolerance, start time, time, the solver's next step `h_next` and the
-    /// initialised flag (in that order) to a serialized state.
-    pub fn write(&self, w: &mut ByteWriter, h_next: f64) {
+    /// Appends rel_tol, tolerance, start time, time and the initialised flag (in that order) to a
+    /// serialized state; the solver's next step is the integrator owner's ([`write_solver_step`]).
+    pub fn write(&self, w: &mut ByteWriter) {
         w.f64(self.rel_tol)
             .opt_f64(self.tolerance_from_master)
             .f64(self.start_time)
             .f64(self.time)
-            .f64(h_next)
             .bool(self.initialized);
     }
 
-    /// Inverse of [`Clock::write`]: the clock and `h_next`. Every field passes the rule its setter
-    /// applies ([`check_rel_tol`], [`check_tolerance`] as in `fmi2SetupExperiment`, finite times
-    /// with time >= start time, a finite solver step >= 0).
-    pub fn read(r: &mut ByteReader) -> Result<(Self, f64), String> {
+    /// Inverse of [`Clock::write`]. Every field passes the rule its setter applies
+    /// ([`check_rel_tol`], [`check_tolerance`] as in `fmi2SetupExperiment`, finite times with
+    /// time >= start time).
+    pub fn read(r: &mut ByteReader) -> Result<Self, String> {
         let bad = |e: String| format!("serialized state: {e}");
         let rel_tol = check_rel_tol(r.f64("rel_tol")?).map_err(bad)?;
         let tolerance_from_master = match r.opt_f64("tolerance")? {
@@ -105,27 +104,35 @@ impl Clock {
         };
         let start_time = r.f64("start time")?;
         let time = r.f64("time")?;
-        let h_next = r.f64("solver step")?;
         let initialized = r.bool("initialized")?;
         if !(start_time.is_finite() && time.is_finite() && time >= start_time) {
             return Err(bad(format!(
                 "time = {time}, start time = {start_time}: must be finite with time >= start time"
             )));
         }
-        if !(h_next.is_finite() && h_next >= 0.0) {
-            return Err(bad(format!(
-                "solver step = {h_next} is invalid: must be finite and >= 0"
-            )));
-        }
-        Ok((
-            Self {
-                rel_tol,
-                tolerance_from_master,
-                start_time,
-                time,
-                initialized,
-            },
-            h_next,
+        Ok(Self {
+            rel_tol,
+            tolerance_from_master,
+            start_time,
+            time,
+            initialized,
+        })
+    }
+}
+
+/// Writes the integrator's next step size (kept so a restored state continues identically).
+pub fn write_solver_step(w: &mut ByteWriter, h_next: f64) {
+    w.f64(h_next);
+}
+
+/// Inverse of [`write_solver_step`]: a finite step >= 0 (0 = not yet chosen).
+pub fn read_solver_step(r: &mut ByteReader) -> Result<f64, String> {
+    let h_next = r.f64("solver step")?;
+    if h_next.is_finite() && h_next >= 0.0 {
+        Ok(h_next)
+    } else {
+        Err(format!(
+            "serialized state: solver step = {h_next} is invalid: must be finite and >= 0"
         ))
     }
 }
@@ -142,9 +149,11 @@ mod tests {
         assert_eq!((c.rtol(), c.time, c.start_time), (1e-5, 2.0, 2.0));
         c.initialized = true;
         let mut w = ByteWriter::default();
-        c.write(&mut w, 0.25);
+        c.write(&mut w);
+        write_solver_step(&mut w, 0.25);
         let mut r = ByteReader::new(&w.bytes);
-        assert_eq!(Clock::read(&mut r).unwrap(), (c, 0.25));
+        assert_eq!(Clock::read(&mut r).unwrap(), c);
+        assert_eq!(read_solver_step(&mut r).unwrap(), 0.25);
         r.finish().unwrap();
         assert!(Clock::read(&mut ByteReader::new(&w.bytes[..10])).is_err());
     }
@@ -169,8 +178,12 @@ mod tests {
             let (mut c, mut h) = (Clock::new(1e-8), 0.25);
             corrupt(&mut c, &mut h);
             let mut w = ByteWriter::default();
-            c.write(&mut w, h);
-            let e = Clock::read(&mut ByteReader::new(&w.bytes)).unwrap_err();
+            c.write(&mut w);
+            write_solver_step(&mut w, h);
+            let mut r = ByteReader::new(&w.bytes);
+            let e = Clock::read(&mut r)
+                .and_then(|_| read_solver_step(&mut r))
+                .unwrap_err();
             assert!(e.contains(field), "{field}: {e}");
         }
     }

@@ -6,6 +6,7 @@
 use std::path::PathBuf;
 
 use super::bytes::{ByteReader, ByteWriter};
+use super::clock::{read_solver_step, write_solver_step};
 use super::model::{check_finite, Model, ModelError, ModelInfo, StepError};
 use crate::solver::Dopri5;
 
@@ -186,20 +187,16 @@ impl<M: Continuous> Model for CoSim<M> {
 
     fn serialize(&self) -> Vec<u8> {
         let mut w = ByteWriter::default();
-        w.blob(&self.model.serialize()).f64(self.solver.h_next);
+        w.blob(&self.model.serialize());
+        write_solver_step(&mut w, self.solver.h_next);
         w.bytes
     }
 
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError> {
         let mut r = ByteReader::new(bytes);
         let payload = r.blob("model state")?;
-        let h_next = r.f64("solver step")?;
+        let h_next = read_solver_step(&mut r)?;
         r.finish()?;
-        if !(h_next.is_finite() && h_next >= 0.0) {
-            return Err(
-                format!("serialized state: solver step {h_next} must be finite and >= 0").into(),
-            );
-        }
         let mut model = self.model.clone();
         model.deserialize(payload)?;
         let mut solver = Self::new_solver(&model);

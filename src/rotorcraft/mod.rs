@@ -409,7 +409,7 @@ impl Continuous for TetheredRotorcraft {
         {
             w.f64(*v);
         }
-        self.clock.write(&mut w, 0.0);
+        self.clock.write(&mut w);
         w.bytes
     }
 
@@ -430,7 +430,7 @@ impl Continuous for TetheredRotorcraft {
         {
             *v = r.f64("state")?;
         }
-        let (clock, _) = Clock::read(&mut r)?;
+        let clock = Clock::read(&mut r)?;
         m.clock = clock;
         r.finish()?;
         // Before initialisation the parameters may still be ones exit initialisation refuses:

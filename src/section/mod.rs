@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
-use crate::fmi2::clock::Clock;
+use crate::fmi2::clock::{read_solver_step, write_solver_step, Clock};
 use crate::fmi2::data_file::DataFile;
 use crate::fmi2::hold::FirstOrderHold;
 use crate::fmi2::model::{check_finite, variable_name, Model, ModelError, ModelInfo, StepError};
@@ -627,7 +627,8 @@ impl Model for SectionModel {
         for v in self.state {
             w.f64(v);
         }
-        self.clock.write(&mut w, self.solver.h_next);
+        self.clock.write(&mut w);
+        write_solver_step(&mut w, self.solver.h_next);
         w.bytes
     }
 
@@ -651,7 +652,8 @@ impl Model for SectionModel {
         for v in m.state.iter_mut() {
             *v = r.f64("state")?;
         }
-        let (clock, h_next) = Clock::read(&mut r)?;
+        let clock = Clock::read(&mut r)?;
+        let h_next = read_solver_step(&mut r)?;
         m.clock = clock;
         r.finish()?;
         if m.clock.initialized && !m.table.is_loaded() {

@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
-use crate::fmi2::clock::Clock;
+use crate::fmi2::clock::{read_solver_step, write_solver_step, Clock};
 use crate::fmi2::hold::FirstOrderHold;
 use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
 use crate::physics::span::{
@@ -529,7 +529,8 @@ impl Model for SpanModel {
         for v in &self.state {
             w.f64(*v);
         }
-        self.clock.write(&mut w, self.solver.h_next);
+        self.clock.write(&mut w);
+        write_solver_step(&mut w, self.solver.h_next);
         w.bytes
     }
 
@@ -551,7 +552,8 @@ impl Model for SpanModel {
         m.max_steps = i32::try_from(r.u32("max_steps")?).map_err(|_| "max_steps out of range")?;
         let len = r.u32("state length")? as usize;
         m.state = (0..len).map(|_| r.f64("state")).collect::<Result<_, _>>()?;
-        let (clock, h_next) = Clock::read(&mut r)?;
+        let clock = Clock::read(&mut r)?;
+        let h_next = read_solver_step(&mut r)?;
         // Each value passes its setter's rule (the glue checks); the whole set only has to be
         // consistent once initialised, as for the setters.
         if clock.initialized {

@@ -279,7 +279,7 @@ impl Continuous for Tower {
         {
             w.f64(*v);
         }
-        self.clock.write(&mut w, 0.0);
+        self.clock.write(&mut w);
         w.bytes
     }
 
@@ -302,7 +302,7 @@ impl Continuous for Tower {
         {
             *v = r.f64("state")?;
         }
-        let (clock, _) = Clock::read(&mut r)?;
+        let clock = Clock::read(&mut r)?;
         m.clock = clock;
         r.finish()?;
         m.params.validate()?;
