@@ -68,6 +68,15 @@ pub trait Continuous: Clone + Send + 'static {
     fn deserialize(&mut self, bytes: &[u8]) -> Result<(), ModelError>;
 }
 
+/// The error for a directional-derivative known that is neither a state nor a Real input of the
+/// model described by `info` (the glue prefixes the function name).
+pub fn not_a_known(info: &ModelInfo, vr: u32) -> ModelError {
+    ModelError(format!(
+        "value reference {vr} ({}) is not a state or a Real input",
+        super::model::variable_name(info.variables, vr)
+    ))
+}
+
 /// A [`Continuous`] model as a co-simulation [`Model`] (and its Model Exchange view).
 #[derive(Debug, Clone)]
 pub struct CoSim<M> {

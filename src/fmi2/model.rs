@@ -324,6 +324,14 @@ pub mod terminal_kinds {
     pub const WIND: &str = "org.icedsection.Wind";
 }
 
+/// The wind input port of the models with quasi-steady loads (section, span).
+pub const WIND_INPUT_TERMINAL: Terminal = Terminal {
+    name: "wind",
+    kind: terminal_kinds::WIND,
+    description: "Wind speed and direction in",
+    members: &[("U", "U"), ("psi", "psi"), ("phi", "phi")],
+};
+
 /// Identity and capabilities of a model, as written to `modelDescription.xml`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModelInfo {

@@ -19,7 +19,7 @@ use nalgebra::{Matrix2, SMatrix};
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
 use crate::fmi2::clock::Clock;
-use crate::fmi2::continuous::{CoSim, Continuous};
+use crate::fmi2::continuous::{not_a_known, CoSim, Continuous};
 use crate::fmi2::model::{check_finite, no_variable, variable_name, ModelError, ModelInfo};
 use crate::physics::atmosphere::standard_atmosphere;
 use crate::physics::rotorcraft::{
@@ -373,13 +373,7 @@ impl Continuous for TetheredRotorcraft {
             match known {
                 vr::THETA..=vr::OMEGA_ALPHA => dz[(known - vr::THETA) as usize] += seed,
                 vr::D_THETA0 | vr::D_ZETA => du[(known - vr::D_THETA0) as usize] += seed,
-                _ => {
-                    return Err(format!(
-                        "value reference {known} ({}) is not a state or a Real input",
-                        name_of(known)
-                    )
-                    .into())
-                }
+                _ => return Err(not_a_known(&variables::INFO, known)),
             }
         }
         let d_der = lin.derivative(&dz, du);

@@ -1,7 +1,9 @@
 //! The section FMU's variable table: the single source of truth for `modelDescription.xml`,
 //! value-reference dispatch and start values.
 
-use crate::fmi2::model::{terminal_kinds, units, ModelInfo, Terminal, UnitDef, Variable};
+use crate::fmi2::model::{
+    terminal_kinds, units, ModelInfo, Terminal, UnitDef, Variable, WIND_INPUT_TERMINAL,
+};
 
 /// Value references.
 pub mod vr {
@@ -249,12 +251,7 @@ pub static TERMINALS: &[Terminal] = &[
             ("R_theta", "R_theta"),
         ],
     },
-    Terminal {
-        name: "wind",
-        kind: terminal_kinds::WIND,
-        description: "Wind speed and direction in",
-        members: &[("U", "U"), ("psi", "psi"), ("phi", "phi")],
-    },
+    WIND_INPUT_TERMINAL,
 ];
 
 pub static INFO: ModelInfo = ModelInfo {

@@ -1,7 +1,9 @@
 //! The cable-span FMU's variable table: the single source of truth for `modelDescription.xml`,
 //! value-reference dispatch, start values and the docs' variable table.
 
-use crate::fmi2::model::{terminal_kinds, units, ModelInfo, Terminal, UnitDef, Variable};
+use crate::fmi2::model::{
+    terminal_kinds, units, ModelInfo, Terminal, UnitDef, Variable, WIND_INPUT_TERMINAL,
+};
 use crate::physics::span::MAX_MODES;
 use crate::section::variables::{coefficient_table_parameter, load_formulation_parameter};
 
@@ -286,12 +288,7 @@ pub static TERMINALS: &[Terminal] = &[
             ("F_B_Z", "F_z"),
         ],
     },
-    Terminal {
-        name: "wind",
-        kind: terminal_kinds::WIND,
-        description: "Wind speed and direction in",
-        members: &[("U", "U"), ("psi", "psi"), ("phi", "phi")],
-    },
+    WIND_INPUT_TERMINAL,
 ];
 
 pub static INFO: ModelInfo = ModelInfo {

@@ -17,7 +17,7 @@ use std::path::PathBuf;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
 use crate::fmi2::clock::Clock;
-use crate::fmi2::continuous::{CoSim, Continuous};
+use crate::fmi2::continuous::{not_a_known, CoSim, Continuous};
 use crate::fmi2::model::{check_finite, variable_name, ModelError, ModelInfo};
 use crate::solver::check_rel_tol;
 use variables::vr;
@@ -252,7 +252,7 @@ impl Continuous for Tower {
                 vr::X..=vr::VZ => ds[(known - vr::X) as usize] += seed,
                 vr::R_X | vr::R_Y => dr[(known - vr::R_X) as usize] += seed,
                 vr::FORCE_X..=vr::FORCE_Z => df[(known - vr::FORCE_X) as usize] += seed,
-                _ => return Err(not_a_known(known)),
+                _ => return Err(not_a_known(&variables::INFO, known)),
             }
         }
         let d_der = Self::rhs(&self.params, &ds, dr, df);
@@ -309,14 +309,6 @@ impl Continuous for Tower {
         *self = m;
         Ok(())
     }
-}
-
-/// The error for a directional-derivative known that is neither a state nor a Real input.
-fn not_a_known(vr: u32) -> ModelError {
-    ModelError(format!(
-        "fmi2GetDirectionalDerivative: value reference {vr} ({}) is not a state or a Real input",
-        variable_name(variables::VARIABLES, vr)
-    ))
 }
 
 #[cfg(test)]

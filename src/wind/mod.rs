@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
-use crate::fmi2::continuous::{CoSim, Continuous};
+use crate::fmi2::continuous::{not_a_known, CoSim, Continuous};
 use crate::fmi2::data_file::DataFile;
 use crate::fmi2::model::{variable_name, ModelError, ModelInfo};
 use series::{parse_steps, step_value, WindSeries};
@@ -404,14 +404,6 @@ impl Continuous for WindSource {
         }
     }
 
-    fn get_boolean(&self, r: u32) -> Result<bool, ModelError> {
-        Err(format!("no Boolean variable with value reference {r}").into())
-    }
-
-    fn set_boolean(&mut self, r: u32, _v: bool) -> Result<(), ModelError> {
-        Err(format!("no Boolean variable with value reference {r}").into())
-    }
-
     fn get_string(&self, r: u32) -> Result<String, ModelError> {
         let p = &self.params;
         match r {
@@ -501,11 +493,7 @@ impl Continuous for WindSource {
     /// No states and no inputs: every seed names something that is not a known.
     fn directional_derivative(&self, seeds: &[(u32, f64)]) -> Result<Vec<(u32, f64)>, ModelError> {
         if let Some(&(known, _)) = seeds.first() {
-            return Err(format!(
-                "value reference {known} ({}) is not a known: WindSource has no states or inputs",
-                var_name(known)
-            )
-            .into());
+            return Err(not_a_known(&INFO, known));
         }
         Ok([vr::U, vr::PSI, vr::U_FLUCT].map(|r| (r, 0.0)).to_vec())
     }

@@ -49,7 +49,9 @@ def test_cvode_equals_co_simulation_within_the_tolerances(tower_fmu):
                       start_values=START, output=out)
     for name in out:
         scale = np.max(np.abs(cs[name]))
-        assert np.max(np.abs(me[name] - cs[name])) < 1e-7 * scale, name
+        diff = np.max(np.abs(me[name] - cs[name]))
+        print(f"SupportTower {name}: max |ME - CS| = {diff:.2e} m on a range of {scale:.2e} m")
+        assert diff < 1e-7 * scale, name
 
 
 def test_rotorcraft_cvode_equals_co_simulation(rotorcraft_fmu):
@@ -63,7 +65,9 @@ def test_rotorcraft_cvode_equals_co_simulation(rotorcraft_fmu):
                       relative_tolerance=1e-11, **kw)
     for name in out:
         scale = np.max(np.abs(cs[name]))
-        assert scale > 0 and np.max(np.abs(me[name] - cs[name])) < 1e-6 * scale, name
+        diff = np.max(np.abs(me[name] - cs[name]))
+        print(f"TetheredRotorcraft {name}: max |ME - CS| = {diff / scale:.2e} of the range")
+        assert scale > 0 and diff < 1e-6 * scale, name
 
 
 def test_euler_converges_to_co_simulation_at_first_order(tower_fmu):
@@ -75,6 +79,7 @@ def test_euler_converges_to_co_simulation_at_first_order(tower_fmu):
         cs = simulate_fmu(tower_fmu, **kw)
         me = simulate_fmu(tower_fmu, fmi_type="ModelExchange", solver="Euler", step_size=h, **kw)
         errors.append(np.max(np.abs(me["x"] - cs["x"])))
+    print(f"Euler errors at h = 1e-3, 1e-4: {errors[0]:.2e}, {errors[1]:.2e} m")
     assert 8.0 < errors[0] / errors[1] < 12.0, errors
 
 
