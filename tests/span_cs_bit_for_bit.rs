@@ -1,0 +1,81 @@
+//! The span's co-simulation is unchanged by its Model Exchange port (issue 9): runs of the FMI 2.0
+//! CS model (moving ends, galloping wind, dynamic and quasi-static twist, several modes) compared
+//! bit for bit with `tests/data/span_cs_bits.txt`, which this same probe wrote on the code before
+//! the port (main at dd65c9e):
+//!
+//! ```text
+//! git archive dd65c9e | tar -x -C /tmp/ref && cp tests/span_cs_bit_for_bit.rs /tmp/ref/tests/
+//! cd /tmp/ref && WRITE_BITS=$PWD/bits.txt cargo test --release --test span_cs_bit_for_bit
+//! ```
+
+use std::path::{Path, PathBuf};
+
+use icedsection::fmi2::model::Causality;
+use icedsection::fmi2::Model;
+use icedsection::span::variables::vr;
+use icedsection::span::SpanModel;
+
+fn resources() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources")
+}
+
+/// Every Real output after each step of each case, as the hex bits of the f64.
+fn probe() -> Vec<String> {
+    #[rustfmt::skip]
+    let cases: Vec<(Vec<(u32, f64)>, Vec<(u32, i32)>, bool, f64, usize)> = vec![
+        // Moving ends, still air, two in-plane modes.
+        (vec![(vr::Q_IN1_0, 0.2), (vr::PSI, 0.6), (vr::VZ_B, 0.01), (vr::X_A, 0.002), (vr::VX_A, -0.003)],
+         vec![(vr::N_IN, 2)], false, 0.04, 25),
+        // Galloping: eccentric ice, several modes of each family, wind profile, inclined chord.
+        (vec![(vr::U, 12.0), (vr::THETA_REF, -0.66), (vr::L_E, 0.004), (vr::Q_IN1_0, 0.05),
+              (vr::CHORD_ANGLE, 0.1), (vr::ALPHA_PROFILE, 0.16), (vr::VY_B, 0.02)],
+         vec![(vr::N_IN, 3), (vr::N_OUT, 2), (vr::N_TWIST, 2)], false, 0.02, 50),
+        // Quasi-static twist.
+        (vec![(vr::U, 12.0), (vr::THETA_REF, -0.66), (vr::Q_OUT1_0, 0.03), (vr::Z_B, 0.01), (vr::VY_A, 0.01)],
+         vec![(vr::N_IN, 2), (vr::N_TWIST, 3)], true, 0.05, 30),
+    ];
+    let outputs: Vec<u32> = SpanModel::info()
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| v.vr)
+        .collect();
+    let mut out: Vec<f64> = Vec::new();
+    for (reals, integers, quasi_static, h, steps) in cases {
+        let mut m = SpanModel::new(Some(resources()));
+        for (r, v) in reals {
+            m.set_real(r, v).unwrap();
+        }
+        for (r, v) in integers {
+            m.set_integer(r, v).unwrap();
+        }
+        m.set_boolean(vr::TWIST_QUASI_STATIC, quasi_static).unwrap();
+        m.exit_initialization().unwrap();
+        for k in 0..steps {
+            m.do_step(k as f64 * h, h).unwrap();
+            out.extend(outputs.iter().map(|&r| m.get_real(r).unwrap()));
+        }
+    }
+    out.iter()
+        .map(|v| format!("{:016x}", v.to_bits()))
+        .collect()
+}
+
+#[test]
+fn span_co_simulation_is_bit_for_bit_as_before_the_model_exchange_port() {
+    let bits = probe();
+    if let Some(path) = std::env::var_os("WRITE_BITS") {
+        std::fs::write(&path, bits.join("\n") + "\n").unwrap();
+        return;
+    }
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/span_cs_bits.txt");
+    let expected: Vec<String> = std::fs::read_to_string(&path)
+        .unwrap()
+        .lines()
+        .map(str::to_owned)
+        .collect();
+    assert_eq!(bits.len(), expected.len());
+    for (k, (a, b)) in bits.iter().zip(&expected).enumerate() {
+        assert_eq!(a, b, "number {k} differs from the code before the port");
+    }
+}
