@@ -631,3 +631,93 @@ fn a_geometry_with_a_constant_leading_edge_gives_the_constant_reference_point_re
         assert!((la.load[i] - lb.load[i]).abs() <= 1e-14 * lb.load[i].abs().max(1.0));
     }
 }
+
+/// The synthetic table at three cable–wind angles ϕ (40°, 75°, 110°), scaled differently so that
+/// dC/dϕ ≠ 0 between the blocks.
+fn table_with_phi_axis() -> AeroTable {
+    let mut s = String::from("phi_deg,alpha_deg,CD,CL,CM\n");
+    for (k, phi) in [40.0, 75.0, 110.0].iter().enumerate() {
+        let g = 1.0 + 0.2 * k as f64 - 0.05 * (k * k) as f64;
+        for i in 0..72 {
+            let a = (5.0 * i as f64).to_radians();
+            let cd = g * (1.1 + 0.3 * (2.0 * a).cos());
+            let cl = g * (-0.6 * (2.0 * a).sin() + 0.2 * a.cos()) + 0.05 * k as f64;
+            let cm = 0.08 * (2.0 * a).sin() * g;
+            s.push_str(&format!("{phi},{},{cd},{cl},{cm}\n", 5 * i));
+        }
+    }
+    AeroTable::parse(&s, Path::new("phi.csv")).unwrap()
+}
+
+/// ∂F/∂(U, ψ, ϕ), which Model Exchange needs for the wind inputs, against central differences of
+/// `aero_loads`: both formulations, Reynolds and ϕ axes, a leading edge, at rest and moving.
+#[test]
+fn wind_derivatives_match_central_differences() {
+    let g = SectionGeometry::parse(
+        "[conductor]\ndiameter = 0.0286\nmass_per_length = 1.6\n[ice]\nshape = \"crescent\"\n\
+         density = 900\nthickness = 0.02\norientation_deg = 150\nmin_thickness = 0.004\n",
+        Path::new("g.toml"),
+    )
+    .unwrap();
+    let tables = [
+        table(&[]),
+        table(&[8e3, 2.5e4, 6e4]),
+        table_with_phi_axis(),
+        table(&[]).with_leading_edge(Arc::new(g.leading_edge.clone())),
+    ];
+    let mut phi_axis_checked = false;
+    for load_formulation in [LoadFormulation::Seed, LoadFormulation::MacdonaldLarose] {
+        let p = SectionParams {
+            load_formulation,
+            ..params()
+        };
+        for t in &tables {
+            for (psi_deg, phi_deg, speed, theta) in [
+                (0.0, 90.0, 12.0, 0.0),
+                (37.0, 62.0, 8.0, 0.1),
+                (-120.0, 97.0, 15.0, -0.3),
+            ] {
+                for v in [[0.0; 3], [0.3, -0.2, 1.5]] {
+                    let w = Wind {
+                        speed,
+                        psi: f64::to_radians(psi_deg),
+                        phi: f64::to_radians(phi_deg),
+                    };
+                    let exact = aero_derivatives(&p, t, &w, theta, v).unwrap();
+                    let h = 1e-6;
+                    let mut fd = [[0.0; 3]; 3];
+                    for j in 0..3 {
+                        let moved = |s: f64| {
+                            let mut m = [w.speed, w.psi, w.phi];
+                            m[j] += s;
+                            let w = Wind {
+                                speed: m[0],
+                                psi: m[1],
+                                phi: m[2],
+                            };
+                            aero_loads(&p, t, &w, theta, v).load
+                        };
+                        let (fp, fm) = (moved(h), moved(-h));
+                        for i in 0..3 {
+                            fd[i][j] = (fp[i] - fm[i]) / (2.0 * h);
+                        }
+                    }
+                    let scale = max_abs(&fd);
+                    assert!(scale > 1e-3);
+                    for i in 0..3 {
+                        for j in 0..3 {
+                            assert!(
+                                (exact.d_wind[i][j] - fd[i][j]).abs() <= 1e-6 * scale,
+                                "dF{i}/dw{j}: exact {} fd {} (psi {psi_deg}, phi {phi_deg})",
+                                exact.d_wind[i][j],
+                                fd[i][j]
+                            );
+                        }
+                    }
+                    phi_axis_checked |= t.has_phi_axis() && exact.loads.coeffs.dcd_dphi != 0.0;
+                }
+            }
+        }
+    }
+    assert!(phi_axis_checked);
+}

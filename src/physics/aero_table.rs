@@ -54,7 +54,7 @@ impl fmt::Display for TableError {
 
 impl std::error::Error for TableError {}
 
-/// Coefficients and their derivatives at one (α, Re).
+/// Coefficients and their derivatives at one (α, Re, ϕ).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct CoeffSample {
     pub cd: f64,
@@ -68,6 +68,11 @@ pub struct CoeffSample {
     pub dcd_dre: f64,
     pub dcl_dre: f64,
     pub dcm_dre: f64,
+    /// dC/dϕ per radian: the slope of the linear interpolation between the `phi_deg` blocks
+    /// (zero without that axis or outside its range; at a block the slope of the interval above).
+    pub dcd_dphi: f64,
+    pub dcl_dphi: f64,
+    pub dcm_dphi: f64,
 }
 
 /// Periodic cubic spline over one full turn (period 2π) in α [rad].
@@ -451,24 +456,28 @@ impl AeroTable {
         let n = self.blocks.len();
         let (first, last) = (&self.blocks[0], &self.blocks[n - 1]);
         if n == 1 || phi.is_nan() || phi <= first.phi {
-            return sample(first.eval(alpha, re));
+            return sample(first.eval(alpha, re), [0.0; 3]);
         }
         if phi >= last.phi {
-            return sample(last.eval(alpha, re));
+            return sample(last.eval(alpha, re), [0.0; 3]);
         }
         let k = self.blocks.partition_point(|b| b.phi <= phi) - 1;
         let (lo, hi) = (&self.blocks[k], &self.blocks[k + 1]);
         let w = (phi - lo.phi) / (hi.phi - lo.phi);
         let (a, da) = lo.eval(alpha, re);
         let (b, db) = hi.eval(alpha, re);
-        sample((
-            mix(a, b, w),
-            std::array::from_fn(|i| (1.0 - w) * da[i] + w * db[i]),
-        ))
+        let d_phi = std::array::from_fn(|i| (b[i].0 - a[i].0) / (hi.phi - lo.phi));
+        sample(
+            (
+                mix(a, b, w),
+                std::array::from_fn(|i| (1.0 - w) * da[i] + w * db[i]),
+            ),
+            d_phi,
+        )
     }
 }
 
-fn sample((c, d_re): ([(f64, f64); 3], [f64; 3])) -> CoeffSample {
+fn sample((c, d_re): ([(f64, f64); 3], [f64; 3]), d_phi: [f64; 3]) -> CoeffSample {
     CoeffSample {
         cd: c[0].0,
         cl: c[1].0,
@@ -479,6 +488,9 @@ fn sample((c, d_re): ([(f64, f64); 3], [f64; 3])) -> CoeffSample {
         dcd_dre: d_re[0],
         dcl_dre: d_re[1],
         dcm_dre: d_re[2],
+        dcd_dphi: d_phi[0],
+        dcl_dphi: d_phi[1],
+        dcm_dphi: d_phi[2],
     }
 }
 

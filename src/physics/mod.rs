@@ -3,6 +3,7 @@
 //! [`rotorcraft`]) and the standard atmosphere ([`atmosphere`]). Free of FMI types: the FMUs, the
 //! stability analyses and the tests all call these functions.
 
+pub mod aero_derivatives;
 pub mod aero_table;
 pub mod aerodynamics;
 pub mod atmosphere;

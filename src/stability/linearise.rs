@@ -1,152 +1,21 @@
-//! Exact linearisation of the quasi-steady loads and of the equations of motion.
-//!
-//! The derivatives are the analytic chain rule through exactly the quantities that
-//! [`aero_loads`] computes (seed Eqs. 1–2 and 11–13 in this crate's conventions):
-//!
-//! ```text
-//! U_p  = U sin ϕ − ẋ cos ψ − ẏ sin ψ − R_δ θ̇ sin δ         U_PR = ẋ sin ψ − ẏ cos ψ + R_δ θ̇ cos δ
-//! U_R² = (U cos ϕ)² + U_p² + U_PR²                         β = atan2(U_PR, U_p)
-//! α    = ψ + β − θ                                          Re = U_R D / ν
-//! q    = ½ ρ U_R² D
-//! F_x  = q (C_D cos(ψ+β) − C_L sin(ψ+β))   F_y = q (C_D sin(ψ+β) + C_L cos(ψ+β))   M = q D C_M
-//! ```
-//!
-//! so that, for v = (ẋ, ẏ, θ̇),
-//!
-//! ```text
-//! ∂β/∂v   = (U_p ∂U_PR/∂v − U_PR ∂U_p/∂v) / U_NR²      ∂U_R/∂v = (U_p ∂U_p/∂v + U_PR ∂U_PR/∂v) / U_R
-//! ∂C/∂v   = C'(α) ∂β/∂v + ∂C/∂Re · (D/ν) ∂U_R/∂v       (Macdonald & Larose 2006, unified approach)
-//! ∂F_x/∂v = ρ D U_R ∂U_R/∂v (C_D c − C_L s) + q (∂C_D/∂v c − ∂C_L/∂v s) − q (C_D s + C_L c) ∂β/∂v
-//! ```
-//!
-//! and similarly for F_y and M. The aerodynamic damping matrix is C_a = −∂F/∂v at rest
-//! (seed Eq. 15); the θ̇ column enters through the reference point (R_δ, δ). The only position
-//! the loads depend on is θ, through α (∂α/∂θ = −1) and, with a section geometry, through the
-//! leading-edge reference point R_δ(ψ − θ), δ(ψ − θ) when θ̇ ≠ 0; this gives the aerodynamic
-//! stiffness K_a = −∂F/∂q used by the extended criterion. The cable–wind angle ϕ is an input, not a state:
-//! a table's `phi_deg` axis fixes the coefficients at the operating point's ϕ, with no ∂C/∂ϕ term.
+//! Exact linearisation of the equations of motion about an operating point, on the exact load
+//! derivatives of [`crate::physics::aero_derivatives`] (seed Eqs. 14–24 and the extended
+//! criterion). The cable–wind angle ϕ is an input, not a state: a table's `phi_deg` axis fixes
+//! the coefficients at the operating point's ϕ.
 
 use nalgebra::Matrix3;
 
+pub use crate::physics::aero_derivatives::{aero_derivatives, AeroDerivatives, NotDifferentiable};
 use crate::physics::aero_table::AeroTable;
-use crate::physics::aerodynamics::{aero_loads, AeroLoads, LoadFormulation, RelativeFlow, Wind};
+use crate::physics::aerodynamics::{aero_loads, Wind};
 use crate::physics::dynamics::mass_matrix;
 use crate::physics::params::{SectionParams, THETA};
 
 use super::StabilityError;
 
-/// Loads at one state together with their exact first derivatives.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct AeroDerivatives {
-    /// The loads themselves, exactly as [`aero_loads`] returns them.
-    pub loads: AeroLoads,
-    /// ∂F_i/∂v_j with F = (F_x, F_y, M_θ) and v = (ẋ, ẏ, θ̇).
-    pub d_velocity: [[f64; 3]; 3],
-    /// ∂F_i/∂θ (through α = ψ + β − θ); the loads do not depend on x or y.
-    pub d_theta: [f64; 3],
-}
-
-impl AeroDerivatives {
-    /// Aerodynamic damping matrix C_a = −∂F/∂(ẋ, ẏ, θ̇) (seed Eq. 15).
-    pub fn damping(&self) -> Matrix3<f64> {
-        Matrix3::from_fn(|i, j| -self.d_velocity[i][j])
-    }
-
-    /// Aerodynamic stiffness K_a = −∂F/∂(x, y, θ): only its θ column is non-zero.
-    pub fn stiffness(&self) -> Matrix3<f64> {
-        Matrix3::from_fn(|i, j| if j == THETA { -self.d_theta[i] } else { 0.0 })
-    }
-}
-
-/// Exact derivatives of [`aero_loads`] at (θ, v).
-///
-/// At a relative in-plane speed of zero the loads are not differentiable unless they vanish
-/// (U = 0, no axial flow): that limit gives zero derivatives, any other case is an error.
-pub fn aero_derivatives(
-    p: &SectionParams,
-    table: &AeroTable,
-    wind: &Wind,
-    theta: f64,
-    velocity: [f64; 3],
-) -> Result<AeroDerivatives, StabilityError> {
-    let loads = aero_loads(p, table, wind, theta, velocity);
-    let f = loads.flow;
-    let un2 = f.u_p * f.u_p + f.u_pr * f.u_pr;
-    if un2 == 0.0 {
-        if f.u_rel == 0.0 {
-            return Ok(AeroDerivatives {
-                loads,
-                d_velocity: [[0.0; 3]; 3],
-                d_theta: [0.0; 3],
-            });
-        }
-        return Err(StabilityError::Singular(
-            "the in-plane relative wind is zero (ϕ = 0° or 180°): the loads are not differentiable"
-                .into(),
-        ));
-    }
-    let (s_psi, c_psi) = wind.psi.sin_cos();
-    let rp = loads.reference;
-    let (s_delta, c_delta) = rp.delta.sin_cos();
-    let c = loads.coeffs;
-    let q = 0.5 * p.air_density * f.u_rel * p.load_formulation.second_speed(&f) * p.diameter;
-    let (s, co) = (wind.psi + f.beta).sin_cos();
-    let dir_x = c.cd * co - c.cl * s;
-    let dir_y = c.cd * s + c.cl * co;
-    let re_per_u = p.diameter / p.kinematic_viscosity;
-    // ∂F/∂z for a variable z that changes U_p, U_PR by (d_up, d_upr) and α by dβ/dz + d_alpha.
-    let column = |d_up: f64, d_upr: f64, d_alpha: f64| {
-        let d_beta = (f.u_p * d_upr - f.u_pr * d_up) / un2;
-        let d_un = (f.u_p * d_up + f.u_pr * d_upr) / f.u_normal;
-        let d_ur = (f.u_p * d_up + f.u_pr * d_upr) / f.u_rel;
-        let d_q = dynamic_pressure_rate(p, &f, d_ur, d_un);
-        let d_re = re_per_u * d_ur;
-        // dC/dz = C' dα/dz + C_Re dRe/dz.
-        let d_a = d_beta + d_alpha;
-        let d_cd = c.dcd_dalpha * d_a + c.dcd_dre * d_re;
-        let d_cl = c.dcl_dalpha * d_a + c.dcl_dre * d_re;
-        let d_cm = c.dcm_dalpha * d_a + c.dcm_dre * d_re;
-        [
-            d_q * dir_x + q * (d_cd * co - d_cl * s) - q * dir_y * d_beta,
-            d_q * dir_y + q * (d_cd * s + d_cl * co) + q * dir_x * d_beta,
-            p.diameter * (d_q * c.cm + q * d_cm),
-        ]
-    };
-    // Partial derivatives of U_p and U_PR with respect to (ẋ, ẏ, θ̇) (Eqs. 1–2).
-    let d_up = [-c_psi, -s_psi, -rp.r_delta * s_delta];
-    let d_upr = [s_psi, -c_psi, rp.r_delta * c_delta];
-    let cols: [[f64; 3]; 3] = std::array::from_fn(|j| column(d_up[j], d_upr[j], 0.0));
-    let d_velocity = std::array::from_fn(|i| std::array::from_fn(|j| cols[j][i]));
-    // θ: ∂α/∂θ = −1 directly, and through a leading-edge reference point R_δ(ψ − θ), δ(ψ − θ):
-    // U_p ∋ −θ̇ R_δ sin δ, U_PR ∋ θ̇ R_δ cos δ, so ∂U_p/∂θ = θ̇ d(R_δ sin δ)/d(ψ − θ) and
-    // ∂U_PR/∂θ = −θ̇ d(R_δ cos δ)/d(ψ − θ) (zero for a constant R_δ, δ or at rest).
-    let omega = velocity[THETA];
-    let (d_up_theta, d_upr_theta) = (omega * rp.d_sin, -omega * rp.d_cos);
-    let d_theta = if d_up_theta == 0.0 && d_upr_theta == 0.0 {
-        // Only α depends on θ: the closed form of `column(0, 0, −1)`.
-        [
-            -q * (c.dcd_dalpha * co - c.dcl_dalpha * s),
-            -q * (c.dcd_dalpha * s + c.dcl_dalpha * co),
-            -q * p.diameter * c.dcm_dalpha,
-        ]
-    } else {
-        column(d_up_theta, d_upr_theta, -1.0)
-    };
-    Ok(AeroDerivatives {
-        loads,
-        d_velocity,
-        d_theta,
-    })
-}
-
-/// Derivative of q = ½ρ U_R s D (s = U_R for the seed, U_NR for Macdonald & Larose) from those of
-/// U_R and U_NR.
-fn dynamic_pressure_rate(p: &SectionParams, f: &RelativeFlow, d_ur: f64, d_un: f64) -> f64 {
-    match p.load_formulation {
-        LoadFormulation::Seed => p.air_density * p.diameter * f.u_rel * d_ur,
-        LoadFormulation::MacdonaldLarose => {
-            0.5 * p.air_density * p.diameter * (d_ur * f.u_normal + f.u_rel * d_un)
-        }
+impl From<NotDifferentiable> for StabilityError {
+    fn from(e: NotDifferentiable) -> Self {
+        StabilityError::Singular(e.0)
     }
 }
 
