@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="CableSpan" guid="{3e7a1c90-5d2b-4f8e-a6c4-0c1ab1e5a007}" description="Inclined shallow iced cable span between two supports: Galerkin in-plane, out-of-plane and twist modes, quasi-static stretching, ice eccentricity, quasi-steady wind loads and support motion at both ends (galloping)" version="0.1.0" author="icedsection contributors" copyright="Copyright (c) icedsection contributors, MIT license" license="MIT" generationTool="icedsection 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="CableSpan" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <ModelExchange modelIdentifier="CableSpan" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="CableSpan" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -37,6 +38,18 @@
       <BaseUnit kg="1" m="3" s="-2"/>
     </Unit>
     <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="N.s">
+      <BaseUnit kg="1" m="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m.s">
+      <BaseUnit kg="1" m="2" s="-1"/>
+    </Unit>
+    <Unit name="N.m">
       <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
   </UnitDefinitions>
@@ -238,6 +251,366 @@
     <ScalarVariable name="q_tw_10" valueReference="159" description="Amplitude of twist sine mode 10 (0 when not modelled)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
+    <ScalarVariable name="a_in_1" valueReference="300" description="State: amplitude of in-plane mode 1 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_in_2" valueReference="301" description="State: amplitude of in-plane mode 2 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_in_3" valueReference="302" description="State: amplitude of in-plane mode 3 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_in_4" valueReference="303" description="State: amplitude of in-plane mode 4 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_in_5" valueReference="304" description="State: amplitude of in-plane mode 5 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_in_6" valueReference="305" description="State: amplitude of in-plane mode 6 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_in_7" valueReference="306" description="State: amplitude of in-plane mode 7 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_in_8" valueReference="307" description="State: amplitude of in-plane mode 8 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_in_9" valueReference="308" description="State: amplitude of in-plane mode 9 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_in_10" valueReference="309" description="State: amplitude of in-plane mode 10 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_out_1" valueReference="310" description="State: amplitude of out-of-plane mode 1 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_out_2" valueReference="311" description="State: amplitude of out-of-plane mode 2 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_out_3" valueReference="312" description="State: amplitude of out-of-plane mode 3 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_out_4" valueReference="313" description="State: amplitude of out-of-plane mode 4 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_out_5" valueReference="314" description="State: amplitude of out-of-plane mode 5 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_out_6" valueReference="315" description="State: amplitude of out-of-plane mode 6 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_out_7" valueReference="316" description="State: amplitude of out-of-plane mode 7 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_out_8" valueReference="317" description="State: amplitude of out-of-plane mode 8 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_out_9" valueReference="318" description="State: amplitude of out-of-plane mode 9 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_out_10" valueReference="319" description="State: amplitude of out-of-plane mode 10 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_tw_1" valueReference="320" description="State: amplitude of twist mode 1 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_tw_2" valueReference="321" description="State: amplitude of twist mode 2 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_tw_3" valueReference="322" description="State: amplitude of twist mode 3 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_tw_4" valueReference="323" description="State: amplitude of twist mode 4 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_tw_5" valueReference="324" description="State: amplitude of twist mode 5 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_tw_6" valueReference="325" description="State: amplitude of twist mode 6 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_tw_7" valueReference="326" description="State: amplitude of twist mode 7 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_tw_8" valueReference="327" description="State: amplitude of twist mode 8 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_tw_9" valueReference="328" description="State: amplitude of twist mode 9 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="a_tw_10" valueReference="329" description="State: amplitude of twist mode 10 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_in_1" valueReference="330" description="State: generalised momentum of in-plane mode 1 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_in_2" valueReference="331" description="State: generalised momentum of in-plane mode 2 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_in_3" valueReference="332" description="State: generalised momentum of in-plane mode 3 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_in_4" valueReference="333" description="State: generalised momentum of in-plane mode 4 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_in_5" valueReference="334" description="State: generalised momentum of in-plane mode 5 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_in_6" valueReference="335" description="State: generalised momentum of in-plane mode 6 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_in_7" valueReference="336" description="State: generalised momentum of in-plane mode 7 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_in_8" valueReference="337" description="State: generalised momentum of in-plane mode 8 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_in_9" valueReference="338" description="State: generalised momentum of in-plane mode 9 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_in_10" valueReference="339" description="State: generalised momentum of in-plane mode 10 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_out_1" valueReference="340" description="State: generalised momentum of out-of-plane mode 1 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_out_2" valueReference="341" description="State: generalised momentum of out-of-plane mode 2 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_out_3" valueReference="342" description="State: generalised momentum of out-of-plane mode 3 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_out_4" valueReference="343" description="State: generalised momentum of out-of-plane mode 4 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_out_5" valueReference="344" description="State: generalised momentum of out-of-plane mode 5 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_out_6" valueReference="345" description="State: generalised momentum of out-of-plane mode 6 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_out_7" valueReference="346" description="State: generalised momentum of out-of-plane mode 7 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_out_8" valueReference="347" description="State: generalised momentum of out-of-plane mode 8 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_out_9" valueReference="348" description="State: generalised momentum of out-of-plane mode 9 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_out_10" valueReference="349" description="State: generalised momentum of out-of-plane mode 10 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_tw_1" valueReference="350" description="State: generalised momentum of twist mode 1 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_tw_2" valueReference="351" description="State: generalised momentum of twist mode 2 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_tw_3" valueReference="352" description="State: generalised momentum of twist mode 3 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_tw_4" valueReference="353" description="State: generalised momentum of twist mode 4 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_tw_5" valueReference="354" description="State: generalised momentum of twist mode 5 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_tw_6" valueReference="355" description="State: generalised momentum of twist mode 6 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_tw_7" valueReference="356" description="State: generalised momentum of twist mode 7 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_tw_8" valueReference="357" description="State: generalised momentum of twist mode 8 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_tw_9" valueReference="358" description="State: generalised momentum of twist mode 9 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="p_tw_10" valueReference="359" description="State: generalised momentum of twist mode 10 (0 and constant when not modelled)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m.s"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_in_1)" valueReference="400" description="d(a_in_1)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="64"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_in_2)" valueReference="401" description="d(a_in_2)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="65"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_in_3)" valueReference="402" description="d(a_in_3)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="66"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_in_4)" valueReference="403" description="d(a_in_4)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="67"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_in_5)" valueReference="404" description="d(a_in_5)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="68"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_in_6)" valueReference="405" description="d(a_in_6)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="69"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_in_7)" valueReference="406" description="d(a_in_7)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="70"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_in_8)" valueReference="407" description="d(a_in_8)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="71"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_in_9)" valueReference="408" description="d(a_in_9)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="72"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_in_10)" valueReference="409" description="d(a_in_10)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="73"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_out_1)" valueReference="410" description="d(a_out_1)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="74"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_out_2)" valueReference="411" description="d(a_out_2)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="75"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_out_3)" valueReference="412" description="d(a_out_3)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="76"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_out_4)" valueReference="413" description="d(a_out_4)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="77"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_out_5)" valueReference="414" description="d(a_out_5)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="78"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_out_6)" valueReference="415" description="d(a_out_6)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="79"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_out_7)" valueReference="416" description="d(a_out_7)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="80"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_out_8)" valueReference="417" description="d(a_out_8)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="81"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_out_9)" valueReference="418" description="d(a_out_9)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="82"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_out_10)" valueReference="419" description="d(a_out_10)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="83"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_tw_1)" valueReference="420" description="d(a_tw_1)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="84"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_tw_2)" valueReference="421" description="d(a_tw_2)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="85"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_tw_3)" valueReference="422" description="d(a_tw_3)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="86"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_tw_4)" valueReference="423" description="d(a_tw_4)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="87"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_tw_5)" valueReference="424" description="d(a_tw_5)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="88"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_tw_6)" valueReference="425" description="d(a_tw_6)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="89"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_tw_7)" valueReference="426" description="d(a_tw_7)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="90"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_tw_8)" valueReference="427" description="d(a_tw_8)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="91"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_tw_9)" valueReference="428" description="d(a_tw_9)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="92"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_tw_10)" valueReference="429" description="d(a_tw_10)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="93"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_in_1)" valueReference="430" description="d(p_in_1)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="94"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_in_2)" valueReference="431" description="d(p_in_2)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="95"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_in_3)" valueReference="432" description="d(p_in_3)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="96"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_in_4)" valueReference="433" description="d(p_in_4)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="97"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_in_5)" valueReference="434" description="d(p_in_5)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="98"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_in_6)" valueReference="435" description="d(p_in_6)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="99"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_in_7)" valueReference="436" description="d(p_in_7)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_in_8)" valueReference="437" description="d(p_in_8)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="101"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_in_9)" valueReference="438" description="d(p_in_9)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="102"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_in_10)" valueReference="439" description="d(p_in_10)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="103"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_out_1)" valueReference="440" description="d(p_out_1)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="104"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_out_2)" valueReference="441" description="d(p_out_2)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="105"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_out_3)" valueReference="442" description="d(p_out_3)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="106"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_out_4)" valueReference="443" description="d(p_out_4)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="107"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_out_5)" valueReference="444" description="d(p_out_5)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="108"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_out_6)" valueReference="445" description="d(p_out_6)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="109"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_out_7)" valueReference="446" description="d(p_out_7)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="110"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_out_8)" valueReference="447" description="d(p_out_8)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="111"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_out_9)" valueReference="448" description="d(p_out_9)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="112"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_out_10)" valueReference="449" description="d(p_out_10)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="113"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_tw_1)" valueReference="450" description="d(p_tw_1)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="114"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_tw_2)" valueReference="451" description="d(p_tw_2)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="115"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_tw_3)" valueReference="452" description="d(p_tw_3)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="116"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_tw_4)" valueReference="453" description="d(p_tw_4)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="117"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_tw_5)" valueReference="454" description="d(p_tw_5)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="118"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_tw_6)" valueReference="455" description="d(p_tw_6)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="119"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_tw_7)" valueReference="456" description="d(p_tw_7)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="120"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_tw_8)" valueReference="457" description="d(p_tw_8)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="121"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_tw_9)" valueReference="458" description="d(p_tw_9)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="122"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_tw_10)" valueReference="459" description="d(p_tw_10)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="123"/>
+    </ScalarVariable>
     <ScalarVariable name="L" valueReference="200" description="Chord length between the supports (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="200.0"/>
     </ScalarVariable>
@@ -355,55 +728,117 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="16" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="17" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="19" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="20" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="22" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="23" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="25" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="26" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="28" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="29" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="30" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="31" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="32" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="33" dependencies="4 5 6 10 11 12"/>
-      <Unknown index="34" dependencies=""/>
-      <Unknown index="35" dependencies=""/>
-      <Unknown index="36" dependencies=""/>
-      <Unknown index="37" dependencies=""/>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="16" dependencies="4 5 6 10 11 12 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="17" dependencies="4 5 6 10 11 12 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="18" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="19" dependencies="4 5 6 10 11 12 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="20" dependencies="4 5 6 10 11 12 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="21" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="22" dependencies="4 5 6 10 11 12 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="23" dependencies="4 5 6 10 11 12 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="25" dependencies="4 5 6 10 11 12 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="26" dependencies="4 5 6 10 11 12 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="28" dependencies="4 5 6 10 11 12 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="29" dependencies="4 5 6 10 11 12 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="30" dependencies="4 5 6 10 11 12 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="31" dependencies="4 5 6 10 11 12 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="32" dependencies="4 5 6 10 11 12 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="33" dependencies="4 5 6 10 11 12 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83"/>
+      <Unknown index="34" dependencies="64"/>
+      <Unknown index="35" dependencies="65"/>
+      <Unknown index="36" dependencies="66"/>
+      <Unknown index="37" dependencies="67"/>
+      <Unknown index="38" dependencies="68"/>
+      <Unknown index="39" dependencies="69"/>
+      <Unknown index="40" dependencies="70"/>
+      <Unknown index="41" dependencies="71"/>
+      <Unknown index="42" dependencies="72"/>
+      <Unknown index="43" dependencies="73"/>
+      <Unknown index="44" dependencies="74"/>
+      <Unknown index="45" dependencies="75"/>
+      <Unknown index="46" dependencies="76"/>
+      <Unknown index="47" dependencies="77"/>
+      <Unknown index="48" dependencies="78"/>
+      <Unknown index="49" dependencies="79"/>
+      <Unknown index="50" dependencies="80"/>
+      <Unknown index="51" dependencies="81"/>
+      <Unknown index="52" dependencies="82"/>
+      <Unknown index="53" dependencies="83"/>
+      <Unknown index="54" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="55" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="56" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="57" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="58" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="59" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="124" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="125" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="126" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="127" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="128" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="129" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="130" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="131" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="132" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="133" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="134" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="135" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="136" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="137" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="138" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="139" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="140" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="141" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="142" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="143" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="144" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="145" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="146" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="147" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="148" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="149" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="150" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="151" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="152" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="153" dependencies="7 8 9 13 14 15 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="154" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="155" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="156" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="157" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="158" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="159" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="161" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="163" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="165" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="166" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="167" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="168" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="169" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="171" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="173" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="175" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="177" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="178" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="179" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="181" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+      <Unknown index="183" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 64 65 66 67 68 69 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="16"/>
       <Unknown index="17"/>
@@ -453,6 +888,126 @@
       <Unknown index="61"/>
       <Unknown index="62"/>
       <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -49,6 +49,23 @@ pub trait Continuous: Clone + Send + 'static {
     fn states(&self) -> Vec<f64>;
     /// Their nominal magnitudes: the integrators' absolute-tolerance scale.
     fn nominals(&self) -> Vec<f64>;
+    /// Indices of the states that move, in the order the co-simulation step integrates them
+    /// (default: all, in state order). The others stay 0 with ẋ = 0 and zero Jacobian rows and
+    /// columns: a model declaring its largest state vector integrates only what its parameters
+    /// use, with the error norm and steps of that smaller system.
+    fn active_states(&self) -> Vec<usize> {
+        (0..self.states().len()).collect()
+    }
+    /// Absolute tolerances of the co-simulation solver over the active states (default
+    /// 10⁻³ · rtol · nominal).
+    fn abs_tolerances(&self) -> Vec<f64> {
+        let nominals = self.nominals();
+        let rtol = self.rtol();
+        self.active_states()
+            .iter()
+            .map(|&i| 1e-3 * rtol * nominals[i])
+            .collect()
+    }
     /// Relative tolerance in force and the internal step budget of one communication step.
     fn rtol(&self) -> f64;
     fn max_steps(&self) -> usize;
@@ -90,23 +107,30 @@ impl<M: Continuous> CoSim<M> {
         &self.model
     }
 
-    /// A solver for the model's tolerance, absolute tolerances 10⁻³ · rtol · nominal.
+    /// A solver for the model's tolerance and absolute tolerances over its active states.
     fn new_solver(model: &M) -> Dopri5<Vec<f64>> {
-        let rtol = model.rtol();
-        let atol = model.nominals().iter().map(|n| 1e-3 * rtol * n).collect();
-        Dopri5::new(rtol, atol)
+        Dopri5::new(model.rtol(), model.abs_tolerances())
     }
 
-    /// Checks a state vector from the master: the declared length, every value finite.
-    fn checked_states(x: &[f64]) -> Result<(), ModelError> {
+    /// Checks a state vector from the master: the declared length, every value finite, the
+    /// inactive states 0.
+    fn checked_states(&self, x: &[f64]) -> Result<(), ModelError> {
         let n = M::info().number_of_states();
         if x.len() != n {
             return Err(format!("{} states given, the model has {n}", x.len()).into());
         }
-        for ((der, state), v) in M::info().derivatives().zip(x) {
+        let active = self.model.active_states();
+        for (i, ((der, state), v)) in M::info().derivatives().zip(x).enumerate() {
             let name = super::model::variable_name(M::info().variables, state);
             check_finite(name, *v)
                 .map_err(|e| ModelError(format!("{e} (state of {})", der.name)))?;
+            if *v != 0.0 && !active.contains(&i) {
+                return Err(format!(
+                    "{name} = {v} is invalid: that state is not modelled with the present \
+                     parameters and stays 0"
+                )
+                .into());
+            }
         }
         Ok(())
     }
@@ -170,20 +194,33 @@ impl<M: Continuous> Model for CoSim<M> {
         let t_end = t + h;
         let mut trial_solver = self.solver.clone();
         trial_solver.max_steps = self.model.max_steps();
-        let x = if self.model.states().is_empty() {
-            Vec::new()
-        } else {
+        let mut x = self.model.states();
+        let active = self.model.active_states();
+        if !active.is_empty() {
+            // Only the active sub-vector is integrated (gathered, scattered back for the model).
             let model = &self.model;
-            let rhs = |tau: f64, x: &Vec<f64>| model.derivatives_at(tau, x);
-            match trial_solver.integrate(rhs, t, model.states(), t_end) {
-                Ok((x, _stats)) => x,
+            let full = |xa: &Vec<f64>| {
+                let mut y = x.clone();
+                for (&i, v) in active.iter().zip(xa) {
+                    y[i] = *v;
+                }
+                y
+            };
+            let rhs = |tau: f64, xa: &Vec<f64>| {
+                let d = model.derivatives_at(tau, &full(xa))?;
+                Some(active.iter().map(|&i| d[i]).collect())
+            };
+            let xa = active.iter().map(|&i| x[i]).collect();
+            // From the model's own time (the glue checks t against it), as `Clock::do_step`.
+            match trial_solver.integrate(rhs, model.time(), xa, t_end) {
+                Ok((xa, _stats)) => x = full(&xa),
                 Err(e) => {
                     return Err(StepError::Discard(format!(
                         "integration from t = {t} to {t_end} failed: {e}; state kept at t = {t}"
                     )))
                 }
             }
-        };
+        }
         let mut trial = self.model.clone();
         trial.set_point(t_end, &x, true);
         trial.update_outputs().map_err(|e| {
@@ -220,7 +257,7 @@ impl<M: Continuous> Model for CoSim<M> {
     }
 
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
-        Self::checked_states(x)?;
+        self.checked_states(x)?;
         let t = self.model.time();
         self.model.set_point(t, x, false);
         Ok(())

@@ -108,6 +108,18 @@ impl Variable {
         Self::new(name, vr, kind, Start::None, Some(unit), description)
     }
 
+    /// A continuous state that is not an output (a calculated local, FMI 2.0 §2.2.7): set by the
+    /// master through `fmi2SetContinuousStates`, its start the model's initial state.
+    pub const fn state(
+        name: &'static str,
+        vr: u32,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Self {
+        let kind = (VarType::Real, Causality::Local, Variability::Continuous);
+        Self::new(name, vr, kind, Start::None, Some(unit), description)
+    }
+
     /// The derivative `der(state)` of a continuous state (a calculated local, FMI 2.0 §2.2.7).
     pub const fn derivative(
         name: &'static str,

@@ -51,6 +51,7 @@ use std::fmt;
 
 use nalgebra::{Cholesky, DMatrix, DVector, Dyn, SymmetricEigen};
 
+use super::aero_derivatives::aero_derivatives;
 use super::aero_table::AeroTable;
 use super::aerodynamics::{aero_loads, Wind};
 use super::dynamics::mass_matrix;
@@ -373,6 +374,43 @@ pub struct SpanState {
     pub energy: f64,
     /// Twist amplitudes (states, or the quasi-static balance).
     pub twist: DVector<f64>,
+}
+
+/// A direction in the span's knowns: wind (dU, dψ, dϕ), end motion (displacements and
+/// velocities) and state (dq, dp).
+#[derive(Debug, Clone, Copy)]
+pub struct Direction<'a> {
+    pub wind: [f64; 3],
+    pub ends: EndMotion,
+    pub state: &'a [f64],
+}
+
+/// The exact first-order change along a [`Direction`] of the right-hand side and of what
+/// [`SpanSystem::evaluate`] gives.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SpanTangent {
+    /// d/dt (q, p).
+    pub derivative: Vec<f64>,
+    pub tension_increment: f64,
+    pub end_force: [[f64; 3]; 2],
+    pub energy: f64,
+    pub twist: DVector<f64>,
+}
+
+/// The exact derivatives of the distributed load (F_x, F_y, M_θ) at one Gauss point: with respect
+/// to the velocity (ẋ, ẏ, θ̇), the twist θ (aerodynamic and gravity torque) and the wind (U at
+/// the reference height, ψ, ϕ).
+#[derive(Debug, Clone, Copy)]
+struct PointLoadDerivatives {
+    d_velocity: [[f64; 3]; 3],
+    d_theta: [f64; 3],
+    d_wind: [[f64; 3]; 3],
+}
+
+/// The point the generalised forces are linearised at: quasi-static part and amplitudes.
+struct ForcePoint<'a> {
+    qs: QuasiStatic,
+    q: &'a [f64],
 }
 
 impl SpanSystem {
@@ -964,6 +1002,270 @@ impl SpanSystem {
             end_force,
             energy: kinetic + potential,
             twist: twist.clone(),
+        })
+    }
+
+    /// Load derivatives at every Gauss point for twist amplitudes `twist`, twist rates
+    /// `twist_rates` and translation rates `rates` (the state's q̇).
+    fn load_derivatives(
+        &self,
+        (table, wind): (&AeroTable, &Wind),
+        qs: &QuasiStatic,
+        rates: &[f64],
+        twist: &DVector<f64>,
+        twist_rates: &DVector<f64>,
+    ) -> Result<Vec<PointLoadDerivatives>, SpanError> {
+        let [n_in, n_out, _] = self.params.modes;
+        let [o_in, o_out, _] = self.offsets;
+        let vy: Vec<f64> = qs
+            .y_rate
+            .iter()
+            .chain(&rates[o_in..o_in + n_in])
+            .copied()
+            .collect();
+        let vx: Vec<f64> = qs
+            .x_rate
+            .iter()
+            .chain(&rates[o_out..o_out + n_out])
+            .copied()
+            .collect();
+        let row = |m: &DMatrix<f64>, c: &[f64], g: usize| {
+            (0..c.len()).map(|i| m[(g, i)] * c[i]).sum::<f64>()
+        };
+        let s = &self.params.section;
+        let gravity = s.mass * self.params.gravity * self.params.chord_angle.cos() * s.eccentricity;
+        (0..self.gauss_s.len())
+            .map(|g| {
+                let theta = row(&self.shapes_t, twist.as_slice(), g);
+                let velocity = [
+                    row(&self.shapes_x, &vx, g),
+                    row(&self.shapes_y, &vy, g),
+                    row(&self.shapes_t, twist_rates.as_slice(), g),
+                ];
+                let local = Wind {
+                    speed: wind.speed * self.wind_factor[g],
+                    ..*wind
+                };
+                let a = aero_derivatives(
+                    s,
+                    table,
+                    &local,
+                    self.params.reference_rotation + theta,
+                    velocity,
+                )
+                .map_err(|e| SpanError(format!("at s = {:.2} m: {e}", self.gauss_s[g])))?;
+                let mut d = PointLoadDerivatives {
+                    d_velocity: a.d_velocity,
+                    d_theta: a.d_theta,
+                    d_wind: a.d_wind,
+                };
+                // U(s) = U · wind factor; the gravity torque −K (cos(γ0+θ) − cos γ0) has
+                // derivative K sin(γ0+θ).
+                for row in d.d_wind.iter_mut() {
+                    row[0] *= self.wind_factor[g];
+                }
+                d.d_theta[THETA] += gravity * (s.gamma0 + theta).sin();
+                Ok(d)
+            })
+            .collect()
+    }
+
+    /// The change of the generalised forces ([`SpanSystem::generalised_forces`]: translations,
+    /// twist) at `at` for changes of the quasi-static part `dqs`, amplitudes `dq`, rates
+    /// `d_rates`, twist `d_twist` and twist rates `d_twist_rates` and wind `d_wind`.
+    #[allow(clippy::too_many_arguments)]
+    fn force_tangent(
+        &self,
+        at: &ForcePoint,
+        loads: &[PointLoadDerivatives],
+        d_wind: [f64; 3],
+        dqs: &QuasiStatic,
+        dq: &[f64],
+        d_rates: &[f64],
+        d_twist: &DVector<f64>,
+        d_twist_rates: &DVector<f64>,
+    ) -> (DVector<f64>, DVector<f64>) {
+        let [n_in, n_out, n_tw] = self.params.modes;
+        let [o_in, o_out, _] = self.offsets;
+        let (cy, cx) = self.coefficients(&at.qs, at.q);
+        let (dcy, dcx) = self.coefficients(dqs, dq);
+        let h = self.tension_increment(&at.qs, &cy, &cx);
+        let (gy, gx) = (&self.g1_y * &cy, &self.g1_x * &cx);
+        let (dgy, dgx) = (&self.g1_y * &dcy, &self.g1_x * &dcx);
+        // G symmetric: d(½ cᵀ G c) = cᵀ G dc.
+        let dh = self.stretch_stiffness
+            * (self.g_y.dot(&dcy) + gy.dot(&dcy) + gx.dot(&dcx) + dqs.chord_stretch);
+        let t = self.tension;
+        let mut df = DVector::zeros(n_in + n_out);
+        for k in 0..n_in {
+            df[o_in + k] = -dh * gy[3 + k] - (t + h) * dgy[3 + k] - dh * self.g_y[3 + k];
+        }
+        for k in 0..n_out {
+            df[o_out + k] = -dh * gx[2 + k] - (t + h) * dgx[2 + k];
+        }
+        let mut df_tw = -(&self.g1_t * d_twist) * self.params.torsional_stiffness;
+        let dvy: Vec<f64> = dqs
+            .y_rate
+            .iter()
+            .chain(&d_rates[o_in..o_in + n_in])
+            .copied()
+            .collect();
+        let dvx: Vec<f64> = dqs
+            .x_rate
+            .iter()
+            .chain(&d_rates[o_out..o_out + n_out])
+            .copied()
+            .collect();
+        let row = |m: &DMatrix<f64>, c: &[f64], g: usize| {
+            (0..c.len()).map(|i| m[(g, i)] * c[i]).sum::<f64>()
+        };
+        for (g, d) in loads.iter().enumerate() {
+            let d_theta = row(&self.shapes_t, d_twist.as_slice(), g);
+            let d_velocity = [
+                row(&self.shapes_x, &dvx, g),
+                row(&self.shapes_y, &dvy, g),
+                row(&self.shapes_t, d_twist_rates.as_slice(), g),
+            ];
+            let d_load: [f64; 3] = std::array::from_fn(|i| {
+                (0..3)
+                    .map(|j| d.d_velocity[i][j] * d_velocity[j] + d.d_wind[i][j] * d_wind[j])
+                    .sum::<f64>()
+                    + d.d_theta[i] * d_theta
+            });
+            let w = self.gauss_w[g];
+            for k in 0..n_in {
+                df[o_in + k] += w * self.shapes_y[(g, 3 + k)] * d_load[Y];
+            }
+            for k in 0..n_out {
+                df[o_out + k] += w * self.shapes_x[(g, 2 + k)] * d_load[X];
+            }
+            for k in 0..n_tw {
+                df_tw[k] += w * self.shapes_t[(g, k)] * d_load[THETA];
+            }
+        }
+        (df, df_tw)
+    }
+
+    /// The exact directional derivative of the right-hand side ([`SpanSystem::derivative`]) and
+    /// of [`SpanSystem::evaluate`] at (wind, ends, state) along `d`: the chain rule through the
+    /// quasi-static part and the rates (linear), the stretching (quadratic and cubic), the twist
+    /// and the section's load derivatives ([`aero_derivatives`]) at the Gauss points. A
+    /// quasi-static twist c solves the torque balance g(c, z) = 0, so by the implicit function
+    /// theorem dc = −(∂g/∂c)⁻¹ (∂g/∂z) dz, with ∂g/∂c from the same exact derivatives.
+    pub fn tangent(
+        &self,
+        (table, wind): (&AeroTable, &Wind),
+        ends: &EndMotion,
+        state: &[f64],
+        d: &Direction,
+    ) -> Result<SpanTangent, SpanError> {
+        let n = self.n;
+        let n_tw = self.params.modes[TWIST];
+        let o_tw = self.offsets[TWIST];
+        let ((q, p), (dq, dp)) = (state.split_at(n), d.state.split_at(n));
+        let (qs, dqs) = (self.quasi_static(ends), self.quasi_static(&d.ends));
+        let (rates, d_rates) = (self.rates(&qs, p), self.rates(&dqs, dp));
+        let balance_failed = || {
+            SpanError("quasi-static twist: no torque balance found (torsional divergence)".into())
+        };
+        let twist = self
+            .twist_amplitudes(Some((table, wind)), [0.0; 3], ends, state)
+            .ok_or_else(balance_failed)?;
+        let quasi_static_twist = self.twist_stiffness.is_some();
+        let (twist_rates, d_twist_rates) = if quasi_static_twist {
+            (DVector::zeros(n_tw), DVector::zeros(n_tw))
+        } else {
+            (
+                rates.rows(o_tw, n - o_tw).into_owned(),
+                d_rates.rows(o_tw, n - o_tw).into_owned(),
+            )
+        };
+        let loads =
+            self.load_derivatives((table, wind), &qs, rates.as_slice(), &twist, &twist_rates)?;
+        let at = ForcePoint { qs, q };
+        let tangent =
+            |dqs: &QuasiStatic, dq: &[f64], dr: &[f64], dw: [f64; 3], dc: &DVector<f64>| {
+                self.force_tangent(&at, &loads, dw, dqs, dq, dr, dc, &d_twist_rates)
+            };
+        let d_twist = if quasi_static_twist {
+            // ∂g/∂z dz with the twist held, then ∂g/∂c column by column.
+            let (_, b) = tangent(&dqs, dq, d_rates.as_slice(), d.wind, &DVector::zeros(n_tw));
+            let zero_qs = QuasiStatic::default();
+            let (zq, zr) = (vec![0.0; n], vec![0.0; n]);
+            let mut jac = DMatrix::zeros(n_tw, n_tw);
+            for k in 0..n_tw {
+                let e = DVector::from_fn(n_tw, |i, _| if i == k { 1.0 } else { 0.0 });
+                jac.set_column(k, &tangent(&zero_qs, &zq, &zr, [0.0; 3], &e).1);
+            }
+            jac.lu().solve(&(-b)).ok_or_else(balance_failed)?
+        } else {
+            DVector::from_column_slice(&dq[o_tw..n])
+        };
+        let (df, df_tw) = tangent(&dqs, dq, d_rates.as_slice(), d.wind, &d_twist);
+        let d_forces = if quasi_static_twist {
+            df
+        } else {
+            DVector::from_iterator(n, df.iter().chain(df_tw.iter()).copied())
+        };
+        let d_momenta = d_forces - &self.damping * &d_rates;
+        let derivative = d_rates.iter().chain(d_momenta.iter()).copied().collect();
+
+        // The outputs of `evaluate`.
+        let (cy, cx) = self.coefficients(&at.qs, q);
+        let (dcy, dcx) = self.coefficients(&dqs, dq);
+        let h = self.tension_increment(&at.qs, &cy, &cx);
+        let (gy, gx) = (&self.g1_y * &cy, &self.g1_x * &cx);
+        let dh = self.stretch_stiffness
+            * (self.g_y.dot(&dcy) + gy.dot(&dcy) + gx.dot(&dcx) + dqs.chord_stretch);
+        let (l, t) = (self.params.length, self.tension);
+        let slope = |c: &DVector<f64>, n_qs: usize, xi: f64| -> f64 {
+            (0..c.len()).map(|i| c[i] * basis(n_qs, i, xi).1 / l).sum()
+        };
+        let y0_slope = self.normal_load * l / (2.0 * t);
+        let dt = 0.5
+            * self.params.section.mass
+            * self.params.gravity
+            * l
+            * self.params.chord_angle.sin();
+        let frame = self.chord_frame();
+        let mut end_force = [[0.0; 3]; 2];
+        for (end, (xi, sign, t_end)) in [(0.0, 1.0, t - dt), (1.0, -1.0, t + dt)]
+            .into_iter()
+            .enumerate()
+        {
+            let y_slope = slope(&cy, 3, xi) + if end == 0 { -y0_slope } else { y0_slope };
+            let tangent = [1.0, y_slope, slope(&cx, 2, xi)];
+            let d_tangent = [0.0, slope(&dcy, 3, xi), slope(&dcx, 2, xi)];
+            for (i, f) in end_force[end].iter_mut().enumerate() {
+                let along = |v: &[f64; 3]| (0..3).map(|j| v[j] * frame[j][i]).sum::<f64>();
+                *f = sign * (dh * along(&tangent) + (t_end + h) * along(&d_tangent));
+            }
+        }
+        let v_qs = DVector::from_iterator(5, at.qs.y_rate.iter().chain(&at.qs.x_rate).copied());
+        let dv_qs = DVector::from_iterator(5, dqs.y_rate.iter().chain(&dqs.x_rate).copied());
+        let kinetic = rates.dot(&(&self.mass * &d_rates))
+            + d_rates.dot(&(&self.qs_coupling * &v_qs))
+            + rates.dot(&(&self.qs_coupling * &dv_qs))
+            + v_qs.dot(&(&self.qs_mass * &dv_qs));
+        let s = &self.params.section;
+        let g_coef = s.mass * self.params.gravity * self.params.chord_angle.cos() * s.eccentricity;
+        let gravity: f64 = (0..self.gauss_s.len())
+            .map(|g| {
+                let th: f64 = (0..n_tw).map(|i| self.shapes_t[(g, i)] * twist[i]).sum();
+                let d_th: f64 = (0..n_tw).map(|i| self.shapes_t[(g, i)] * d_twist[i]).sum();
+                self.gauss_w[g] * g_coef * ((s.gamma0 + th).cos() - s.gamma0.cos()) * d_th
+            })
+            .sum();
+        let potential = t * (cy.dot(&(&self.g1_y * &dcy)) + cx.dot(&(&self.g1_x * &dcx)))
+            + h * dh / self.stretch_stiffness
+            + self.params.torsional_stiffness * twist.dot(&(&self.g1_t * &d_twist))
+            + gravity;
+        Ok(SpanTangent {
+            derivative,
+            tension_increment: dh,
+            end_force,
+            energy: kinetic + potential,
+            twist: d_twist,
         })
     }
 

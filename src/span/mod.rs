@@ -1,5 +1,11 @@
-//! The cable span as an FMI model: parameters, wind and end-motion inputs, outputs and `doStep` on
-//! top of [`crate::physics::span`] and the Dormand–Prince solver. No C types here.
+//! The cable span as an FMI model: parameters, wind and end-motion inputs and outputs on top of
+//! [`crate::physics::span`], as one continuous view ([`Continuous`]): Model Exchange with exact
+//! directional derivatives, and co-simulation by [`CoSim`]'s Dormand–Prince step. No C types here.
+//!
+//! The model declares the largest state vector, 60 states: the amplitudes a_in, a_out, a_tw of
+//! 10 modes per family, then their momenta. Only the modes its parameters use (n_in, n_out,
+//! n_twist; no twist states for a quasi-static twist) are active; the others stay 0 with
+//! ẋ = 0, and the co-simulation step integrates the active ones alone.
 
 pub mod variables;
 
@@ -7,16 +13,23 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
-use crate::fmi2::clock::{read_solver_step, write_solver_step, Clock};
+use crate::fmi2::clock::Clock;
+use crate::fmi2::continuous::{not_a_known, CoSim, Continuous};
 use crate::fmi2::hold::FirstOrderHold;
-use crate::fmi2::model::{Model, ModelError, ModelInfo, StepError};
+use crate::fmi2::model::{ModelError, ModelInfo};
 use crate::physics::span::{
-    EndMotion, SpanParams, SpanSystem, IN_PLANE, MAX_MODES, OUT_OF_PLANE, TWIST,
+    Direction, EndMotion, SpanParams, SpanSystem, IN_PLANE, MAX_MODES, OUT_OF_PLANE, TWIST,
 };
 use crate::physics::{check_wind, Wind};
 use crate::section::{parse_load_formulation, set_wind_input, CoefficientTable, SectionModel};
-use crate::solver::{check_rel_tol, Dopri5};
+use crate::solver::check_rel_tol;
 use variables::{vr, DEFAULT_MAX_STEPS, DEFAULT_REL_TOL, DEFAULT_STATIONS};
+
+/// Declared states: amplitudes, then momenta, each 3 families of MAX_MODES.
+const DECLARED_STATES: usize = 6 * MAX_MODES;
+/// Last value reference of the states and of their derivatives.
+const LAST_STATE: u32 = vr::A_IN + DECLARED_STATES as u32 - 1;
+const LAST_DERIVATIVE: u32 = vr::DER_A_IN + DECLARED_STATES as u32 - 1;
 
 /// Outputs computed from the current state and inputs.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -30,7 +43,7 @@ struct Outputs {
 }
 
 #[derive(Debug, Clone)]
-pub struct SpanModel {
+pub struct Span {
     resources: Option<PathBuf>,
     params: SpanParams,
     /// Output stations as fractions of the chord.
@@ -44,9 +57,8 @@ pub struct SpanModel {
     /// The precomputed equations for `params` (rebuilt when they change before initialisation).
     system: Option<Arc<SpanSystem>>,
     clock: Clock,
-    /// (q, p): modal amplitudes and generalised momenta.
+    /// (q, p) of the active modes ([`SpanSystem`]'s state): amplitudes and generalised momenta.
     state: Vec<f64>,
-    solver: Dopri5<Vec<f64>>,
     max_steps: i32,
     outputs: Outputs,
 }
@@ -85,9 +97,27 @@ fn end_motion(hold: &FirstOrderHold<6>, dt: f64) -> EndMotion {
     }
 }
 
-impl SpanModel {
-    /// Model-state format version (bump on any layout change).
-    const STATE_VERSION: u32 = 2;
+/// The cable span as an FMI model: co-simulation and Model Exchange from one continuous view.
+pub type SpanModel = CoSim<Span>;
+
+/// Declared index (in [`variables::STATES`]) of each state of the physics' compact (q, p) for
+/// these parameters: the active states, in the physics' order.
+fn active_indices(p: &SpanParams) -> Vec<usize> {
+    // (Before initialisation the counts are not validated yet: at most MAX_MODES are declared.)
+    let [n_in, n_out, n_tw] = p.modes.map(|n| n.min(MAX_MODES));
+    let n_tw = if p.quasi_static_twist { 0 } else { n_tw };
+    let q: Vec<usize> = (0..n_in)
+        .chain((0..n_out).map(|k| MAX_MODES + k))
+        .chain((0..n_tw).map(|k| 2 * MAX_MODES + k))
+        .collect();
+    let p = q.iter().map(|i| 3 * MAX_MODES + i);
+    q.iter().copied().chain(p).collect()
+}
+
+impl Span {
+    /// Model-state format version (bump on any layout change). 3: the solver step is kept by
+    /// `CoSim`.
+    const STATE_VERSION: u32 = 3;
 
     fn var_name(r: u32) -> &'static str {
         variables::VARIABLES
@@ -112,6 +142,27 @@ impl SpanModel {
             .collect();
         let p = (0..system.n).map(|k| q[k] * system.mass()[(k, k)] * w_max);
         q.iter().copied().chain(p).collect()
+    }
+
+    /// The parameters the state was built with (those of the equations once built).
+    fn state_params(&self) -> &SpanParams {
+        self.system.as_ref().map_or(&self.params, |s| &s.params)
+    }
+
+    /// A vector over the active states spread over the declared ones (0 elsewhere).
+    fn scatter(&self, active: &[f64]) -> Vec<f64> {
+        let mut x = vec![0.0; DECLARED_STATES];
+        let indices = self.active_states();
+        if indices.len() == active.len() {
+            for (&i, v) in indices.iter().zip(active) {
+                x[i] = *v;
+            }
+        }
+        x
+    }
+
+    fn gather(&self, x: &[f64]) -> Vec<f64> {
+        self.active_states().iter().map(|&i| x[i]).collect()
     }
 
     /// Builds the equations if the parameters changed (validating them).
@@ -232,7 +283,7 @@ impl SpanModel {
     }
 }
 
-impl Model for SpanModel {
+impl Continuous for Span {
     fn info() -> &'static ModelInfo {
         &variables::INFO
     }
@@ -253,7 +304,6 @@ impl Model for SpanModel {
             system: None,
             clock: Clock::new(DEFAULT_REL_TOL),
             state: Vec::new(),
-            solver: Dopri5::new(DEFAULT_REL_TOL, Vec::new()),
             max_steps: DEFAULT_MAX_STEPS,
             outputs: Outputs::default(),
         }
@@ -285,6 +335,13 @@ impl Model for SpanModel {
             vr::Q_IN..=159 => {
                 let i = (r - vr::Q_IN) as usize;
                 self.amplitude(i / MAX_MODES, i % MAX_MODES)
+            }
+            vr::A_IN..=LAST_STATE => self.states()[(r - vr::A_IN) as usize],
+            vr::DER_A_IN..=LAST_DERIVATIVE => {
+                let t = self.clock.time;
+                self.derivatives_at(t, &self.states())
+                    .ok_or_else(|| format!("the derivatives cannot be evaluated at t = {t}"))?
+                    [(r - vr::DER_A_IN) as usize]
             }
             vr::LENGTH => p.length,
             vr::CHORD_ANGLE => p.chord_angle,
@@ -472,7 +529,6 @@ impl Model for SpanModel {
         events.extend(more);
         self.state = state;
         self.clock.time = self.clock.start_time;
-        self.solver = Dopri5::new(self.clock.rtol(), self.atol(&system));
         self.clock.initialized = true;
         self.compute_outputs()?;
         let f: Vec<String> = system
@@ -496,22 +552,126 @@ impl Model for SpanModel {
         self.clock.time
     }
 
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
-        let table = self.table.data().map_err(|e| StepError::Error(e.0))?;
+    fn states(&self) -> Vec<f64> {
+        self.scatter(&self.state)
+    }
+
+    /// 1 D for the translation amplitudes, 1 rad for the twist, those times the modal mass and
+    /// the highest frequency for the momenta (the tolerance scale of state version 2); 1 for the
+    /// inactive states.
+    fn nominals(&self) -> Vec<f64> {
+        let mut x = vec![1.0; DECLARED_STATES];
+        if let Some(system) = &self.system {
+            let a = 1e-3 * self.clock.rtol();
+            for (&i, atol) in self.active_states().iter().zip(self.atol(system)) {
+                x[i] = atol / a;
+            }
+        }
+        x
+    }
+
+    fn active_states(&self) -> Vec<usize> {
+        active_indices(self.state_params())
+    }
+
+    /// Exactly the absolute tolerances of the span's solver before Model Exchange ([`Span::atol`]).
+    fn abs_tolerances(&self) -> Vec<f64> {
+        match &self.system {
+            Some(system) => self.atol(system),
+            None => vec![1e-3 * self.clock.rtol(); self.active_states().len()],
+        }
+    }
+
+    fn rtol(&self) -> f64 {
+        self.clock.rtol()
+    }
+
+    fn max_steps(&self) -> usize {
+        self.max_steps as usize
+    }
+
+    /// The end motion is extrapolated with its velocities from the current time (the inputs as
+    /// set at `t = time()`).
+    fn derivatives_at(&self, t: f64, x: &[f64]) -> Option<Vec<f64>> {
+        let system = self.system.as_ref()?;
+        let table = self.table.data().ok()?;
+        let ends = self.end_motion(t - self.clock.time);
+        let d = system.derivative(table, &self.wind, &ends, &self.gather(x))?;
+        Some(self.scatter(&d))
+    }
+
+    fn set_point(&mut self, t: f64, x: &[f64], advance_inputs: bool) {
+        if advance_inputs {
+            self.ends.advance(t - self.clock.time);
+        }
+        self.clock.time = t;
+        self.state = self.gather(x);
+    }
+
+    fn directional_derivative(&self, seeds: &[(u32, f64)]) -> Result<Vec<(u32, f64)>, ModelError> {
         let system = self
             .system
-            .clone()
-            .ok_or_else(|| StepError::Error("span equations not built".into()))?;
-        let (wind, t0, ends) = (self.wind, self.clock.time, self.ends);
-        self.clock.do_step(
-            &mut self.solver,
-            self.max_steps as usize,
-            &mut self.state,
-            (t, h),
-            |ts, s: &Vec<f64>| system.derivative(table, &wind, &end_motion(&ends, ts - t0), s),
-        )?;
-        self.ends.advance(self.clock.time - t0);
-        self.compute_outputs().map_err(|e| StepError::Discard(e.0))
+            .as_ref()
+            .ok_or("directional derivatives need the span's equations (initialise first)")?;
+        let table = self.table.data()?;
+        let (mut d_wind, mut d_ends, mut dx) =
+            ([0.0; 3], [[0.0; 3]; 4], vec![0.0; DECLARED_STATES]);
+        for &(known, seed) in seeds {
+            let i = |first: u32| (known - first) as usize;
+            match known {
+                vr::U..=vr::PHI => d_wind[i(vr::U)] += seed,
+                vr::X_A..=vr::Z_A => d_ends[0][i(vr::X_A)] += seed,
+                vr::X_B..=vr::Z_B => d_ends[1][i(vr::X_B)] += seed,
+                vr::VX_A..=vr::VZ_A => d_ends[2][i(vr::VX_A)] += seed,
+                vr::VX_B..=vr::VZ_B => d_ends[3][i(vr::VX_B)] += seed,
+                vr::A_IN..=LAST_STATE => dx[i(vr::A_IN)] += seed,
+                _ => return Err(not_a_known(&variables::INFO, known)),
+            }
+        }
+        let d_ends = EndMotion {
+            displacement: [d_ends[0], d_ends[1]],
+            velocity: [d_ends[2], d_ends[3]],
+        };
+        let d_state = self.gather(&dx);
+        let direction = Direction {
+            wind: d_wind,
+            ends: d_ends,
+            state: &d_state,
+        };
+        let d = system
+            .tangent(
+                (table, &self.wind),
+                &self.end_motion(0.0),
+                &self.state,
+                &direction,
+            )
+            .map_err(|e| ModelError(format!("directional derivative: {e}")))?;
+        // Stations are linear in (end motion, amplitudes, twist).
+        let stations = self.stations.iter().enumerate().flat_map(|(k, &xi)| {
+            let v = system.displacement_at(&d_ends, &d_state, &d.twist, xi);
+            (0..3).map(move |i| (vr::STATION + 3 * k as u32 + i as u32, v[i]))
+        });
+        let forces = (0..6).map(|i| (vr::F_A + i as u32, d.end_force[i / 3][i % 3]));
+        let d_x = self.scatter(&d_state);
+        let amplitudes = (0..3 * MAX_MODES).map(|i| {
+            let (family, k) = (i / MAX_MODES, i % MAX_MODES);
+            let v = match family {
+                TWIST => d.twist.get(k).copied().unwrap_or(0.0),
+                _ => d_x[i],
+            };
+            (vr::Q_IN + i as u32, v)
+        });
+        let derivatives = self.scatter(&d.derivative);
+        Ok(stations
+            .chain([
+                (vr::TENSION_INCREMENT, d.tension_increment),
+                (vr::TENSION, d.tension_increment),
+                (vr::ENERGY, d.energy),
+            ])
+            .chain(forces)
+            .chain(amplitudes)
+            .chain((0..DECLARED_STATES).map(|i| (vr::DER_A_IN + i as u32, derivatives[i])))
+            .collect())
     }
 
     fn serialize(&self) -> Vec<u8> {
@@ -530,7 +690,6 @@ impl Model for SpanModel {
             w.f64(*v);
         }
         self.clock.write(&mut w);
-        write_solver_step(&mut w, self.solver.h_next);
         w.bytes
     }
 
@@ -553,7 +712,6 @@ impl Model for SpanModel {
         let len = r.u32("state length")? as usize;
         m.state = (0..len).map(|_| r.f64("state")).collect::<Result<_, _>>()?;
         let clock = Clock::read(&mut r)?;
-        let h_next = read_solver_step(&mut r)?;
         // Each value passes its setter's rule (the glue checks); the whole set only has to be
         // consistent once initialised, as for the setters.
         if clock.initialized {
@@ -582,8 +740,6 @@ impl Model for SpanModel {
                 )
                 .into());
             }
-            m.solver = Dopri5::new(m.clock.rtol(), m.atol(&system));
-            m.solver.h_next = h_next;
             m.compute_outputs()?;
         }
         *self = m;
@@ -594,9 +750,8 @@ impl Model for SpanModel {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::fmi2::state_tests::{
-        assert_corrupt_state_is_rejected, assert_round_trip_continues_identically,
-    };
+    use crate::fmi2::model::Model;
+    use crate::fmi2::state_tests::assert_round_trip_continues_identically;
 
     fn resources() -> PathBuf {
         PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources")
@@ -623,7 +778,14 @@ mod tests {
     fn corrupt_state_is_rejected_and_model_unchanged() {
         let mut b = initialised();
         b.set_real(vr::U, 3.0).unwrap();
-        assert_corrupt_state_is_rejected(&initialised(), b);
+        let before = b.serialize();
+        let mut bytes = initialised().serialize();
+        assert!(b.deserialize(&bytes[..bytes.len() - 3]).is_err());
+        // The model's bytes (version first) follow the 8-byte length of `CoSim`'s blob; version 2
+        // (the solver step inside the span's bytes) is refused with its version named.
+        bytes[8..12].copy_from_slice(&2u32.to_le_bytes());
+        assert!(b.deserialize(&bytes).unwrap_err().0.contains("version 2"));
+        assert_eq!(b.serialize(), before);
     }
 
     #[test]
@@ -673,7 +835,7 @@ mod tests {
             "{events:?}"
         );
         assert_eq!(
-            m.state.len(),
+            m.inner().state.len(),
             4,
             "1 in-plane + 1 out-of-plane mode, no twist state"
         );
@@ -683,12 +845,12 @@ mod tests {
         m.do_step(0.0, 0.5).unwrap();
         assert_eq!(
             m.get_real(vr::STATION + 5).unwrap(),
-            m.outputs.stations[1][2]
+            m.inner().outputs.stations[1][2]
         );
         let bytes = m.serialize();
         let mut b = SpanModel::new(None);
         b.deserialize(&bytes).unwrap();
-        assert!(b.params.quasi_static_twist);
+        assert!(b.inner().params.quasi_static_twist);
         assert_eq!(b.get_real(vr::Q_TW).unwrap(), m.get_real(vr::Q_TW).unwrap());
     }
 

@@ -35,6 +35,12 @@ pub mod vr {
     pub const Q_IN: u32 = 130;
     pub const Q_OUT: u32 = 140;
     pub const Q_TW: u32 = 150;
+    // Model Exchange states: amplitudes a_in/out/tw_k at 300 + 10 family + k − 1, momenta
+    // p_* at 330 + …, and their derivatives at 400 + … (amplitudes) and 430 + … (momenta)
+    pub const A_IN: u32 = 300;
+    pub const P_IN: u32 = 330;
+    pub const DER_A_IN: u32 = 400;
+    pub const DER_P_IN: u32 = 430;
     // Real parameters
     pub const LENGTH: u32 = 200;
     pub const CHORD_ANGLE: u32 = 201;
@@ -91,6 +97,64 @@ const ALL_INPUTS: &[u32] = &[
     vr::X_B, vr::Y_B, vr::Z_B, vr::VX_B, vr::VY_B, vr::VZ_B,
 ];
 
+/// The value references of the 60 declared states: 30 amplitudes, then 30 momenta.
+pub const STATES: [u32; 6 * MAX_MODES] = {
+    let mut s = [0; 6 * MAX_MODES];
+    let mut i = 0;
+    while i < 6 * MAX_MODES {
+        s[i] = vr::A_IN + i as u32;
+        i += 1;
+    }
+    s
+};
+/// The direct dependencies of der(a_*) = M⁻¹ (p − B v_qs): the momenta and the end velocities
+/// (the mass matrix couples the families through the eccentricity).
+const DER_A_DEPENDENCIES: &[u32] = &{
+    let mut d = [0; 3 * MAX_MODES + 6];
+    let mut i = 0;
+    while i < 3 * MAX_MODES {
+        d[i] = vr::P_IN + i as u32;
+        i += 1;
+    }
+    let v = [vr::VX_A, vr::VY_A, vr::VZ_A, vr::VX_B, vr::VY_B, vr::VZ_B];
+    while i < 3 * MAX_MODES + 6 {
+        d[i] = v[i - 3 * MAX_MODES];
+        i += 1;
+    }
+    d
+};
+/// Every input and state: the direct dependencies of the momenta's rates and of the outputs
+/// (through the rates and, for a quasi-static twist, the torque balance). ModelStructure is fixed
+/// for every parameter value, so it lists the superset.
+const INPUTS_AND_STATES: &[u32] = &{
+    let mut d = [0; 15 + 6 * MAX_MODES];
+    let mut i = 0;
+    while i < 15 {
+        d[i] = ALL_INPUTS[i];
+        i += 1;
+    }
+    while i < 15 + 6 * MAX_MODES {
+        d[i] = STATES[i - 15];
+        i += 1;
+    }
+    d
+};
+/// Displacements and amplitudes: the direct dependencies of the translations, the tension
+/// increment and the end forces.
+const DISPLACEMENTS_AND_AMPLITUDES: &[u32] = &{
+    let mut d = [0; 6 + 2 * MAX_MODES];
+    let mut i = 0;
+    while i < 6 {
+        d[i] = DISPLACEMENTS[i];
+        i += 1;
+    }
+    while i < 6 + 2 * MAX_MODES {
+        d[i] = vr::A_IN + (i - 6) as u32;
+        i += 1;
+    }
+    d
+};
+
 pub const DEFAULT_REL_TOL: f64 = 1e-6;
 pub const DEFAULT_MAX_STEPS: i32 = 100_000;
 pub const DEFAULT_STATIONS: [f64; 3] = [0.25, 0.5, 0.75];
@@ -123,63 +187,184 @@ pub static VARIABLES: &[Variable] = &[
     V::input("vZ_B", vr::VZ_B, 0.0, "m/s", "Velocity of end B along Z"),
     // --- outputs ---
     V::output("x_1", vr::STATION, "m", "Out-of-plane displacement x at station 1 (s_1 of the span) from the static profile")
-        .with_dependencies(DISPLACEMENTS),
+        .with_dependencies(DISPLACEMENTS_AND_AMPLITUDES),
     V::output("y_1", vr::STATION + 1, "m", "In-plane displacement y (normal to the chord) at station 1 from the static profile")
-        .with_dependencies(DISPLACEMENTS),
+        .with_dependencies(DISPLACEMENTS_AND_AMPLITUDES),
     V::output("theta_1", vr::STATION + 2, "rad", "Twist at station 1 from the reference configuration").with_display("deg")
-        .with_dependencies(ALL_INPUTS),
-    V::output("x_2", vr::STATION + 3, "m", "Out-of-plane displacement x at station 2 (s_2)").with_dependencies(DISPLACEMENTS),
-    V::output("y_2", vr::STATION + 4, "m", "In-plane displacement y at station 2").with_dependencies(DISPLACEMENTS),
-    V::output("theta_2", vr::STATION + 5, "rad", "Twist at station 2").with_display("deg").with_dependencies(ALL_INPUTS),
-    V::output("x_3", vr::STATION + 6, "m", "Out-of-plane displacement x at station 3 (s_3)").with_dependencies(DISPLACEMENTS),
-    V::output("y_3", vr::STATION + 7, "m", "In-plane displacement y at station 3").with_dependencies(DISPLACEMENTS),
-    V::output("theta_3", vr::STATION + 8, "rad", "Twist at station 3").with_display("deg").with_dependencies(ALL_INPUTS),
+        .with_dependencies(INPUTS_AND_STATES),
+    V::output("x_2", vr::STATION + 3, "m", "Out-of-plane displacement x at station 2 (s_2)").with_dependencies(DISPLACEMENTS_AND_AMPLITUDES),
+    V::output("y_2", vr::STATION + 4, "m", "In-plane displacement y at station 2").with_dependencies(DISPLACEMENTS_AND_AMPLITUDES),
+    V::output("theta_2", vr::STATION + 5, "rad", "Twist at station 2").with_display("deg").with_dependencies(INPUTS_AND_STATES),
+    V::output("x_3", vr::STATION + 6, "m", "Out-of-plane displacement x at station 3 (s_3)").with_dependencies(DISPLACEMENTS_AND_AMPLITUDES),
+    V::output("y_3", vr::STATION + 7, "m", "In-plane displacement y at station 3").with_dependencies(DISPLACEMENTS_AND_AMPLITUDES),
+    V::output("theta_3", vr::STATION + 8, "rad", "Twist at station 3").with_display("deg").with_dependencies(INPUTS_AND_STATES),
     V::output("h", vr::TENSION_INCREMENT, "N",
         "Dynamic tension increment h = (EA/L_e) (int Y0' y' + 1/2 int (x'^2 + y'^2) + chord stretch)")
-        .with_dependencies(DISPLACEMENTS),
-    V::output("T_total", vr::TENSION, "N", "Chord tension at mid-span T + h").with_dependencies(DISPLACEMENTS),
+        .with_dependencies(DISPLACEMENTS_AND_AMPLITUDES),
+    V::output("T_total", vr::TENSION, "N", "Chord tension at mid-span T + h").with_dependencies(DISPLACEMENTS_AND_AMPLITUDES),
     V::output("E_mech", vr::ENERGY, "J",
         "Mechanical energy of the span (kinetic + elastic + gravity of the offset mass) relative to the reference configuration")
-        .with_dependencies(ALL_INPUTS),
+        .with_dependencies(INPUTS_AND_STATES),
     V::output("F_A_X", vr::F_A, "N", "Force the span puts on the support at end A along X (static + dynamic)")
-        .with_dependencies(DISPLACEMENTS),
-    V::output("F_A_Y", vr::F_A + 1, "N", "Force on the support at end A along Y").with_dependencies(DISPLACEMENTS),
+        .with_dependencies(DISPLACEMENTS_AND_AMPLITUDES),
+    V::output("F_A_Y", vr::F_A + 1, "N", "Force on the support at end A along Y").with_dependencies(DISPLACEMENTS_AND_AMPLITUDES),
     V::output("F_A_Z", vr::F_A + 2, "N", "Force on the support at end A along Z (negative: the weight it carries)")
-        .with_dependencies(DISPLACEMENTS),
+        .with_dependencies(DISPLACEMENTS_AND_AMPLITUDES),
     V::output("F_B_X", vr::F_B, "N", "Force the span puts on the support at end B along X (static + dynamic)")
-        .with_dependencies(DISPLACEMENTS),
-    V::output("F_B_Y", vr::F_B + 1, "N", "Force on the support at end B along Y").with_dependencies(DISPLACEMENTS),
-    V::output("F_B_Z", vr::F_B + 2, "N", "Force on the support at end B along Z").with_dependencies(DISPLACEMENTS),
-    V::output("q_in_1", vr::Q_IN, "m", "Amplitude of in-plane sine mode 1 (0 when not modelled)"),
-    V::output("q_in_2", vr::Q_IN + 1, "m", "Amplitude of in-plane sine mode 2 (0 when not modelled)"),
-    V::output("q_in_3", vr::Q_IN + 2, "m", "Amplitude of in-plane sine mode 3 (0 when not modelled)"),
-    V::output("q_in_4", vr::Q_IN + 3, "m", "Amplitude of in-plane sine mode 4 (0 when not modelled)"),
-    V::output("q_in_5", vr::Q_IN + 4, "m", "Amplitude of in-plane sine mode 5 (0 when not modelled)"),
-    V::output("q_in_6", vr::Q_IN + 5, "m", "Amplitude of in-plane sine mode 6 (0 when not modelled)"),
-    V::output("q_in_7", vr::Q_IN + 6, "m", "Amplitude of in-plane sine mode 7 (0 when not modelled)"),
-    V::output("q_in_8", vr::Q_IN + 7, "m", "Amplitude of in-plane sine mode 8 (0 when not modelled)"),
-    V::output("q_in_9", vr::Q_IN + 8, "m", "Amplitude of in-plane sine mode 9 (0 when not modelled)"),
-    V::output("q_in_10", vr::Q_IN + 9, "m", "Amplitude of in-plane sine mode 10 (0 when not modelled)"),
-    V::output("q_out_1", vr::Q_OUT, "m", "Amplitude of out-of-plane sine mode 1 (0 when not modelled)"),
-    V::output("q_out_2", vr::Q_OUT + 1, "m", "Amplitude of out-of-plane sine mode 2 (0 when not modelled)"),
-    V::output("q_out_3", vr::Q_OUT + 2, "m", "Amplitude of out-of-plane sine mode 3 (0 when not modelled)"),
-    V::output("q_out_4", vr::Q_OUT + 3, "m", "Amplitude of out-of-plane sine mode 4 (0 when not modelled)"),
-    V::output("q_out_5", vr::Q_OUT + 4, "m", "Amplitude of out-of-plane sine mode 5 (0 when not modelled)"),
-    V::output("q_out_6", vr::Q_OUT + 5, "m", "Amplitude of out-of-plane sine mode 6 (0 when not modelled)"),
-    V::output("q_out_7", vr::Q_OUT + 6, "m", "Amplitude of out-of-plane sine mode 7 (0 when not modelled)"),
-    V::output("q_out_8", vr::Q_OUT + 7, "m", "Amplitude of out-of-plane sine mode 8 (0 when not modelled)"),
-    V::output("q_out_9", vr::Q_OUT + 8, "m", "Amplitude of out-of-plane sine mode 9 (0 when not modelled)"),
-    V::output("q_out_10", vr::Q_OUT + 9, "m", "Amplitude of out-of-plane sine mode 10 (0 when not modelled)"),
-    V::output("q_tw_1", vr::Q_TW, "rad", "Amplitude of twist sine mode 1 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
-    V::output("q_tw_2", vr::Q_TW + 1, "rad", "Amplitude of twist sine mode 2 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
-    V::output("q_tw_3", vr::Q_TW + 2, "rad", "Amplitude of twist sine mode 3 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
-    V::output("q_tw_4", vr::Q_TW + 3, "rad", "Amplitude of twist sine mode 4 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
-    V::output("q_tw_5", vr::Q_TW + 4, "rad", "Amplitude of twist sine mode 5 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
-    V::output("q_tw_6", vr::Q_TW + 5, "rad", "Amplitude of twist sine mode 6 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
-    V::output("q_tw_7", vr::Q_TW + 6, "rad", "Amplitude of twist sine mode 7 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
-    V::output("q_tw_8", vr::Q_TW + 7, "rad", "Amplitude of twist sine mode 8 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
-    V::output("q_tw_9", vr::Q_TW + 8, "rad", "Amplitude of twist sine mode 9 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
-    V::output("q_tw_10", vr::Q_TW + 9, "rad", "Amplitude of twist sine mode 10 (0 when not modelled)").with_display("deg").with_dependencies(ALL_INPUTS),
+        .with_dependencies(DISPLACEMENTS_AND_AMPLITUDES),
+    V::output("F_B_Y", vr::F_B + 1, "N", "Force on the support at end B along Y").with_dependencies(DISPLACEMENTS_AND_AMPLITUDES),
+    V::output("F_B_Z", vr::F_B + 2, "N", "Force on the support at end B along Z").with_dependencies(DISPLACEMENTS_AND_AMPLITUDES),
+    V::output("q_in_1", vr::Q_IN, "m", "Amplitude of in-plane sine mode 1 (0 when not modelled)").with_dependencies(&[vr::A_IN + 0]),
+    V::output("q_in_2", vr::Q_IN + 1, "m", "Amplitude of in-plane sine mode 2 (0 when not modelled)").with_dependencies(&[vr::A_IN + 1]),
+    V::output("q_in_3", vr::Q_IN + 2, "m", "Amplitude of in-plane sine mode 3 (0 when not modelled)").with_dependencies(&[vr::A_IN + 2]),
+    V::output("q_in_4", vr::Q_IN + 3, "m", "Amplitude of in-plane sine mode 4 (0 when not modelled)").with_dependencies(&[vr::A_IN + 3]),
+    V::output("q_in_5", vr::Q_IN + 4, "m", "Amplitude of in-plane sine mode 5 (0 when not modelled)").with_dependencies(&[vr::A_IN + 4]),
+    V::output("q_in_6", vr::Q_IN + 5, "m", "Amplitude of in-plane sine mode 6 (0 when not modelled)").with_dependencies(&[vr::A_IN + 5]),
+    V::output("q_in_7", vr::Q_IN + 6, "m", "Amplitude of in-plane sine mode 7 (0 when not modelled)").with_dependencies(&[vr::A_IN + 6]),
+    V::output("q_in_8", vr::Q_IN + 7, "m", "Amplitude of in-plane sine mode 8 (0 when not modelled)").with_dependencies(&[vr::A_IN + 7]),
+    V::output("q_in_9", vr::Q_IN + 8, "m", "Amplitude of in-plane sine mode 9 (0 when not modelled)").with_dependencies(&[vr::A_IN + 8]),
+    V::output("q_in_10", vr::Q_IN + 9, "m", "Amplitude of in-plane sine mode 10 (0 when not modelled)").with_dependencies(&[vr::A_IN + 9]),
+    V::output("q_out_1", vr::Q_OUT, "m", "Amplitude of out-of-plane sine mode 1 (0 when not modelled)").with_dependencies(&[vr::A_IN + 10]),
+    V::output("q_out_2", vr::Q_OUT + 1, "m", "Amplitude of out-of-plane sine mode 2 (0 when not modelled)").with_dependencies(&[vr::A_IN + 11]),
+    V::output("q_out_3", vr::Q_OUT + 2, "m", "Amplitude of out-of-plane sine mode 3 (0 when not modelled)").with_dependencies(&[vr::A_IN + 12]),
+    V::output("q_out_4", vr::Q_OUT + 3, "m", "Amplitude of out-of-plane sine mode 4 (0 when not modelled)").with_dependencies(&[vr::A_IN + 13]),
+    V::output("q_out_5", vr::Q_OUT + 4, "m", "Amplitude of out-of-plane sine mode 5 (0 when not modelled)").with_dependencies(&[vr::A_IN + 14]),
+    V::output("q_out_6", vr::Q_OUT + 5, "m", "Amplitude of out-of-plane sine mode 6 (0 when not modelled)").with_dependencies(&[vr::A_IN + 15]),
+    V::output("q_out_7", vr::Q_OUT + 6, "m", "Amplitude of out-of-plane sine mode 7 (0 when not modelled)").with_dependencies(&[vr::A_IN + 16]),
+    V::output("q_out_8", vr::Q_OUT + 7, "m", "Amplitude of out-of-plane sine mode 8 (0 when not modelled)").with_dependencies(&[vr::A_IN + 17]),
+    V::output("q_out_9", vr::Q_OUT + 8, "m", "Amplitude of out-of-plane sine mode 9 (0 when not modelled)").with_dependencies(&[vr::A_IN + 18]),
+    V::output("q_out_10", vr::Q_OUT + 9, "m", "Amplitude of out-of-plane sine mode 10 (0 when not modelled)").with_dependencies(&[vr::A_IN + 19]),
+    V::output("q_tw_1", vr::Q_TW, "rad", "Amplitude of twist sine mode 1 (0 when not modelled)").with_display("deg").with_dependencies(INPUTS_AND_STATES),
+    V::output("q_tw_2", vr::Q_TW + 1, "rad", "Amplitude of twist sine mode 2 (0 when not modelled)").with_display("deg").with_dependencies(INPUTS_AND_STATES),
+    V::output("q_tw_3", vr::Q_TW + 2, "rad", "Amplitude of twist sine mode 3 (0 when not modelled)").with_display("deg").with_dependencies(INPUTS_AND_STATES),
+    V::output("q_tw_4", vr::Q_TW + 3, "rad", "Amplitude of twist sine mode 4 (0 when not modelled)").with_display("deg").with_dependencies(INPUTS_AND_STATES),
+    V::output("q_tw_5", vr::Q_TW + 4, "rad", "Amplitude of twist sine mode 5 (0 when not modelled)").with_display("deg").with_dependencies(INPUTS_AND_STATES),
+    V::output("q_tw_6", vr::Q_TW + 5, "rad", "Amplitude of twist sine mode 6 (0 when not modelled)").with_display("deg").with_dependencies(INPUTS_AND_STATES),
+    V::output("q_tw_7", vr::Q_TW + 6, "rad", "Amplitude of twist sine mode 7 (0 when not modelled)").with_display("deg").with_dependencies(INPUTS_AND_STATES),
+    V::output("q_tw_8", vr::Q_TW + 7, "rad", "Amplitude of twist sine mode 8 (0 when not modelled)").with_display("deg").with_dependencies(INPUTS_AND_STATES),
+    V::output("q_tw_9", vr::Q_TW + 8, "rad", "Amplitude of twist sine mode 9 (0 when not modelled)").with_display("deg").with_dependencies(INPUTS_AND_STATES),
+    V::output("q_tw_10", vr::Q_TW + 9, "rad", "Amplitude of twist sine mode 10 (0 when not modelled)").with_display("deg").with_dependencies(INPUTS_AND_STATES),
+    // --- Model Exchange: 60 declared states (amplitudes, then momenta; each family 10 modes) ---
+    V::state("a_in_1", vr::A_IN + 0, "m", "State: amplitude of in-plane mode 1 (0 and constant when not modelled)"),
+    V::state("a_in_2", vr::A_IN + 1, "m", "State: amplitude of in-plane mode 2 (0 and constant when not modelled)"),
+    V::state("a_in_3", vr::A_IN + 2, "m", "State: amplitude of in-plane mode 3 (0 and constant when not modelled)"),
+    V::state("a_in_4", vr::A_IN + 3, "m", "State: amplitude of in-plane mode 4 (0 and constant when not modelled)"),
+    V::state("a_in_5", vr::A_IN + 4, "m", "State: amplitude of in-plane mode 5 (0 and constant when not modelled)"),
+    V::state("a_in_6", vr::A_IN + 5, "m", "State: amplitude of in-plane mode 6 (0 and constant when not modelled)"),
+    V::state("a_in_7", vr::A_IN + 6, "m", "State: amplitude of in-plane mode 7 (0 and constant when not modelled)"),
+    V::state("a_in_8", vr::A_IN + 7, "m", "State: amplitude of in-plane mode 8 (0 and constant when not modelled)"),
+    V::state("a_in_9", vr::A_IN + 8, "m", "State: amplitude of in-plane mode 9 (0 and constant when not modelled)"),
+    V::state("a_in_10", vr::A_IN + 9, "m", "State: amplitude of in-plane mode 10 (0 and constant when not modelled)"),
+    V::state("a_out_1", vr::A_IN + 10, "m", "State: amplitude of out-of-plane mode 1 (0 and constant when not modelled)"),
+    V::state("a_out_2", vr::A_IN + 11, "m", "State: amplitude of out-of-plane mode 2 (0 and constant when not modelled)"),
+    V::state("a_out_3", vr::A_IN + 12, "m", "State: amplitude of out-of-plane mode 3 (0 and constant when not modelled)"),
+    V::state("a_out_4", vr::A_IN + 13, "m", "State: amplitude of out-of-plane mode 4 (0 and constant when not modelled)"),
+    V::state("a_out_5", vr::A_IN + 14, "m", "State: amplitude of out-of-plane mode 5 (0 and constant when not modelled)"),
+    V::state("a_out_6", vr::A_IN + 15, "m", "State: amplitude of out-of-plane mode 6 (0 and constant when not modelled)"),
+    V::state("a_out_7", vr::A_IN + 16, "m", "State: amplitude of out-of-plane mode 7 (0 and constant when not modelled)"),
+    V::state("a_out_8", vr::A_IN + 17, "m", "State: amplitude of out-of-plane mode 8 (0 and constant when not modelled)"),
+    V::state("a_out_9", vr::A_IN + 18, "m", "State: amplitude of out-of-plane mode 9 (0 and constant when not modelled)"),
+    V::state("a_out_10", vr::A_IN + 19, "m", "State: amplitude of out-of-plane mode 10 (0 and constant when not modelled)"),
+    V::state("a_tw_1", vr::A_IN + 20, "rad", "State: amplitude of twist mode 1 (0 and constant when not modelled)"),
+    V::state("a_tw_2", vr::A_IN + 21, "rad", "State: amplitude of twist mode 2 (0 and constant when not modelled)"),
+    V::state("a_tw_3", vr::A_IN + 22, "rad", "State: amplitude of twist mode 3 (0 and constant when not modelled)"),
+    V::state("a_tw_4", vr::A_IN + 23, "rad", "State: amplitude of twist mode 4 (0 and constant when not modelled)"),
+    V::state("a_tw_5", vr::A_IN + 24, "rad", "State: amplitude of twist mode 5 (0 and constant when not modelled)"),
+    V::state("a_tw_6", vr::A_IN + 25, "rad", "State: amplitude of twist mode 6 (0 and constant when not modelled)"),
+    V::state("a_tw_7", vr::A_IN + 26, "rad", "State: amplitude of twist mode 7 (0 and constant when not modelled)"),
+    V::state("a_tw_8", vr::A_IN + 27, "rad", "State: amplitude of twist mode 8 (0 and constant when not modelled)"),
+    V::state("a_tw_9", vr::A_IN + 28, "rad", "State: amplitude of twist mode 9 (0 and constant when not modelled)"),
+    V::state("a_tw_10", vr::A_IN + 29, "rad", "State: amplitude of twist mode 10 (0 and constant when not modelled)"),
+    V::state("p_in_1", vr::P_IN + 0, "N.s", "State: generalised momentum of in-plane mode 1 (0 and constant when not modelled)"),
+    V::state("p_in_2", vr::P_IN + 1, "N.s", "State: generalised momentum of in-plane mode 2 (0 and constant when not modelled)"),
+    V::state("p_in_3", vr::P_IN + 2, "N.s", "State: generalised momentum of in-plane mode 3 (0 and constant when not modelled)"),
+    V::state("p_in_4", vr::P_IN + 3, "N.s", "State: generalised momentum of in-plane mode 4 (0 and constant when not modelled)"),
+    V::state("p_in_5", vr::P_IN + 4, "N.s", "State: generalised momentum of in-plane mode 5 (0 and constant when not modelled)"),
+    V::state("p_in_6", vr::P_IN + 5, "N.s", "State: generalised momentum of in-plane mode 6 (0 and constant when not modelled)"),
+    V::state("p_in_7", vr::P_IN + 6, "N.s", "State: generalised momentum of in-plane mode 7 (0 and constant when not modelled)"),
+    V::state("p_in_8", vr::P_IN + 7, "N.s", "State: generalised momentum of in-plane mode 8 (0 and constant when not modelled)"),
+    V::state("p_in_9", vr::P_IN + 8, "N.s", "State: generalised momentum of in-plane mode 9 (0 and constant when not modelled)"),
+    V::state("p_in_10", vr::P_IN + 9, "N.s", "State: generalised momentum of in-plane mode 10 (0 and constant when not modelled)"),
+    V::state("p_out_1", vr::P_IN + 10, "N.s", "State: generalised momentum of out-of-plane mode 1 (0 and constant when not modelled)"),
+    V::state("p_out_2", vr::P_IN + 11, "N.s", "State: generalised momentum of out-of-plane mode 2 (0 and constant when not modelled)"),
+    V::state("p_out_3", vr::P_IN + 12, "N.s", "State: generalised momentum of out-of-plane mode 3 (0 and constant when not modelled)"),
+    V::state("p_out_4", vr::P_IN + 13, "N.s", "State: generalised momentum of out-of-plane mode 4 (0 and constant when not modelled)"),
+    V::state("p_out_5", vr::P_IN + 14, "N.s", "State: generalised momentum of out-of-plane mode 5 (0 and constant when not modelled)"),
+    V::state("p_out_6", vr::P_IN + 15, "N.s", "State: generalised momentum of out-of-plane mode 6 (0 and constant when not modelled)"),
+    V::state("p_out_7", vr::P_IN + 16, "N.s", "State: generalised momentum of out-of-plane mode 7 (0 and constant when not modelled)"),
+    V::state("p_out_8", vr::P_IN + 17, "N.s", "State: generalised momentum of out-of-plane mode 8 (0 and constant when not modelled)"),
+    V::state("p_out_9", vr::P_IN + 18, "N.s", "State: generalised momentum of out-of-plane mode 9 (0 and constant when not modelled)"),
+    V::state("p_out_10", vr::P_IN + 19, "N.s", "State: generalised momentum of out-of-plane mode 10 (0 and constant when not modelled)"),
+    V::state("p_tw_1", vr::P_IN + 20, "N.m.s", "State: generalised momentum of twist mode 1 (0 and constant when not modelled)"),
+    V::state("p_tw_2", vr::P_IN + 21, "N.m.s", "State: generalised momentum of twist mode 2 (0 and constant when not modelled)"),
+    V::state("p_tw_3", vr::P_IN + 22, "N.m.s", "State: generalised momentum of twist mode 3 (0 and constant when not modelled)"),
+    V::state("p_tw_4", vr::P_IN + 23, "N.m.s", "State: generalised momentum of twist mode 4 (0 and constant when not modelled)"),
+    V::state("p_tw_5", vr::P_IN + 24, "N.m.s", "State: generalised momentum of twist mode 5 (0 and constant when not modelled)"),
+    V::state("p_tw_6", vr::P_IN + 25, "N.m.s", "State: generalised momentum of twist mode 6 (0 and constant when not modelled)"),
+    V::state("p_tw_7", vr::P_IN + 26, "N.m.s", "State: generalised momentum of twist mode 7 (0 and constant when not modelled)"),
+    V::state("p_tw_8", vr::P_IN + 27, "N.m.s", "State: generalised momentum of twist mode 8 (0 and constant when not modelled)"),
+    V::state("p_tw_9", vr::P_IN + 28, "N.m.s", "State: generalised momentum of twist mode 9 (0 and constant when not modelled)"),
+    V::state("p_tw_10", vr::P_IN + 29, "N.m.s", "State: generalised momentum of twist mode 10 (0 and constant when not modelled)"),
+    V::derivative("der(a_in_1)", vr::DER_A_IN + 0, vr::A_IN + 0, "m/s", "d(a_in_1)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_in_2)", vr::DER_A_IN + 1, vr::A_IN + 1, "m/s", "d(a_in_2)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_in_3)", vr::DER_A_IN + 2, vr::A_IN + 2, "m/s", "d(a_in_3)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_in_4)", vr::DER_A_IN + 3, vr::A_IN + 3, "m/s", "d(a_in_4)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_in_5)", vr::DER_A_IN + 4, vr::A_IN + 4, "m/s", "d(a_in_5)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_in_6)", vr::DER_A_IN + 5, vr::A_IN + 5, "m/s", "d(a_in_6)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_in_7)", vr::DER_A_IN + 6, vr::A_IN + 6, "m/s", "d(a_in_7)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_in_8)", vr::DER_A_IN + 7, vr::A_IN + 7, "m/s", "d(a_in_8)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_in_9)", vr::DER_A_IN + 8, vr::A_IN + 8, "m/s", "d(a_in_9)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_in_10)", vr::DER_A_IN + 9, vr::A_IN + 9, "m/s", "d(a_in_10)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_out_1)", vr::DER_A_IN + 10, vr::A_IN + 10, "m/s", "d(a_out_1)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_out_2)", vr::DER_A_IN + 11, vr::A_IN + 11, "m/s", "d(a_out_2)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_out_3)", vr::DER_A_IN + 12, vr::A_IN + 12, "m/s", "d(a_out_3)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_out_4)", vr::DER_A_IN + 13, vr::A_IN + 13, "m/s", "d(a_out_4)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_out_5)", vr::DER_A_IN + 14, vr::A_IN + 14, "m/s", "d(a_out_5)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_out_6)", vr::DER_A_IN + 15, vr::A_IN + 15, "m/s", "d(a_out_6)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_out_7)", vr::DER_A_IN + 16, vr::A_IN + 16, "m/s", "d(a_out_7)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_out_8)", vr::DER_A_IN + 17, vr::A_IN + 17, "m/s", "d(a_out_8)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_out_9)", vr::DER_A_IN + 18, vr::A_IN + 18, "m/s", "d(a_out_9)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_out_10)", vr::DER_A_IN + 19, vr::A_IN + 19, "m/s", "d(a_out_10)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_tw_1)", vr::DER_A_IN + 20, vr::A_IN + 20, "rad/s", "d(a_tw_1)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_tw_2)", vr::DER_A_IN + 21, vr::A_IN + 21, "rad/s", "d(a_tw_2)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_tw_3)", vr::DER_A_IN + 22, vr::A_IN + 22, "rad/s", "d(a_tw_3)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_tw_4)", vr::DER_A_IN + 23, vr::A_IN + 23, "rad/s", "d(a_tw_4)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_tw_5)", vr::DER_A_IN + 24, vr::A_IN + 24, "rad/s", "d(a_tw_5)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_tw_6)", vr::DER_A_IN + 25, vr::A_IN + 25, "rad/s", "d(a_tw_6)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_tw_7)", vr::DER_A_IN + 26, vr::A_IN + 26, "rad/s", "d(a_tw_7)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_tw_8)", vr::DER_A_IN + 27, vr::A_IN + 27, "rad/s", "d(a_tw_8)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_tw_9)", vr::DER_A_IN + 28, vr::A_IN + 28, "rad/s", "d(a_tw_9)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(a_tw_10)", vr::DER_A_IN + 29, vr::A_IN + 29, "rad/s", "d(a_tw_10)/dt = (M^-1 (p - B v_qs))_k").with_dependencies(DER_A_DEPENDENCIES),
+    V::derivative("der(p_in_1)", vr::DER_P_IN + 0, vr::P_IN + 0, "N", "d(p_in_1)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_in_2)", vr::DER_P_IN + 1, vr::P_IN + 1, "N", "d(p_in_2)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_in_3)", vr::DER_P_IN + 2, vr::P_IN + 2, "N", "d(p_in_3)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_in_4)", vr::DER_P_IN + 3, vr::P_IN + 3, "N", "d(p_in_4)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_in_5)", vr::DER_P_IN + 4, vr::P_IN + 4, "N", "d(p_in_5)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_in_6)", vr::DER_P_IN + 5, vr::P_IN + 5, "N", "d(p_in_6)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_in_7)", vr::DER_P_IN + 6, vr::P_IN + 6, "N", "d(p_in_7)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_in_8)", vr::DER_P_IN + 7, vr::P_IN + 7, "N", "d(p_in_8)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_in_9)", vr::DER_P_IN + 8, vr::P_IN + 8, "N", "d(p_in_9)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_in_10)", vr::DER_P_IN + 9, vr::P_IN + 9, "N", "d(p_in_10)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_out_1)", vr::DER_P_IN + 10, vr::P_IN + 10, "N", "d(p_out_1)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_out_2)", vr::DER_P_IN + 11, vr::P_IN + 11, "N", "d(p_out_2)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_out_3)", vr::DER_P_IN + 12, vr::P_IN + 12, "N", "d(p_out_3)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_out_4)", vr::DER_P_IN + 13, vr::P_IN + 13, "N", "d(p_out_4)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_out_5)", vr::DER_P_IN + 14, vr::P_IN + 14, "N", "d(p_out_5)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_out_6)", vr::DER_P_IN + 15, vr::P_IN + 15, "N", "d(p_out_6)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_out_7)", vr::DER_P_IN + 16, vr::P_IN + 16, "N", "d(p_out_7)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_out_8)", vr::DER_P_IN + 17, vr::P_IN + 17, "N", "d(p_out_8)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_out_9)", vr::DER_P_IN + 18, vr::P_IN + 18, "N", "d(p_out_9)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_out_10)", vr::DER_P_IN + 19, vr::P_IN + 19, "N", "d(p_out_10)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_tw_1)", vr::DER_P_IN + 20, vr::P_IN + 20, "N.m", "d(p_tw_1)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_tw_2)", vr::DER_P_IN + 21, vr::P_IN + 21, "N.m", "d(p_tw_2)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_tw_3)", vr::DER_P_IN + 22, vr::P_IN + 22, "N.m", "d(p_tw_3)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_tw_4)", vr::DER_P_IN + 23, vr::P_IN + 23, "N.m", "d(p_tw_4)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_tw_5)", vr::DER_P_IN + 24, vr::P_IN + 24, "N.m", "d(p_tw_5)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_tw_6)", vr::DER_P_IN + 25, vr::P_IN + 25, "N.m", "d(p_tw_6)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_tw_7)", vr::DER_P_IN + 26, vr::P_IN + 26, "N.m", "d(p_tw_7)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_tw_8)", vr::DER_P_IN + 27, vr::P_IN + 27, "N.m", "d(p_tw_8)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_tw_9)", vr::DER_P_IN + 28, vr::P_IN + 28, "N.m", "d(p_tw_9)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
+    V::derivative("der(p_tw_10)", vr::DER_P_IN + 29, vr::P_IN + 29, "N.m", "d(p_tw_10)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k").with_dependencies(INPUTS_AND_STATES),
     // --- cable ---
     V::parameter("L", vr::LENGTH, 200.0, "m", "Chord length between the supports (> 0)"),
     V::parameter("chord_angle", vr::CHORD_ANGLE, 0.0, "rad",
@@ -252,7 +437,15 @@ pub static UNITS: &[UnitDef] = &[
     units::N,
     units::N_M2,
     units::JOULE,
+    units::RAD_PER_S,
+    N_S,
+    N_M_S,
+    N_M,
 ];
+
+const N_S: UnitDef = UnitDef::new("N.s", 1, 1, -1, 0);
+const N_M_S: UnitDef = UnitDef::new("N.m.s", 1, 2, -1, 0);
+const N_M: UnitDef = UnitDef::new("N.m", 1, 2, -2, 0);
 
 /// The span's ports: its two ends (to SupportTowers) and its wind.
 pub static TERMINALS: &[Terminal] = &[
@@ -302,6 +495,6 @@ pub static INFO: ModelInfo = ModelInfo {
     variables: VARIABLES,
     units: UNITS,
     default_experiment: (0.0, 120.0, 1e-6, 0.02),
-    model_exchange: false,
+    model_exchange: true,
     terminals: TERMINALS,
 };
