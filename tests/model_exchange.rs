@@ -9,11 +9,15 @@ use std::f64::consts::TAU;
 
 use common::glue::{Glue, ERROR, OK};
 use icedsection::fmi2::api::StateVector;
+use icedsection::fmi2::model::Causality;
 use icedsection::fmi2::sys::fmi2Type_fmi2ModelExchange;
 use icedsection::fmi2::Model;
+use icedsection::physics::span::{SpanParams, SpanSystem};
 use icedsection::rotorcraft::variables::vr as rc;
 use icedsection::rotorcraft::RotorcraftModel;
 use icedsection::section::SectionModel;
+use icedsection::span::variables::{vr as span_vr, STATES as SPAN_STATES};
+use icedsection::span::SpanModel;
 use icedsection::tower::variables::vr;
 use icedsection::tower::TowerModel;
 use icedsection::wind::variables::vr as wind_vr;
@@ -136,19 +140,20 @@ fn central_difference<M: Model>(
         .collect()
 }
 
-/// Every column ∂(unknowns)/∂k for the knowns (states, then inputs) by fmi2GetDirectionalDerivative,
-/// checked against central differences to 1e-6 of the column's largest entry.
+/// Every column ∂(unknowns)/∂k for the knowns (states among the model's `states`, and inputs) by
+/// fmi2GetDirectionalDerivative, checked against central differences to 1e-6 of the column's
+/// largest entry.
 fn checked_columns<M: Model>(
     g: &Glue<M>,
-    (states, inputs, unknowns): (&[u32], &[u32], &[u32]),
+    (states, knowns, unknowns): (&[u32], &[u32], &[u32]),
     x: &[f64],
-    eps: f64,
+    eps: impl Fn(u32) -> f64,
 ) -> Vec<(u32, Vec<f64>)> {
     let mut columns = Vec::new();
-    for &k in states.iter().chain(inputs) {
+    for &k in knowns {
         let (s, exact) = g.directional(unknowns, &[k], &[1.0]);
         assert_eq!(s, OK);
-        let fd = central_difference(g, (states, unknowns), x, k, eps);
+        let fd = central_difference(g, (states, unknowns), x, k, eps(k));
         let scale = fd.iter().fold(f64::MIN_POSITIVE, |m, v| m.max(v.abs()));
         for (i, (e, f)) in exact.iter().zip(&fd).enumerate() {
             assert!(
@@ -167,7 +172,12 @@ fn directional_derivatives_equal_central_differences_for_any_subset_and_order() 
     let g = tower_in_continuous_time_mode();
     let x = [0.012, -0.004, 0.05, 0.02, -0.003, 0.01];
     let unknowns: Vec<u32> = STATES.iter().chain(&DERIVATIVES).copied().collect();
-    let columns = checked_columns(&g, (&STATES, &INPUTS, &unknowns), &x, 1e-4);
+    let columns = checked_columns(
+        &g,
+        (&STATES, &[&STATES[..], &INPUTS[..]].concat(), &unknowns),
+        &x,
+        |_| 1e-4,
+    );
     let column = |k: u32| &columns.iter().find(|(c, _)| *c == k).unwrap().1;
     let at = |u: u32| unknowns.iter().position(|&v| v == u).unwrap();
     // A subset of unknowns in reverse order, two knowns with a combined seed, as a master passes
@@ -252,7 +262,12 @@ fn rotorcraft_jacobian_is_the_stability_state_matrix() {
         .chain(&[rc::D_F_C, rc::D_X, rc::D_Z])
         .copied()
         .collect();
-    let columns = checked_columns(&g, (&states, &inputs, &unknowns), &x, 1e-5);
+    let columns = checked_columns(
+        &g,
+        (&states, &[&states[..], &inputs[..]].concat(), &unknowns),
+        &x,
+        |_| 1e-5,
+    );
     // ∂ẋ/∂x and ∂ẋ/∂u are the A and B of the linear model the stability analysis uses, exactly.
     let lin = g.instance_model().inner().linear().unwrap().clone();
     for (j, (_, col)) in columns.iter().enumerate() {
@@ -265,4 +280,253 @@ fn rotorcraft_jacobian_is_the_stability_state_matrix() {
             assert_eq!(*value, expected, "({i}, {j})");
         }
     }
+}
+
+/// The span's declared state index of amplitude (`momentum` false) or momentum k of a family.
+fn span_state(family: usize, k: usize, momentum: bool) -> usize {
+    30 * usize::from(momentum) + 10 * family + k
+}
+
+/// A Model Exchange span in continuous-time mode: 2 in-plane, 2 out-of-plane and 2 twist modes
+/// (quasi-static twist or not), eccentric ice, wind `u` with a profile on an inclined chord, both
+/// ends displaced and moving; the state `x` (active states only) is set.
+fn span_in_continuous_time_mode(quasi_static_twist: bool, u: f64) -> (Glue<SpanModel>, Vec<f64>) {
+    let g = Glue::<SpanModel>::model_exchange();
+    for (r, v) in [
+        (span_vr::U, u),
+        (span_vr::PSI, 0.3),
+        (span_vr::PHI, 1.3),
+        (span_vr::THETA_REF, -0.66),
+        (span_vr::L_E, 0.004),
+        (span_vr::CHORD_ANGLE, 0.1),
+        (span_vr::ALPHA_PROFILE, 0.16),
+        (span_vr::X_A, 0.01),
+        (span_vr::Z_B, -0.02),
+        (span_vr::VY_B, 0.03),
+        (span_vr::VZ_A, -0.02),
+        (span_vr::VX_B, 0.01),
+    ] {
+        assert_eq!(g.set_real(r, v), OK);
+    }
+    for r in [span_vr::N_IN, span_vr::N_OUT, span_vr::N_TWIST] {
+        assert_eq!(g.set_integer(r, 2), OK);
+    }
+    assert_eq!(
+        g.set_boolean(span_vr::TWIST_QUASI_STATIC, quasi_static_twist),
+        OK
+    );
+    assert_eq!(g.initialise(0.0), OK);
+    assert_eq!(g.new_discrete_states(), (OK, [0, 0, 0]));
+    assert_eq!(g.continuous_time_mode(), OK);
+    let mut x = vec![0.0; 60];
+    // Amplitudes of decimetres and centiradians; momenta of modal masses ~ m L / 2 = 180 kg
+    // (translations) and J L / 2 = 0.02 kg m² (twist) times rates of 0.1 m/s, 0.2 rad/s.
+    for (family, amplitude, momentum) in [(0, 0.3, 18.0), (1, -0.1, -9.0), (2, 0.02, 0.004)] {
+        for k in 0..2 {
+            let f = 1.0 - 0.6 * k as f64;
+            if family < 2 || !quasi_static_twist {
+                x[span_state(family, k, false)] = f * amplitude;
+                x[span_state(family, k, true)] = f * momentum;
+            }
+        }
+    }
+    assert_eq!(g.set_states(&x), OK);
+    (g, x)
+}
+
+/// Every Real output and every der(·) of the span.
+fn span_unknowns() -> Vec<u32> {
+    let info = SpanModel::info();
+    let outputs = info
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| v.vr);
+    outputs
+        .chain(info.derivatives().map(|(d, _)| d.vr))
+        .collect()
+}
+
+const SPAN_INPUTS: [u32; 15] = [
+    span_vr::U,
+    span_vr::PSI,
+    span_vr::PHI,
+    span_vr::X_A,
+    span_vr::Y_A,
+    span_vr::Z_A,
+    span_vr::VX_A,
+    span_vr::VY_A,
+    span_vr::VZ_A,
+    span_vr::X_B,
+    span_vr::Y_B,
+    span_vr::Z_B,
+    span_vr::VX_B,
+    span_vr::VY_B,
+    span_vr::VZ_B,
+];
+
+/// Central-difference steps: 10⁻⁵ of each known's scale (D-sized for the end motion).
+fn span_eps(k: u32) -> f64 {
+    match k {
+        span_vr::U => 1e-4,
+        span_vr::PSI | span_vr::PHI => 1e-6,
+        _ if k >= span_vr::P_IN && k < span_vr::P_IN + 20 => 1e-4,
+        _ if k >= span_vr::P_IN + 20 && k < span_vr::P_IN + 30 => 1e-8,
+        _ if k >= span_vr::A_IN + 20 && k < span_vr::A_IN + 30 => 1e-7,
+        _ => 1e-6,
+    }
+}
+
+#[test]
+fn span_directional_derivatives_equal_central_differences_in_both_twist_modes() {
+    for quasi_static_twist in [false, true] {
+        let (g, x) = span_in_continuous_time_mode(quasi_static_twist, 12.0);
+        let active: Vec<u32> = SPAN_STATES
+            .iter()
+            .zip(&x)
+            .filter(|(_, v)| **v != 0.0)
+            .map(|(r, _)| *r)
+            .collect();
+        assert_eq!(active.len(), if quasi_static_twist { 8 } else { 12 });
+        let unknowns = span_unknowns();
+        let knowns = [&active[..], &SPAN_INPUTS[..]].concat();
+        let columns = checked_columns(&g, (&SPAN_STATES, &knowns, &unknowns), &x, span_eps);
+        let column = |k: u32| &columns.iter().find(|(c, _)| *c == k).unwrap().1;
+        let at = |u: u32| unknowns.iter().position(|&v| v == u).unwrap();
+        // The wind and the end motion move the span: non-trivial columns, as are the couplings.
+        for k in [
+            span_vr::U,
+            span_vr::PSI,
+            span_vr::PHI,
+            span_vr::VY_B,
+            span_vr::X_A,
+        ] {
+            assert!(
+                column(k).iter().any(|v| v.abs() > 1e-6),
+                "column {k} is zero"
+            );
+        }
+        // A subset of unknowns in any order and several knowns with a combined seed, as a master
+        // passes them: the same linear combination of the single columns.
+        let some = [
+            span_vr::DER_P_IN + 11,
+            span_vr::F_B + 2,
+            span_vr::DER_A_IN,
+            span_vr::Q_TW + 1,
+            span_vr::STATION + 5,
+        ];
+        let knowns = [span_vr::VY_B, active[3], span_vr::U, active[0]];
+        let seeds = [0.5, -2.0, 1.5, 0.25];
+        let (s, d) = g.directional(&some, &knowns, &seeds);
+        assert_eq!(s, OK);
+        for (u, v) in some.iter().zip(&d) {
+            let expected: f64 = knowns
+                .iter()
+                .zip(&seeds)
+                .map(|(k, s)| s * column(*k)[at(*u)])
+                .sum();
+            assert!(
+                (v - expected).abs() <= 1e-12 * expected.abs().max(1e-9),
+                "{u}: {v} vs {expected}"
+            );
+        }
+        // Inactive states: zero columns, zero rows of their der(·).
+        for (i, r) in SPAN_STATES.iter().enumerate() {
+            let (s, col) = g.directional(&unknowns, &[*r], &[1.0]);
+            assert_eq!(s, OK);
+            if !active.contains(r) {
+                assert!(col.iter().all(|v| *v == 0.0), "inactive state {r}");
+            }
+            for k in &active {
+                let (_, d) = g.directional(&[span_vr::DER_A_IN + i as u32], &[*k], &[1.0]);
+                if !active.contains(r) {
+                    assert_eq!(d[0], 0.0);
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn span_jacobian_at_rest_in_still_air_is_minus_k_and_the_inverse_mass() {
+    let g = Glue::<SpanModel>::model_exchange();
+    assert_eq!(g.set_real(span_vr::U, 0.0), OK);
+    // Eccentric ice off the vertical: the gravity torque stiffens the twist.
+    assert_eq!(g.set_real(span_vr::L_E, 0.004), OK);
+    assert_eq!(g.set_real(span_vr::GAMMA0, -1.2), OK);
+    for (r, n) in [
+        (span_vr::N_IN, 3),
+        (span_vr::N_OUT, 2),
+        (span_vr::N_TWIST, 2),
+    ] {
+        assert_eq!(g.set_integer(r, n), OK);
+    }
+    assert_eq!(g.initialise(0.0), OK);
+    assert_eq!(g.new_discrete_states().0, OK);
+    assert_eq!(g.continuous_time_mode(), OK);
+    // K and M built afresh from the instance's parameters.
+    let params: SpanParams = *g.instance_model().inner().params();
+    assert_eq!(
+        (params.modes, params.section.eccentricity),
+        ([3, 2, 2], 0.004)
+    );
+    let system = SpanSystem::new(params).unwrap();
+    let (k, m) = (system.stiffness(), system.mass());
+    let m_inv = m.clone().try_inverse().unwrap();
+    let n = system.n;
+    let active: Vec<usize> = (0..3).chain(10..12).chain(20..22).collect();
+    assert_eq!(active.len(), n);
+    let (scale_k, scale_m) = (k.amax(), m_inv.amax());
+    for (j, &sj) in active.iter().enumerate() {
+        let ders: Vec<u32> = active
+            .iter()
+            .map(|&i| span_vr::DER_P_IN + i as u32)
+            .chain(active.iter().map(|&i| span_vr::DER_A_IN + i as u32))
+            .collect();
+        let (s, d_q) = g.directional(&ders, &[span_vr::A_IN + sj as u32], &[1.0]);
+        assert_eq!(s, OK);
+        let (_, d_p) = g.directional(&ders, &[span_vr::P_IN + sj as u32], &[1.0]);
+        for i in 0..n {
+            // ∂ṗ/∂q = −K, ∂q̇/∂q = 0, ∂q̇/∂p = M⁻¹.
+            assert!(
+                (d_q[i] + k[(i, j)]).abs() <= 1e-12 * scale_k,
+                "K ({i}, {j})"
+            );
+            assert_eq!(d_q[n + i], 0.0);
+            assert!(
+                (d_p[n + i] - m_inv[(i, j)]).abs() <= 1e-12 * scale_m,
+                "M^-1 ({i}, {j})"
+            );
+        }
+    }
+}
+
+#[test]
+fn span_model_exchange_call_sequence_and_inactive_states() {
+    let (g, x) = span_in_continuous_time_mode(false, 12.0);
+    let (s, states) = g.state_vector(StateVector::States, 60);
+    assert_eq!((s, &states), (OK, &x));
+    let (s, dx) = g.state_vector(StateVector::Derivatives, 60);
+    assert_eq!(s, OK);
+    for (i, (d, v)) in dx.iter().zip(&x).enumerate() {
+        // The der(·) variables read the same values; inactive states do not move.
+        assert_eq!(g.get_real(span_vr::DER_A_IN + i as u32), (OK, *d));
+        if *v == 0.0 {
+            assert_eq!(*d, 0.0, "der of inactive state {i}");
+        }
+    }
+    // q̇ = M⁻¹ (p − B v_qs) moves the amplitudes; the momenta feel the restoring forces.
+    assert!(dx[0] != 0.0 && dx[30] != 0.0);
+    let (s, nominals) = g.state_vector(StateVector::Nominals, 60);
+    assert!(s == OK && nominals.iter().all(|n| *n > 0.0));
+    assert_eq!(g.completed_integrator_step(), (OK, [0, 0]));
+    // In Model Exchange the inputs are used as set: a new time changes nothing.
+    assert_eq!(g.set_time(0.5), OK);
+    assert_eq!(g.state_vector(StateVector::Derivatives, 60).1, dx);
+    // A non-zero inactive state is refused naming it, and the instance keeps its states.
+    let mut y = x.clone();
+    y[span_state(0, 4, false)] = 0.1;
+    assert_eq!(g.set_states(&y), ERROR);
+    let log = g.take_log();
+    assert!(log.contains("a_in_5 = 0.1 is invalid"), "{log}");
 }

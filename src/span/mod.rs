@@ -144,6 +144,11 @@ impl Span {
         q.iter().copied().chain(p).collect()
     }
 
+    /// The span's parameters as set.
+    pub fn params(&self) -> &SpanParams {
+        &self.params
+    }
+
     /// The parameters the state was built with (those of the equations once built).
     fn state_params(&self) -> &SpanParams {
         self.system.as_ref().map_or(&self.params, |s| &s.params)
