@@ -365,14 +365,15 @@ const SPAN_INPUTS: [u32; 15] = [
     span_vr::VZ_B,
 ];
 
-/// Central-difference steps: 10⁻⁵ of each known's scale (D-sized for the end motion).
+/// Central-difference steps, about 10⁻⁵ of each known's scale (10⁻⁶ m for the end motion).
 fn span_eps(k: u32) -> f64 {
+    let (a, p) = (span_vr::A_IN, span_vr::P_IN);
     match k {
         span_vr::U => 1e-4,
         span_vr::PSI | span_vr::PHI => 1e-6,
-        _ if k >= span_vr::P_IN && k < span_vr::P_IN + 20 => 1e-4,
-        _ if k >= span_vr::P_IN + 20 && k < span_vr::P_IN + 30 => 1e-8,
-        _ if k >= span_vr::A_IN + 20 && k < span_vr::A_IN + 30 => 1e-7,
+        _ if (p..p + 20).contains(&k) => 1e-4,
+        _ if (p + 20..p + 30).contains(&k) => 1e-8,
+        _ if (a + 20..a + 30).contains(&k) => 1e-7,
         _ => 1e-6,
     }
 }

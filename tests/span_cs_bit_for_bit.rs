@@ -19,10 +19,13 @@ fn resources() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources")
 }
 
+/// Real and Integer values set, twist_quasi_static, communication step and number of steps.
+type Case = (Vec<(u32, f64)>, Vec<(u32, i32)>, bool, f64, usize);
+
 /// Every Real output after each step of each case, as the hex bits of the f64.
 fn probe() -> Vec<String> {
     #[rustfmt::skip]
-    let cases: Vec<(Vec<(u32, f64)>, Vec<(u32, i32)>, bool, f64, usize)> = vec![
+    let cases: Vec<Case> = vec![
         // Moving ends, still air, two in-plane modes.
         (vec![(vr::Q_IN1_0, 0.2), (vr::PSI, 0.6), (vr::VZ_B, 0.01), (vr::X_A, 0.002), (vr::VX_A, -0.003)],
          vec![(vr::N_IN, 2)], false, 0.04, 25),
