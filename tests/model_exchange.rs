@@ -524,10 +524,12 @@ fn span_model_exchange_call_sequence_and_inactive_states() {
     // In Model Exchange the inputs are used as set: a new time changes nothing.
     assert_eq!(g.set_time(0.5), OK);
     assert_eq!(g.state_vector(StateVector::Derivatives, 60).1, dx);
-    // A non-zero inactive state is refused naming it, and the instance keeps its states.
+    // A value set on an inactive state (as a master's difference-quotient Jacobian does) is
+    // ignored: it reads back 0 and changes no derivative.
     let mut y = x.clone();
-    y[span_state(0, 4, false)] = 0.1;
-    assert_eq!(g.set_states(&y), ERROR);
-    let log = g.take_log();
-    assert!(log.contains("a_in_5 = 0.1 is invalid"), "{log}");
+    y[span_state(0, 4, false)] = 1e-7;
+    y[span_state(2, 9, true)] = -3e-8;
+    assert_eq!(g.set_states(&y), OK);
+    assert_eq!(g.state_vector(StateVector::States, 60).1, x);
+    assert_eq!(g.state_vector(StateVector::Derivatives, 60).1, dx);
 }

@@ -51,8 +51,9 @@ pub trait Continuous: Clone + Send + 'static {
     fn nominals(&self) -> Vec<f64>;
     /// Indices of the states that move, in the order the co-simulation step integrates them
     /// (default: all, in state order). The others stay 0 with ẋ = 0 and zero Jacobian rows and
-    /// columns: a model declaring its largest state vector integrates only what its parameters
-    /// use, with the error norm and steps of that smaller system.
+    /// columns (values a master sets there are ignored and read back 0): a model declaring its
+    /// largest state vector integrates only what its parameters use, with the error norm and
+    /// steps of that smaller system.
     fn active_states(&self) -> Vec<usize> {
         (0..self.states().len()).collect()
     }
@@ -112,25 +113,18 @@ impl<M: Continuous> CoSim<M> {
         Dopri5::new(model.rtol(), model.abs_tolerances())
     }
 
-    /// Checks a state vector from the master: the declared length, every value finite, the
-    /// inactive states 0.
-    fn checked_states(&self, x: &[f64]) -> Result<(), ModelError> {
+    /// Checks a state vector from the master: the declared length, every value finite. (Values
+    /// of inactive states are accepted and ignored: a master's finite-difference Jacobian, as
+    /// CVode's, perturbs every state.)
+    fn checked_states(x: &[f64]) -> Result<(), ModelError> {
         let n = M::info().number_of_states();
         if x.len() != n {
             return Err(format!("{} states given, the model has {n}", x.len()).into());
         }
-        let active = self.model.active_states();
-        for (i, ((der, state), v)) in M::info().derivatives().zip(x).enumerate() {
+        for ((der, state), v) in M::info().derivatives().zip(x) {
             let name = super::model::variable_name(M::info().variables, state);
             check_finite(name, *v)
                 .map_err(|e| ModelError(format!("{e} (state of {})", der.name)))?;
-            if *v != 0.0 && !active.contains(&i) {
-                return Err(format!(
-                    "{name} = {v} is invalid: that state is not modelled with the present \
-                     parameters and stays 0"
-                )
-                .into());
-            }
         }
         Ok(())
     }
@@ -257,7 +251,7 @@ impl<M: Continuous> Model for CoSim<M> {
     }
 
     fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
-        self.checked_states(x)?;
+        Self::checked_states(x)?;
         let t = self.model.time();
         self.model.set_point(t, x, false);
         Ok(())

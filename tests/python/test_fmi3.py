@@ -28,7 +28,7 @@ def test_archive_is_valid_fmi3(out_dir, model):
     assert validate_fmu(path) == []
     md = read_model_description(path)
     assert md.fmiVersion == "3.0" and md.coSimulation is not None
-    with_me = model in ("SupportTower", "WindSource", "TetheredRotorcraft")
+    with_me = model in ("CableSpan", "SupportTower", "WindSource", "TetheredRotorcraft")
     assert (md.modelExchange is not None) == with_me
     names = set(__import__("zipfile").ZipFile(path).namelist())
     assert f"binaries/x86_64-linux/{model}.so" in names

@@ -40,11 +40,14 @@ def test_validate_fmu_reports_no_problems(span_fmu):
 def test_model_structure_declares_the_direct_dependencies(span_fmu):
     md = read_model_description(span_fmu)
     deps = {u.variable.name: sorted(v.name for v in u.dependencies) for u in md.outputs}
-    displacements = sorted(f"{c}_{e}" for c in "XYZ" for e in "AB")
+    # With Model Exchange the knowns are the inputs and the 60 declared states.
+    amplitudes = [f"a_{f}_{k}" for f in ("in", "out") for k in range(1, 11)]
+    displacements = sorted([f"{c}_{e}" for c in "XYZ" for e in "AB"] + amplitudes)
     assert deps["F_A_Z"] == displacements and deps["h"] == displacements
-    assert deps["q_in_1"] == [] and deps["q_out_3"] == []
-    # The twist may be quasi-static (a parameter), so it is declared to depend on every input.
-    assert len(deps["theta_2"]) == 15 and len(deps["E_mech"]) == 15
+    assert deps["q_in_1"] == ["a_in_1"] and deps["q_out_3"] == ["a_out_3"]
+    # The twist may be quasi-static (a parameter), so it is declared to depend on every input
+    # and state.
+    assert len(deps["theta_2"]) == 75 and len(deps["E_mech"]) == 75
     assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
 
 
