@@ -69,6 +69,7 @@ bench: setup
 	$(CARGO) bench --bench doStep
 	$(CARGO) bench --bench table_parse
 	$(CARGO) bench --bench model_exchange
+	$(CARGO) bench --bench span_model_exchange
 	scripts/bench_stability.sh
 
 clean:
