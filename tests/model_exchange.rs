@@ -150,6 +150,7 @@ fn checked_columns<M: Model>(
     eps: impl Fn(u32) -> f64,
 ) -> Vec<(u32, Vec<f64>)> {
     let mut columns = Vec::new();
+    let mut worst = 0.0f64;
     for &k in knowns {
         let (s, exact) = g.directional(unknowns, &[k], &[1.0]);
         assert_eq!(s, OK);
@@ -161,9 +162,15 @@ fn checked_columns<M: Model>(
                 "∂{}/∂{k}: exact {e}, central difference {f}",
                 unknowns[i]
             );
+            worst = worst.max((e - f).abs() / scale);
         }
         columns.push((k, exact));
     }
+    println!(
+        "{}: {} columns, largest |exact - central difference| = {worst:.1e} of the column's largest entry",
+        M::info().model_name,
+        knowns.len()
+    );
     columns
 }
 
