@@ -540,3 +540,42 @@ fn span_model_exchange_call_sequence_and_inactive_states() {
     assert_eq!(g.state_vector(StateVector::States, 60).1, x);
     assert_eq!(g.state_vector(StateVector::Derivatives, 60).1, dx);
 }
+
+/// A co-simulation span between steps, its ends moving (their hold extrapolated over the step):
+/// the directional derivatives with respect to the wind and the end velocities still equal
+/// central differences of the instance (a velocity set there keeps the end where it has reached).
+/// (The displacements are left out: fmi2GetReal returns the value last set, not the extrapolated
+/// position the derivative is taken at, so a difference around the former is taken elsewhere.)
+#[test]
+fn span_co_simulation_directional_derivatives_at_a_communication_point() {
+    let g = Glue::<SpanModel>::new();
+    for (r, v) in [
+        (span_vr::U, 12.0),
+        (span_vr::PHI, 1.3),
+        (span_vr::THETA_REF, -0.66),
+        (span_vr::L_E, 0.004),
+        (span_vr::Q_IN1_0, 0.2),
+        (span_vr::VY_B, 0.03),
+        (span_vr::VX_A, -0.02),
+    ] {
+        assert_eq!(g.set_real(r, v), OK);
+    }
+    assert_eq!(g.set_integer(span_vr::N_IN, 2), OK);
+    assert_eq!(g.initialise(0.0), OK);
+    assert_eq!(g.step(0.0, 0.3), OK);
+    let unknowns = span_unknowns();
+    let knowns = [
+        span_vr::U,
+        span_vr::PSI,
+        span_vr::PHI,
+        span_vr::VX_A,
+        span_vr::VY_A,
+        span_vr::VZ_A,
+        span_vr::VX_B,
+        span_vr::VY_B,
+        span_vr::VZ_B,
+    ];
+    let columns = checked_columns(&g, (&[], &knowns, &unknowns), &[], span_eps);
+    let column = |k: u32| &columns.iter().find(|(c, _)| *c == k).unwrap().1;
+    assert!(column(span_vr::VY_B).iter().any(|v| v.abs() > 1e-6));
+}
