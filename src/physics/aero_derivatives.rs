@@ -44,7 +44,14 @@ pub struct AeroDerivatives {
     pub d_theta: [f64; 3],
     /// ∂F_i/∂w_j with w = (U, ψ, ϕ), the wind.
     pub d_wind: [[f64; 3]; 3],
+    /// ∂β/∂z and ∂U_R/∂z for z = (θ, ẋ, ẏ, θ̇, U, ψ, ϕ) (see [`FLOW_VARIABLES`]): the flow
+    /// outputs' derivatives (α = ψ + β − θ, Re = U_R D/ν).
+    pub d_beta: [f64; 7],
+    pub d_u_rel: [f64; 7],
 }
+
+/// The variables of [`AeroDerivatives::d_beta`] and [`AeroDerivatives::d_u_rel`], in order.
+pub const FLOW_VARIABLES: [&str; 7] = ["theta", "vx", "vy", "omega", "U", "psi", "phi"];
 
 impl AeroDerivatives {
     /// Aerodynamic damping matrix C_a = −∂F/∂(ẋ, ẏ, θ̇) (seed Eq. 15).
@@ -103,6 +110,8 @@ pub fn aero_derivatives(
                 d_velocity: [[0.0; 3]; 3],
                 d_theta: [0.0; 3],
                 d_wind: [[0.0; 3]; 3],
+                d_beta: [0.0; 7],
+                d_u_rel: [0.0; 7],
             });
         }
         return Err(NotDifferentiable(
@@ -132,36 +141,38 @@ pub fn aero_derivatives(
         let d_cl = c.dcl_dalpha * d_a + c.dcl_dre * d_re + c.dcl_dphi * r.phi;
         let d_cm = c.dcm_dalpha * d_a + c.dcm_dre * d_re + c.dcm_dphi * r.phi;
         let d_dir = d_beta + r.direction;
-        [
+        let d_load = [
             d_q * dir_x + q * (d_cd * co - d_cl * s) - q * dir_y * d_dir,
             d_q * dir_y + q * (d_cd * s + d_cl * co) + q * dir_x * d_dir,
             p.diameter * (d_q * c.cm + q * d_cm),
-        ]
+        ];
+        (d_load, d_beta, d_ur)
     };
     let transpose =
         |cols: [[f64; 3]; 3]| std::array::from_fn(|i| std::array::from_fn(|j| cols[j][i]));
     // Partial derivatives of U_p and U_PR with respect to (ẋ, ẏ, θ̇) (Eqs. 1–2).
     let d_up = [-c_psi, -s_psi, -rp.r_delta * s_delta];
     let d_upr = [s_psi, -c_psi, rp.r_delta * c_delta];
-    let d_velocity = transpose(std::array::from_fn(|j| {
+    let velocity_columns: [_; 3] = std::array::from_fn(|j| {
         column(FlowRate {
             up: d_up[j],
             upr: d_upr[j],
             ..FlowRate::default()
         })
-    }));
+    });
     // θ: ∂α/∂θ = −1 directly, and through a leading-edge reference point R_δ(ψ − θ), δ(ψ − θ):
     // U_p ∋ −θ̇ R_δ sin δ, U_PR ∋ θ̇ R_δ cos δ, so ∂U_p/∂θ = θ̇ d(R_δ sin δ)/d(ψ − θ) and
     // ∂U_PR/∂θ = −θ̇ d(R_δ cos δ)/d(ψ − θ) (zero for a constant R_δ, δ or at rest).
     let [vx, vy, omega] = velocity;
     let (d_up_theta, d_upr_theta) = (omega * rp.d_sin, -omega * rp.d_cos);
-    let d_theta = if d_up_theta == 0.0 && d_upr_theta == 0.0 {
+    let theta_column = if d_up_theta == 0.0 && d_upr_theta == 0.0 {
         // Only α depends on θ: the closed form of the column with ∂α/∂θ = −1 alone.
-        [
+        let d_load = [
             -q * (c.dcd_dalpha * co - c.dcl_dalpha * s),
             -q * (c.dcd_dalpha * s + c.dcl_dalpha * co),
             -q * p.diameter * c.dcm_dalpha,
-        ]
+        ];
+        (d_load, 0.0, 0.0)
     } else {
         column(FlowRate {
             up: d_up_theta,
@@ -172,7 +183,7 @@ pub fn aero_derivatives(
     };
     // The wind: U scales U sin ϕ and U cos ϕ; ψ turns the velocity components, α, the load
     // direction ψ + β and the leading edge's argument ψ − θ; ϕ splits U and enters the table.
-    let d_wind = transpose([
+    let wind_columns = [
         column(FlowRate {
             up: s_phi,
             ua: c_phi,
@@ -191,12 +202,23 @@ pub fn aero_derivatives(
             phi: 1.0,
             ..FlowRate::default()
         }),
-    ]);
+    ];
+    let columns = [theta_column]
+        .into_iter()
+        .chain(velocity_columns)
+        .chain(wind_columns);
+    let (mut d_beta, mut d_u_rel) = ([0.0; 7], [0.0; 7]);
+    for (k, (_, beta, u_rel)) in columns.enumerate() {
+        d_beta[k] = beta;
+        d_u_rel[k] = u_rel;
+    }
     Ok(AeroDerivatives {
         loads,
-        d_velocity,
-        d_theta,
-        d_wind,
+        d_velocity: transpose(velocity_columns.map(|c| c.0)),
+        d_theta: theta_column.0,
+        d_wind: transpose(wind_columns.map(|c| c.0)),
+        d_beta,
+        d_u_rel,
     })
 }
 

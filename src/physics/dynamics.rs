@@ -20,6 +20,7 @@
 
 use nalgebra::{Matrix3, Vector3};
 
+use super::aero_derivatives::aero_derivatives;
 use super::aero_table::AeroTable;
 use super::aerodynamics::{aero_loads, AeroLoads, Wind};
 use super::params::{SectionParams, THETA};
@@ -95,8 +96,14 @@ pub fn accelerations_with_support(
     support: &Support,
 ) -> Option<[f64; 3]> {
     let reaction = Vector3::from(support_reaction(p, state, support));
-    let mut rhs = Vector3::from(load) + centripetal(p, state[THETA], state[5]) - reaction;
-    let mut m = mass_matrix(p, state[THETA]);
+    let rhs = Vector3::from(load) + centripetal(p, state[THETA], state[5]) - reaction;
+    solve_locked(p, state[THETA], rhs)
+}
+
+/// Solves M(θ) q̈ = rhs with the locked DOFs' rows and columns replaced by the identity and their
+/// right-hand side by zero; `None` when the mass matrix is not positive definite.
+fn solve_locked(p: &SectionParams, theta: f64, mut rhs: Vector3<f64>) -> Option<[f64; 3]> {
+    let mut m = mass_matrix(p, theta);
     for i in 0..3 {
         if p.locked[i] {
             for j in 0..3 {
@@ -109,6 +116,13 @@ pub fn accelerations_with_support(
     }
     let a = m.cholesky()?.solve(&rhs);
     Some([a[0], a[1], a[2]])
+}
+
+/// ∂M/∂θ of Eqs. (8)–(10).
+fn mass_matrix_rate(p: &SectionParams, theta: f64) -> Matrix3<f64> {
+    let (s, c) = (p.gamma0 + theta).sin_cos();
+    let ml = p.mass * p.eccentricity;
+    Matrix3::new(0.0, 0.0, -ml * c, 0.0, 0.0, -ml * s, -ml * c, -ml * s, 0.0)
 }
 
 /// Everything the section model computes from one state, for outputs and the integrator.
@@ -185,6 +199,126 @@ pub fn mechanical_energy_with_support(p: &SectionParams, state: &State, support:
     kinetic + potential
 }
 
+/// A direction in the section's states and inputs: (δx, δy, δθ, δẋ, δẏ, δθ̇), the wind
+/// (δU, δψ, δϕ) and the support motion (δq_s, δq̇_s).
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Tangent {
+    pub state: State,
+    pub wind: [f64; 3],
+    pub support: Support,
+}
+
+/// The directional derivative of [`evaluate_with_support`] along a [`Tangent`].
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct EvaluationTangent {
+    /// δ(F_x, F_y, M_θ).
+    pub load: [f64; 3],
+    /// δβ and δU_R of the relative flow.
+    pub beta: f64,
+    pub u_rel: f64,
+    /// δ(R_δ, δ) of the reference point in use.
+    pub reference: [f64; 2],
+    /// δṡ = (δq̇, δq̈): the state derivative's.
+    pub state_derivative: State,
+}
+
+/// [`evaluate_with_support`] and its exact directional derivative along `d` (forward mode).
+///
+/// Differentiating M(θ) q̈ = F + c(θ, θ̇) − R (Eqs. 8–10; c the centripetal terms, R the support
+/// reaction) gives M δq̈ = δF + δc − δR − (∂M/∂θ δθ) q̈, with δF from the exact load derivatives
+/// [`aero_derivatives`] and the locked DOFs' rows and columns treated as in the equations.
+pub fn evaluate_with_tangent(
+    p: &SectionParams,
+    table: &AeroTable,
+    wind: &Wind,
+    support: &Support,
+    state: &State,
+    d: &Tangent,
+) -> Result<(Evaluation, EvaluationTangent), String> {
+    const NOT_DEFINITE: &str = "mass matrix is not positive definite: check m, J and L_e";
+    let theta = state[THETA];
+    let ad =
+        aero_derivatives(p, table, wind, theta, [state[3], state[4], state[5]]).map_err(|e| e.0)?;
+    let acceleration =
+        accelerations_with_support(p, state, ad.loads.load, support).ok_or(NOT_DEFINITE)?;
+    let e = Evaluation {
+        aero: ad.loads,
+        acceleration,
+    };
+    let ds = &d.state;
+    // z = (θ, ẋ, ẏ, θ̇, U, ψ, ϕ), the order of AeroDerivatives::d_beta.
+    let dz = [ds[2], ds[3], ds[4], ds[5], d.wind[0], d.wind[1], d.wind[2]];
+    let dot = |a: &[f64; 7]| a.iter().zip(&dz).map(|(a, b)| a * b).sum::<f64>();
+    let load: [f64; 3] = std::array::from_fn(|i| {
+        ad.d_theta[i] * ds[2]
+            + (0..3).map(|j| ad.d_velocity[i][j] * ds[3 + j]).sum::<f64>()
+            + (0..3).map(|j| ad.d_wind[i][j] * d.wind[j]).sum::<f64>()
+    });
+    // Centripetal terms m L_e θ̇² (cos φ, sin φ, 0), φ = γ0 + θ.
+    let (s, c) = (p.gamma0 + theta).sin_cos();
+    let ml = p.mass * p.eccentricity;
+    let omega = state[5];
+    let f = ml * omega * omega;
+    let d_centripetal = Vector3::new(
+        -f * s * ds[2] + 2.0 * ml * omega * c * ds[5],
+        f * c * ds[2] + 2.0 * ml * omega * s * ds[5],
+        0.0,
+    );
+    let d_reaction = Vector3::from(support_reaction(p, ds, &d.support));
+    let d_mass_times_a = mass_matrix_rate(p, theta) * Vector3::from(acceleration) * ds[2];
+    let d_rhs = Vector3::from(load) + d_centripetal - d_reaction - d_mass_times_a;
+    let d_acc = solve_locked(p, theta, d_rhs).ok_or(NOT_DEFINITE)?;
+    let mut state_derivative = [0.0; STATE_LEN];
+    for i in 0..3 {
+        state_derivative[i] = if p.locked[i] { 0.0 } else { ds[3 + i] };
+        state_derivative[3 + i] = d_acc[i];
+    }
+    // R_δ(ψ − θ), δ(ψ − θ) from d(R_δ cos δ), d(R_δ sin δ) per unit ψ − θ.
+    let rp = ad.loads.reference;
+    let d_alpha_geo = d.wind[1] - ds[2];
+    let (s_d, c_d) = rp.delta.sin_cos();
+    let reference = [
+        (c_d * rp.d_cos + s_d * rp.d_sin) * d_alpha_geo,
+        if rp.r_delta > 0.0 {
+            (c_d * rp.d_sin - s_d * rp.d_cos) / rp.r_delta * d_alpha_geo
+        } else {
+            0.0
+        },
+    ];
+    Ok((
+        e,
+        EvaluationTangent {
+            load,
+            beta: dot(&ad.d_beta),
+            u_rel: dot(&ad.d_u_rel),
+            reference,
+            state_derivative,
+        },
+    ))
+}
+
+/// The directional derivative of [`mechanical_energy_with_support`] along `d`:
+/// δE = vᵀ M δv + ½ vᵀ (∂M/∂θ δθ) v + Σ k (q − q_s)(δq − δq_s).
+pub fn mechanical_energy_tangent(
+    p: &SectionParams,
+    state: &State,
+    support: &Support,
+    d: &Tangent,
+) -> f64 {
+    let v = Vector3::new(state[3], state[4], state[5]);
+    let dv = Vector3::new(d.state[3], d.state[4], d.state[5]);
+    let theta = state[THETA];
+    let kinetic = v.dot(&(mass_matrix(p, theta) * dv))
+        + 0.5 * v.dot(&(mass_matrix_rate(p, theta) * v)) * d.state[THETA];
+    let k = p.stiffness();
+    let potential: f64 = (0..3)
+        .map(|i| {
+            k[i] * (state[i] - support.displacement[i]) * (d.state[i] - d.support.displacement[i])
+        })
+        .sum();
+    kinetic + potential
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -224,5 +358,103 @@ mod tests {
         assert_eq!(a[2], 0.0);
         let k = p.stiffness();
         assert!((a[0] + k[0] * 0.01 / p.mass).abs() < 1e-12);
+    }
+
+    /// evaluate_with_tangent against central differences of the functions the FMU integrates,
+    /// along each of the 15 state and input directions: eccentric, moving, on a moving support,
+    /// free and with a locked DOF, both load formulations.
+    #[test]
+    fn tangent_matches_central_differences_of_the_state_derivative() {
+        use crate::physics::aerodynamics::LoadFormulation;
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("fmu/resources/iced_conductor_illustrative.csv");
+        let table = AeroTable::from_file(&path).unwrap();
+        let state = [0.01, -0.02, 0.3, 0.2, -0.4, 1.7];
+        let wind = Wind {
+            speed: 11.0,
+            psi: 0.4,
+            phi: 1.3,
+        };
+        let support = Support {
+            displacement: [0.003, -0.001, 0.02],
+            velocity: [0.05, 0.02, -0.1],
+        };
+        for (locked, load_formulation) in [
+            ([false; 3], LoadFormulation::Seed),
+            ([false, true, false], LoadFormulation::MacdonaldLarose),
+        ] {
+            let p = SectionParams {
+                eccentricity: 0.012,
+                gamma0: 0.5,
+                locked,
+                load_formulation,
+                ..Default::default()
+            };
+            // Direction k: 0..6 the state, 6..9 the wind, 9..12 q_s, 12..15 q̇_s.
+            let moved = |k: usize, h: f64| {
+                let (mut s, mut w, mut sup) = (state, [wind.speed, wind.psi, wind.phi], support);
+                match k {
+                    0..=5 => s[k] += h,
+                    6..=8 => w[k - 6] += h,
+                    9..=11 => sup.displacement[k - 9] += h,
+                    _ => sup.velocity[k - 12] += h,
+                }
+                let w = Wind {
+                    speed: w[0],
+                    psi: w[1],
+                    phi: w[2],
+                };
+                let ds = state_derivative_with_support(&p, &table, &w, &sup, &s).unwrap();
+                let e = evaluate_with_support(&p, &table, &w, &sup, &s).unwrap();
+                let energy = mechanical_energy_with_support(&p, &s, &sup);
+                (ds, e.aero.load, e.aero.flow.u_rel, energy)
+            };
+            for k in 0..15 {
+                let mut d = Tangent::default();
+                match k {
+                    0..=5 => d.state[k] = 1.0,
+                    6..=8 => d.wind[k - 6] = 1.0,
+                    9..=11 => d.support.displacement[k - 9] = 1.0,
+                    _ => d.support.velocity[k - 12] = 1.0,
+                }
+                let (_, t) =
+                    evaluate_with_tangent(&p, &table, &wind, &support, &state, &d).unwrap();
+                let h = 1e-6;
+                let (plus, minus) = (moved(k, h), moved(k, -h));
+                let fd = |a: f64, b: f64| (a - b) / (2.0 * h);
+                let scale = (0..6)
+                    .map(|i| fd(plus.0[i], minus.0[i]).abs())
+                    .fold(1e-9, f64::max);
+                for i in 0..6 {
+                    let expected = fd(plus.0[i], minus.0[i]);
+                    let got = t.state_derivative[i];
+                    assert!(
+                        (got - expected).abs() <= 1e-6 * scale,
+                        "d(ds{i})/d{k}: {got} vs {expected}"
+                    );
+                }
+                let load_scale = (0..3)
+                    .map(|i| fd(plus.1[i], minus.1[i]).abs())
+                    .fold(1e-9, f64::max);
+                for i in 0..3 {
+                    let expected = fd(plus.1[i], minus.1[i]);
+                    assert!(
+                        (t.load[i] - expected).abs() <= 1e-6 * load_scale,
+                        "dF{i}/d{k}"
+                    );
+                }
+                let expected = fd(plus.2, minus.2);
+                assert!(
+                    (t.u_rel - expected).abs() <= 1e-6 * expected.abs().max(1.0),
+                    "dU_R/d{k}"
+                );
+                let expected = fd(plus.3, minus.3);
+                let got = mechanical_energy_tangent(&p, &state, &support, &d);
+                assert!(
+                    (got - expected).abs() <= 1e-6 * expected.abs().max(1e-3),
+                    "dE/d{k}: {got} vs {expected}"
+                );
+            }
+        }
     }
 }

@@ -21,6 +21,6 @@ pub use aerodynamics::{
 pub use dynamics::{
     evaluate, evaluate_with_support, mechanical_energy, mechanical_energy_with_support,
     state_derivative, state_derivative_with_support, support_reaction, Evaluation, State, Support,
-    STATE_LEN,
+    Tangent, STATE_LEN,
 };
 pub use params::{ParamError, SectionParams, THETA, X, Y};
