@@ -1,6 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="IcedSection" guid="{5b0d6f4e-2c1a-4d8e-9f31-3d0f1cedc002}" description="Quasi-steady 3DOF (x, y, theta) aeroelastic section model of an iced cable with inertia coupling through the mass-centre offset (galloping)" version="0.1.0" author="icedsection contributors" copyright="Copyright (c) icedsection contributors, MIT license" license="MIT" generationTool="icedsection 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="IcedSection" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <ModelExchange modelIdentifier="IcedSection" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="IcedSection" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -41,6 +42,12 @@
     </Unit>
     <Unit name="J/m">
       <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -133,6 +140,24 @@
     <ScalarVariable name="delta_now" valueReference="151" description="Reference-point angle delta in use, counter-clockwise from upstream: the geometry&apos;s leading edge at psi - theta, or the constant delta" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
+    <ScalarVariable name="der(x)" valueReference="30" description="dx/dt (0 when x is locked)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="10"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y)" valueReference="31" description="dy/dt (0 when y is locked)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="11"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(theta)" valueReference="32" description="dtheta/dt (0 when theta is locked)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="12"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vx)" valueReference="33" description="d(vx)/dt (seed Eqs. 8-10)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="13"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vy)" valueReference="34" description="d(vy)/dt (seed Eqs. 8-10)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="14"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(omega)" valueReference="35" description="d(omega)/dt (seed Eqs. 8-10)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s2" derivative="15"/>
+    </ScalarVariable>
     <ScalarVariable name="m" valueReference="100" description="Mass per unit length m_tot (&gt; 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="kg/m" start="1.8"/>
     </ScalarVariable>
@@ -223,25 +248,33 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="10" dependencies=""/>
-      <Unknown index="11" dependencies=""/>
-      <Unknown index="12" dependencies=""/>
-      <Unknown index="13" dependencies=""/>
-      <Unknown index="14" dependencies=""/>
-      <Unknown index="15" dependencies=""/>
-      <Unknown index="16" dependencies="1 2 3"/>
-      <Unknown index="17" dependencies="1 2 3"/>
-      <Unknown index="18" dependencies="1 2 3"/>
-      <Unknown index="19" dependencies="1 2 3"/>
-      <Unknown index="20" dependencies="1 2 3"/>
-      <Unknown index="21" dependencies="1 2 3"/>
-      <Unknown index="22" dependencies="4 5 6 7 8 9"/>
-      <Unknown index="23" dependencies="4 5 6 7 8 9"/>
-      <Unknown index="24" dependencies="4 5 6 7 8 9"/>
-      <Unknown index="25" dependencies="4 5 6 7 8 9"/>
-      <Unknown index="26" dependencies="2"/>
-      <Unknown index="27" dependencies="2"/>
+      <Unknown index="10" dependencies="10"/>
+      <Unknown index="11" dependencies="11"/>
+      <Unknown index="12" dependencies="12"/>
+      <Unknown index="13" dependencies="13"/>
+      <Unknown index="14" dependencies="14"/>
+      <Unknown index="15" dependencies="15"/>
+      <Unknown index="16" dependencies="1 2 3 12 13 14 15"/>
+      <Unknown index="17" dependencies="1 2 3 12 13 14 15"/>
+      <Unknown index="18" dependencies="1 2 3 12 13 14 15"/>
+      <Unknown index="19" dependencies="1 2 3 12 13 14 15"/>
+      <Unknown index="20" dependencies="1 2 3 12 13 14 15"/>
+      <Unknown index="21" dependencies="1 2 3 12 13 14 15"/>
+      <Unknown index="22" dependencies="4 5 6 10 11 12 13 14 15"/>
+      <Unknown index="23" dependencies="4 7 10 13"/>
+      <Unknown index="24" dependencies="5 8 11 14"/>
+      <Unknown index="25" dependencies="6 9 12 15"/>
+      <Unknown index="26" dependencies="2 12"/>
+      <Unknown index="27" dependencies="2 12"/>
     </Outputs>
+    <Derivatives>
+      <Unknown index="28" dependencies="13"/>
+      <Unknown index="29" dependencies="14"/>
+      <Unknown index="30" dependencies="15"/>
+      <Unknown index="31" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15"/>
+    </Derivatives>
     <InitialUnknowns>
       <Unknown index="10"/>
       <Unknown index="11"/>
@@ -261,6 +294,12 @@
       <Unknown index="25"/>
       <Unknown index="26"/>
       <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

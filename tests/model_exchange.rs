@@ -9,11 +9,16 @@ use std::f64::consts::TAU;
 
 use common::glue::{Glue, ERROR, OK};
 use icedsection::fmi2::api::StateVector;
-use icedsection::fmi2::sys::fmi2Type_fmi2ModelExchange;
+use icedsection::fmi2::model::Start;
 use icedsection::fmi2::Model;
+use icedsection::physics::{
+    state_derivative_with_support, AeroTable, LoadFormulation, SectionParams, Support, Wind,
+};
 use icedsection::rotorcraft::variables::vr as rc;
 use icedsection::rotorcraft::RotorcraftModel;
+use icedsection::section::variables::vr as sec;
 use icedsection::section::SectionModel;
+use icedsection::stability::{Criterion, LinearModel, OperatingPoint};
 use icedsection::tower::variables::vr;
 use icedsection::tower::TowerModel;
 use icedsection::wind::variables::vr as wind_vr;
@@ -203,11 +208,6 @@ fn co_simulation_instances_give_directional_derivatives_at_communication_points(
 }
 
 #[test]
-fn models_without_a_continuous_view_refuse_model_exchange() {
-    assert!(Glue::<SectionModel>::try_new(fmi2Type_fmi2ModelExchange).is_none());
-}
-
-#[test]
 fn wind_model_exchange_has_no_states_and_follows_the_time() {
     let me = Glue::<WindModel>::model_exchange();
     let cs = Glue::<WindModel>::new();
@@ -263,6 +263,242 @@ fn rotorcraft_jacobian_is_the_stability_state_matrix() {
                 lin.b[(i, j - 4)]
             };
             assert_eq!(*value, expected, "({i}, {j})");
+        }
+    }
+}
+
+const SECTION_STATES: [u32; 6] = [sec::X, sec::Y, sec::THETA, sec::VX, sec::VY, sec::OMEGA];
+const SECTION_INPUTS: [u32; 9] = [
+    sec::U,
+    sec::PSI,
+    sec::PHI,
+    sec::X_S,
+    sec::Y_S,
+    sec::THETA_S,
+    sec::VX_S,
+    sec::VY_S,
+    sec::OMEGA_S,
+];
+
+/// Every Real output and der(·) of the section.
+fn section_unknowns() -> Vec<u32> {
+    let info = SectionModel::info();
+    info.variables
+        .iter()
+        .filter(|v| {
+            v.derivative_of.is_some()
+                || (v.causality == icedsection::fmi2::model::Causality::Output
+                    && v.ty == icedsection::fmi2::model::VarType::Real)
+        })
+        .map(|v| v.vr)
+        .collect()
+}
+
+/// A Model Exchange section (eccentric, reference point off the centre) in continuous-time mode,
+/// with `setup` applied before initialisation, then at state `x` and a moving support.
+fn section_in_continuous_time_mode(
+    setup: impl Fn(&Glue<SectionModel>),
+    x: &[f64; 6],
+) -> Glue<SectionModel> {
+    let g = Glue::<SectionModel>::model_exchange();
+    for (r, v) in [
+        (sec::U, 14.0),
+        (sec::PSI, 0.6),
+        (sec::PHI, 1.35),
+        (sec::L_E, 0.006),
+        (sec::GAMMA0, 0.4),
+        (sec::R_DELTA, 0.02),
+        (sec::DELTA, 0.3),
+    ] {
+        assert_eq!(g.set_real(r, v), OK);
+    }
+    setup(&g);
+    assert_eq!(g.initialise(0.0), OK);
+    assert_eq!(g.new_discrete_states(), (OK, [0, 0, 0]), "no events");
+    assert_eq!(g.continuous_time_mode(), OK);
+    for (r, v) in [
+        (sec::X_S, 0.002),
+        (sec::THETA_S, -0.01),
+        (sec::VY_S, 0.05),
+        (sec::OMEGA_S, 0.2),
+    ] {
+        assert_eq!(g.set_real(r, v), OK);
+    }
+    assert_eq!(g.set_states(x), OK);
+    g
+}
+
+const SECTION_X: [f64; 6] = [0.004, -0.012, 0.15, 0.08, -0.3, 1.2];
+
+#[test]
+fn section_model_exchange_derivatives_are_the_equations_of_motion() {
+    let g = section_in_continuous_time_mode(|_| {}, &SECTION_X);
+    let (s, dx) = g.state_vector(StateVector::Derivatives, 6);
+    assert_eq!(s, OK);
+    let table = AeroTable::from_file(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("fmu/resources/iced_conductor_illustrative.csv"),
+    )
+    .unwrap();
+    let p = SectionParams {
+        eccentricity: 0.006,
+        gamma0: 0.4,
+        r_delta: 0.02,
+        delta: 0.3,
+        ..Default::default()
+    };
+    let wind = Wind {
+        speed: 14.0,
+        psi: 0.6,
+        phi: 1.35,
+    };
+    // In Model Exchange the support motion is used as set (no hold).
+    let support = Support {
+        displacement: [0.002, 0.0, -0.01],
+        velocity: [0.0, 0.05, 0.2],
+    };
+    let expected = state_derivative_with_support(&p, &table, &wind, &support, &SECTION_X).unwrap();
+    assert_eq!(dx, expected.to_vec());
+    for (i, d) in expected.iter().enumerate() {
+        assert_eq!(g.get_real(sec::DER_X + i as u32), (OK, *d));
+    }
+    let (s, nominals) = g.state_vector(StateVector::Nominals, 6);
+    assert_eq!(s, OK);
+    assert!(nominals.iter().all(|&n| n > 0.0), "{nominals:?}");
+}
+
+/// All 15 knowns (6 states, 9 inputs) against central differences of the instance, for every
+/// output and der(·): the seed formulation with a locked y, Macdonald & Larose, and a section
+/// geometry's leading edge R_δ(ψ − θ), δ(ψ − θ).
+#[test]
+fn section_directional_derivatives_equal_central_differences() {
+    let unknowns = section_unknowns();
+    assert_eq!(unknowns.len(), 6 + 6 + 3 + 4 + 3 + 2);
+    type Setup = Box<dyn Fn(&Glue<SectionModel>)>;
+    let cases: [(&str, Setup); 3] = [
+        (
+            "seed, y locked",
+            Box::new(|g| assert_eq!(g.set_boolean(sec::LOCK_Y, true), OK)),
+        ),
+        (
+            "Macdonald & Larose",
+            Box::new(|g| assert_eq!(g.set_integer(sec::LOAD_FORMULATION, 1), OK)),
+        ),
+        (
+            "crescent geometry",
+            Box::new(|g| {
+                for r in [sec::L_E, sec::GAMMA0, sec::R_DELTA, sec::DELTA] {
+                    let v = SectionModel::info().variables.iter().find(|v| v.vr == r);
+                    let Some(Start::Real(start)) = v.map(|v| v.start) else {
+                        panic!("{r} has no Real start value")
+                    };
+                    assert_eq!(g.set_real(r, start), OK);
+                }
+                assert_eq!(
+                    g.set_string(sec::GEOMETRY, "crescent_illustrative.toml"),
+                    OK
+                )
+            }),
+        ),
+    ];
+    for (name, setup) in cases {
+        let g = section_in_continuous_time_mode(setup, &SECTION_X);
+        let columns = checked_columns(
+            &g,
+            (&SECTION_STATES, &SECTION_INPUTS, &unknowns),
+            &SECTION_X,
+            1e-6,
+        );
+        assert!(
+            columns.iter().all(|(_, c)| c.iter().all(|v| v.is_finite())),
+            "{name}"
+        );
+        // A subset in reverse order with a combined seed is the same combination of columns.
+        let column = |k: u32| &columns.iter().find(|(c, _)| *c == k).unwrap().1;
+        let at = |u: u32| unknowns.iter().position(|&v| v == u).unwrap();
+        let some = [sec::DER_OMEGA, sec::FY, sec::R_Y, sec::DER_X + 4];
+        let (s, d) = g.directional(&some, &[sec::PSI, sec::THETA], &[0.5, -2.0]);
+        assert_eq!(s, OK);
+        for (u, v) in some.iter().zip(&d) {
+            let expected = 0.5 * column(sec::PSI)[at(*u)] - 2.0 * column(sec::THETA)[at(*u)];
+            assert!(
+                (v - expected).abs() <= 1e-12 * expected.abs().max(1.0),
+                "{name} {u}: {v} vs {expected}"
+            );
+        }
+    }
+}
+
+/// At the static equilibrium under the mean wind (velocities zero) ∂ẋ/∂x is the extended
+/// criterion's state matrix of the stability analysis, to round-off; free and with a locked DOF.
+#[test]
+fn section_jacobian_is_the_stability_state_matrix() {
+    let table = AeroTable::from_file(
+        &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("fmu/resources/iced_conductor_illustrative.csv"),
+    )
+    .unwrap();
+    for (locked, load_formulation) in [
+        ([false; 3], LoadFormulation::Seed),
+        ([false, false, true], LoadFormulation::MacdonaldLarose),
+    ] {
+        let p = SectionParams {
+            eccentricity: 0.006,
+            gamma0: 0.4,
+            r_delta: 0.02,
+            delta: 0.3,
+            locked,
+            load_formulation,
+            ..Default::default()
+        };
+        let op = OperatingPoint {
+            wind: Wind {
+                speed: 14.0,
+                psi: 0.6,
+                phi: 1.35,
+            },
+            theta0: 0.0,
+        };
+        let lin = LinearModel::new(&p, &table, &op, Criterion::Extended).unwrap();
+        let a = lin.state_matrix().unwrap();
+        let q = lin.position;
+        let x = [q[0], q[1], q[2], 0.0, 0.0, 0.0];
+        let g = section_in_continuous_time_mode(
+            |g| {
+                for (i, &l) in locked.iter().enumerate() {
+                    assert_eq!(g.set_boolean(sec::LOCK_X + i as u32, l), OK);
+                }
+                assert_eq!(
+                    g.set_integer(sec::LOAD_FORMULATION, load_formulation.code()),
+                    OK
+                );
+            },
+            &[0.0; 6],
+        );
+        for r in [sec::X_S, sec::THETA_S, sec::VY_S, sec::OMEGA_S] {
+            assert_eq!(g.set_real(r, 0.0), OK);
+        }
+        assert_eq!(g.set_states(&x), OK);
+        let der: Vec<u32> = (0..6).map(|i| sec::DER_X + i).collect();
+        // Rows and columns of the free DOFs' displacements, then their velocities.
+        let free: Vec<usize> = lin
+            .free
+            .iter()
+            .copied()
+            .chain(lin.free.iter().map(|i| 3 + i))
+            .collect();
+        let scale = a.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        for (j, &sj) in free.iter().enumerate() {
+            let (s, col) = g.directional(&der, &[SECTION_STATES[sj]], &[1.0]);
+            assert_eq!(s, OK);
+            for (i, &si) in free.iter().enumerate() {
+                assert!(
+                    (col[si] - a[(i, j)]).abs() <= 1e-13 * scale,
+                    "A[{i}][{j}]: FMU {} stability {}",
+                    col[si],
+                    a[(i, j)]
+                );
+            }
         }
     }
 }

@@ -49,6 +49,12 @@ pub trait Continuous: Clone + Send + 'static {
     fn states(&self) -> Vec<f64>;
     /// Their nominal magnitudes: the integrators' absolute-tolerance scale.
     fn nominals(&self) -> Vec<f64>;
+    /// The co-simulation solver's absolute tolerances: 10⁻³ · rtol · nominal unless a model keeps
+    /// an older rounding of the same scale.
+    fn absolute_tolerances(&self) -> Vec<f64> {
+        let rtol = self.rtol();
+        self.nominals().iter().map(|n| 1e-3 * rtol * n).collect()
+    }
     /// Relative tolerance in force and the internal step budget of one communication step.
     fn rtol(&self) -> f64;
     fn max_steps(&self) -> usize;
@@ -90,11 +96,9 @@ impl<M: Continuous> CoSim<M> {
         &self.model
     }
 
-    /// A solver for the model's tolerance, absolute tolerances 10⁻³ · rtol · nominal.
+    /// A solver for the model's tolerances.
     fn new_solver(model: &M) -> Dopri5<Vec<f64>> {
-        let rtol = model.rtol();
-        let atol = model.nominals().iter().map(|n| 1e-3 * rtol * n).collect();
-        Dopri5::new(rtol, atol)
+        Dopri5::new(model.rtol(), model.absolute_tolerances())
     }
 
     /// Checks a state vector from the master: the declared length, every value finite.
@@ -166,6 +170,8 @@ impl<M: Continuous> Model for CoSim<M> {
         self.model.time()
     }
 
+    /// Integrates from the model's own time (the master's `t` agrees with it to the glue's time
+    /// resolution) to `t + h`, as the models' own solvers did.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
         let t_end = t + h;
         let mut trial_solver = self.solver.clone();
@@ -175,7 +181,7 @@ impl<M: Continuous> Model for CoSim<M> {
         } else {
             let model = &self.model;
             let rhs = |tau: f64, x: &Vec<f64>| model.derivatives_at(tau, x);
-            match trial_solver.integrate(rhs, t, model.states(), t_end) {
+            match trial_solver.integrate(rhs, model.time(), model.states(), t_end) {
                 Ok((x, _stats)) => x,
                 Err(e) => {
                     return Err(StepError::Discard(format!(

@@ -296,6 +296,7 @@ pub mod units {
     pub const N_M_PER_M: UnitDef = UnitDef::new("N.m/m", 1, 1, -2, 0);
     pub const J_PER_M: UnitDef = UnitDef::new("J/m", 1, 1, -2, 0);
     pub const M_PER_S2: UnitDef = UnitDef::new("m/s2", 0, 1, -2, 0);
+    pub const RAD_PER_S2: UnitDef = UnitDef::new("rad/s2", 0, 0, -2, 1);
     pub const N: UnitDef = UnitDef::new("N", 1, 1, -2, 0);
     pub const N_M2: UnitDef = UnitDef::new("N.m2", 1, 3, -2, 0);
     pub const JOULE: UnitDef = UnitDef::new("J", 1, 2, -2, 0);

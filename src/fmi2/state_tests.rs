@@ -26,12 +26,14 @@ pub fn assert_round_trip_continues_identically<M: Model>(mut a: M, t: f64, h: f6
     }
 }
 
-/// A truncated state and a wrong version are rejected and leave `b` unchanged.
-pub fn assert_corrupt_state_is_rejected<M: Model>(a: &M, mut b: M) {
+/// A truncated state and a wrong version are rejected and leave `b` unchanged. The version is
+/// at byte `version_at` (0, or 8 for a [`super::continuous::CoSim`] model, whose state is the
+/// continuous model's behind its length).
+pub fn assert_corrupt_state_is_rejected<M: Model>(a: &M, mut b: M, version_at: usize) {
     let mut bytes = a.serialize();
     let before = b.serialize();
     assert!(b.deserialize(&bytes[..bytes.len() - 3]).is_err());
-    bytes[0] = 99;
+    bytes[version_at] = 99;
     assert!(b.deserialize(&bytes).unwrap_err().0.contains("version 99"));
     assert_eq!(b.serialize(), before);
 }

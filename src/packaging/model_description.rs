@@ -400,14 +400,16 @@ mod tests {
         assert!(pos("<LogCategories") < pos("<DefaultExperiment"));
         assert!(pos("<DefaultExperiment") < pos("<ModelVariables"));
         assert!(pos("<ModelVariables") < pos("<ModelStructure"));
-        // x (index 10) has no direct feedthrough; F_x (index 16) depends on U, psi, phi; the
-        // support reaction R_x (index 23) on the six support inputs.
+        // x (index 10) is a state; F_x (index 16) depends on U, psi, phi and (theta, vx, vy,
+        // omega); the support reaction R_x (index 23) on x_s, vx_s, x, vx.
         let unknown =
             |i: usize, deps: &str| format!(r#"<Unknown index="{i}" dependencies="{deps}"/>"#);
-        assert!(xml.contains(&unknown(10, "")), "{xml}");
-        assert!(xml.contains(&unknown(16, "1 2 3")));
-        assert!(xml.contains(&unknown(23, "4 5 6 7 8 9")));
-        assert_eq!(xml.matches("<Unknown ").count(), 2 * 18);
+        assert!(xml.contains(&unknown(10, "10")), "{xml}");
+        assert!(xml.contains(&unknown(16, "1 2 3 12 13 14 15")));
+        assert!(xml.contains(&unknown(23, "4 7 10 13")));
+        assert!(xml.contains(&unknown(28, "13")), "der(x) = vx");
+        // Outputs, derivatives, and the initial unknowns (outputs and derivatives).
+        assert_eq!(xml.matches("<Unknown ").count(), 18 + 6 + 24);
         // Unique value references per type.
         let mut seen = std::collections::HashSet::new();
         for v in INFO.variables {

@@ -59,7 +59,6 @@ const INPUTS_AND_STATES: [u32; 6] = [
     vr::OMEGA_ALPHA,
 ];
 
-const RAD_PER_S2: UnitDef = UnitDef::new("rad/s2", 0, 0, -2, 1);
 const N: UnitDef = UnitDef::new("N", 1, 1, -2, 0);
 const KG_M2: UnitDef = UnitDef::new("kg.m2", 1, 2, 0, 0);
 const PER_RAD: UnitDef = UnitDef::new("1/rad", 0, 0, 0, -1);
@@ -140,7 +139,7 @@ pub static UNITS: &[UnitDef] = &[
     KG_M2,
     PER_RAD,
     PER_S,
-    RAD_PER_S2,
+    units::RAD_PER_S2,
 ];
 
 pub static INFO: ModelInfo = ModelInfo {

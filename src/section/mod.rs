@@ -7,17 +7,19 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use crate::fmi2::bytes::{ByteReader, ByteWriter};
-use crate::fmi2::clock::{read_solver_step, write_solver_step, Clock};
+use crate::fmi2::clock::Clock;
+use crate::fmi2::continuous::{not_a_known, CoSim, Continuous};
 use crate::fmi2::data_file::DataFile;
 use crate::fmi2::hold::FirstOrderHold;
-use crate::fmi2::model::{check_finite, variable_name, Model, ModelError, ModelInfo, StepError};
+use crate::fmi2::model::{check_finite, variable_name, ModelError, ModelInfo};
+use crate::physics::dynamics::{evaluate_with_tangent, mechanical_energy_tangent};
 use crate::physics::geometry::SectionGeometry;
 use crate::physics::{
     check_wind, evaluate_with_support, mechanical_energy_with_support,
     state_derivative_with_support, support_reaction, AeroTable, LoadFormulation, SectionParams,
-    State, Support, Wind,
+    State, Support, Tangent, Wind, STATE_LEN,
 };
-use crate::solver::{check_rel_tol, Dopri5};
+use crate::solver::check_rel_tol;
 use variables::{
     vr, DEFAULT_MAX_STEPS, DEFAULT_PHI, DEFAULT_PSI, DEFAULT_REL_TOL, DEFAULT_TABLE_FILE, DEFAULT_U,
 };
@@ -33,10 +35,17 @@ struct Outputs {
     reaction: [f64; 3],
     /// R_δ, δ of the reference point in use.
     reference: [f64; 2],
+    /// ṡ = (q̇, q̈), the `der(·)` variables.
+    derivative: State,
 }
 
+/// The section FMU: the continuous-state [`Section`] with the Dormand–Prince co-simulation on it.
+pub type SectionModel = CoSim<Section>;
+
+/// The iced section as a continuous-state model (Model Exchange view): states (x, y, θ, ẋ, ẏ, θ̇),
+/// inputs the wind and the support motion.
 #[derive(Debug, Clone)]
-pub struct SectionModel {
+pub struct Section {
     resources: Option<PathBuf>,
     params: SectionParams,
     initial: State,
@@ -49,7 +58,6 @@ pub struct SectionModel {
     from_geometry: Option<(Arc<AeroTable>, SectionParams)>,
     clock: Clock,
     state: State,
-    solver: Dopri5,
     max_steps: i32,
     outputs: Outputs,
 }
@@ -214,7 +222,7 @@ pub(crate) fn set_wind_input(
     Ok(())
 }
 
-impl SectionModel {
+impl Section {
     fn var_name(vr: u32) -> &'static str {
         variable_name(variables::VARIABLES, vr)
     }
@@ -280,16 +288,6 @@ impl SectionModel {
         }
     }
 
-    /// Absolute tolerances scaled to the section: D for displacements, 1 rad for rotation.
-    fn atol(&self) -> [f64; 6] {
-        let rtol = self.clock.rtol();
-        let p = self.physical_params();
-        let w = p.omega().into_iter().fold(0.0, f64::max);
-        let d = p.diameter;
-        let a = 1e-3 * rtol;
-        [a * d, a * d, a, a * d * w, a * d * w, a * w]
-    }
-
     /// Support motion `dt` after the current time.
     fn support_after(&self, dt: f64) -> Support {
         Support {
@@ -313,6 +311,11 @@ impl SectionModel {
             energy: mechanical_energy_with_support(params, &self.state, &support),
             reaction: support_reaction(params, &self.state, &support),
             reference: [e.aero.reference.r_delta, e.aero.reference.delta],
+            derivative: std::array::from_fn(|i| match i {
+                0..=2 if params.locked[i] => 0.0,
+                0..=2 => self.state[3 + i],
+                _ => e.acceleration[i - 3],
+            }),
         };
         Ok(())
     }
@@ -371,10 +374,10 @@ impl SectionModel {
     }
 
     /// Model-state format version (bump on any layout change).
-    const STATE_VERSION: u32 = 4;
+    const STATE_VERSION: u32 = 5;
 }
 
-impl Model for SectionModel {
+impl Continuous for Section {
     fn info() -> &'static ModelInfo {
         &variables::INFO
     }
@@ -396,7 +399,6 @@ impl Model for SectionModel {
             from_geometry: None,
             clock: Clock::new(DEFAULT_REL_TOL),
             state: [0.0; 6],
-            solver: Dopri5::new(DEFAULT_REL_TOL, [0.0; 6]),
             max_steps: DEFAULT_MAX_STEPS,
             outputs: Outputs::default(),
         }
@@ -412,6 +414,7 @@ impl Model for SectionModel {
             vr::X_S..=vr::THETA_S => self.support.value[(r - vr::X_S) as usize],
             vr::VX_S..=vr::OMEGA_S => self.support.rate[(r - vr::VX_S) as usize],
             vr::X..=vr::OMEGA => self.state[(r - vr::X) as usize],
+            vr::DER_X..=vr::DER_OMEGA => o.derivative[(r - vr::DER_X) as usize],
             vr::FX | vr::FY | vr::MZ => o.load[(r - vr::FX) as usize],
             vr::ALPHA => o.alpha,
             vr::U_REL => o.u_rel,
@@ -573,7 +576,6 @@ impl Model for SectionModel {
             }
         }
         self.clock.time = self.clock.start_time;
-        self.solver = Dopri5::new(self.clock.rtol(), self.atol());
         self.clock.initialized = true;
         self.compute_outputs()?;
         events.push(self.clock.describe());
@@ -584,32 +586,91 @@ impl Model for SectionModel {
         self.clock.time
     }
 
-    fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
-        let (p, table) = match &self.from_geometry {
-            Some((t, p)) => (*p, &**t),
-            None => (
-                self.params,
-                self.table.data().map_err(|e| StepError::Error(e.0))?,
-            ),
-        };
-        let (wind, t0) = (self.wind, self.clock.time);
-        let support = self.support;
-        self.clock.do_step(
-            &mut self.solver,
-            self.max_steps as usize,
-            &mut self.state,
-            (t, h),
-            |ts, s| {
-                let hold = support.at(ts - t0);
-                let support = Support {
-                    displacement: hold,
-                    velocity: support.rate,
-                };
-                state_derivative_with_support(&p, table, &wind, &support, s)
-            },
-        )?;
-        self.support.advance(self.clock.time - t0);
-        self.compute_outputs().map_err(|e| StepError::Discard(e.0))
+    fn states(&self) -> Vec<f64> {
+        self.state.to_vec()
+    }
+
+    /// D for displacements, 1 rad for the rotation, and those per the highest natural angular
+    /// frequency for the velocities (the tolerance scale of state version 4).
+    fn nominals(&self) -> Vec<f64> {
+        let p = self.physical_params();
+        let w = p.omega().into_iter().fold(0.0, f64::max);
+        let d = p.diameter;
+        vec![d, d, 1.0, d * w, d * w, w]
+    }
+
+    /// 10⁻³ · rtol · nominal, rounded as before the Model Exchange view (bit for bit).
+    fn absolute_tolerances(&self) -> Vec<f64> {
+        let a = 1e-3 * self.clock.rtol();
+        let p = self.physical_params();
+        let w = p.omega().into_iter().fold(0.0, f64::max);
+        let d = p.diameter;
+        vec![a * d, a * d, a, a * d * w, a * d * w, a * w]
+    }
+
+    fn rtol(&self) -> f64 {
+        self.clock.rtol()
+    }
+
+    fn max_steps(&self) -> usize {
+        self.max_steps as usize
+    }
+
+    /// Over a communication step the support moves with its first-order hold, the wind is held.
+    fn derivatives_at(&self, t: f64, x: &[f64]) -> Option<Vec<f64>> {
+        let (p, table) = self.effective().ok()?;
+        let state: State = x.try_into().ok()?;
+        let support = self.support_after(t - self.clock.time);
+        state_derivative_with_support(p, table, &self.wind, &support, &state).map(|d| d.to_vec())
+    }
+
+    fn set_point(&mut self, t: f64, x: &[f64], advance_inputs: bool) {
+        if advance_inputs {
+            self.support.advance(t - self.clock.time);
+        }
+        self.clock.time = t;
+        self.state.copy_from_slice(x);
+    }
+
+    /// Knowns: the six states, the wind (U, psi, phi) and the support motion; unknowns: every
+    /// output and der(·), from the exact tangent of the equations ([`evaluate_with_tangent`]).
+    fn directional_derivative(&self, seeds: &[(u32, f64)]) -> Result<Vec<(u32, f64)>, ModelError> {
+        let mut d = Tangent::default();
+        for &(known, seed) in seeds {
+            let slot = match known {
+                vr::X..=vr::OMEGA => &mut d.state[(known - vr::X) as usize],
+                vr::U..=vr::PHI => &mut d.wind[(known - vr::U) as usize],
+                vr::X_S..=vr::THETA_S => &mut d.support.displacement[(known - vr::X_S) as usize],
+                vr::VX_S..=vr::OMEGA_S => &mut d.support.velocity[(known - vr::VX_S) as usize],
+                _ => return Err(not_a_known(&variables::INFO, known)),
+            };
+            *slot += seed;
+        }
+        let (p, table) = self.effective()?;
+        let support = self.support_after(0.0);
+        let (_, t) = evaluate_with_tangent(p, table, &self.wind, &support, &self.state, &d)?;
+        let reaction = support_reaction(p, &d.state, &d.support);
+        let d_alpha = d.wind[1] + t.beta - d.state[2];
+        let per_state =
+            |first: u32, v: State| (0..STATE_LEN).map(move |i| (first + i as u32, v[i]));
+        Ok(per_state(vr::X, d.state)
+            .chain(per_state(vr::DER_X, t.state_derivative))
+            .chain((0..3).map(|i| (vr::FX + i as u32, t.load[i])))
+            .chain([
+                (vr::ALPHA, d_alpha),
+                (vr::U_REL, t.u_rel),
+                (vr::RE, t.u_rel * p.diameter / p.kinematic_viscosity),
+                (
+                    vr::ENERGY,
+                    mechanical_energy_tangent(p, &self.state, &support, &d),
+                ),
+            ])
+            .chain((0..3).map(|i| (vr::R_X + i as u32, reaction[i])))
+            .chain([
+                (vr::R_DELTA_NOW, t.reference[0]),
+                (vr::DELTA_NOW, t.reference[1]),
+            ])
+            .collect())
     }
 
     fn serialize(&self) -> Vec<u8> {
@@ -628,7 +689,6 @@ impl Model for SectionModel {
             w.f64(v);
         }
         self.clock.write(&mut w);
-        write_solver_step(&mut w, self.solver.h_next);
         w.bytes
     }
 
@@ -652,9 +712,7 @@ impl Model for SectionModel {
         for v in m.state.iter_mut() {
             *v = r.f64("state")?;
         }
-        let clock = Clock::read(&mut r)?;
-        let h_next = read_solver_step(&mut r)?;
-        m.clock = clock;
+        m.clock = Clock::read(&mut r)?;
         r.finish()?;
         if m.clock.initialized && !m.table.is_loaded() {
             return Err("serialized state of an initialised model has no coefficient table".into());
@@ -667,8 +725,6 @@ impl Model for SectionModel {
         } else {
             m.from_geometry = None;
         }
-        m.solver = Dopri5::new(m.clock.rtol(), m.atol());
-        m.solver.h_next = h_next;
         // Before initialisation the parameters may still be ones initialisation refuses: the
         // state is restored as it was taken (its outputs are recomputed when next read).
         if m.table.is_loaded() {
@@ -686,6 +742,7 @@ impl Model for SectionModel {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::fmi2::model::Model;
     use crate::fmi2::state_tests::{
         assert_corrupt_state_is_rejected, assert_round_trip_continues_identically,
     };
@@ -714,7 +771,7 @@ mod tests {
     fn corrupt_state_is_rejected_and_model_unchanged() {
         let mut b = initialised();
         b.set_real(vr::U, 3.0).unwrap();
-        assert_corrupt_state_is_rejected(&initialised(), b);
+        assert_corrupt_state_is_rejected(&initialised(), b, 8);
     }
 
     #[test]
@@ -847,7 +904,7 @@ mod tests {
             let phi = f64::to_radians(phi_deg);
             m.set_real(vr::PHI, phi).unwrap();
             m.do_step(m.time(), 1e-3).unwrap();
-            let s = m.state;
+            let s = m.inner().state;
             let w = Wind {
                 speed: DEFAULT_U,
                 psi: DEFAULT_PSI,

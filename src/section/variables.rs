@@ -36,6 +36,9 @@ pub mod vr {
     pub const R_Y: u32 = 24;
     pub const R_THETA: u32 = 25;
     pub const R_DELTA_NOW: u32 = 150;
+    // State derivatives der(x) … der(omega) (Model Exchange)
+    pub const DER_X: u32 = 30;
+    pub const DER_OMEGA: u32 = 35;
     pub const DELTA_NOW: u32 = 151;
     // Real parameters
     pub const MASS: u32 = 100;
@@ -72,18 +75,49 @@ pub mod vr {
     pub const LOAD_FORMULATION: u32 = 144;
 }
 
-const WIND_INPUTS: &[u32] = &[vr::U, vr::PSI, vr::PHI];
-const PSI_INPUT: &[u32] = &[vr::PSI];
-const SUPPORT_INPUTS: &[u32] = &[
+/// The loads and the relative flow depend on the wind and on (θ, ẋ, ẏ, θ̇).
+const FLOW_KNOWNS: &[u32] = &[
+    vr::U,
+    vr::PSI,
+    vr::PHI,
+    vr::THETA,
+    vr::VX,
+    vr::VY,
+    vr::OMEGA,
+];
+/// The leading edge R_δ(ψ − θ), δ(ψ − θ).
+const REFERENCE_KNOWNS: &[u32] = &[vr::PSI, vr::THETA];
+const ENERGY_KNOWNS: &[u32] = &[
+    vr::X_S,
+    vr::Y_S,
+    vr::THETA_S,
+    vr::X,
+    vr::Y,
+    vr::THETA,
+    vr::VX,
+    vr::VY,
+    vr::OMEGA,
+];
+/// The accelerations: every input and state (the mass matrix couples the three DOFs).
+const ALL_KNOWNS: &[u32] = &[
+    vr::U,
+    vr::PSI,
+    vr::PHI,
     vr::X_S,
     vr::Y_S,
     vr::THETA_S,
     vr::VX_S,
     vr::VY_S,
     vr::OMEGA_S,
+    vr::X,
+    vr::Y,
+    vr::THETA,
+    vr::VX,
+    vr::VY,
+    vr::OMEGA,
 ];
 
-/// Default start values (also used by [`super::SectionModel::new`]).
+/// Default start values (also used by [`super::Section`]).
 pub const DEFAULT_U: f64 = 10.0;
 pub const DEFAULT_PSI: f64 = 0.0;
 pub const DEFAULT_PHI: f64 = std::f64::consts::FRAC_PI_2;
@@ -130,43 +164,57 @@ pub static VARIABLES: &[Variable] = &[
     V::input("vy_s", vr::VY_S, 0.0, "m/s", "Support velocity dy_s/dt"),
     V::input("omega_s", vr::OMEGA_S, 0.0, "rad/s", "Support angular velocity dtheta_s/dt"),
     // --- outputs ---
-    V::output("x", vr::X, "m", "Displacement x of the rotation centre"),
-    V::output("y", vr::Y, "m", "Displacement y of the rotation centre"),
-    V::output("theta", vr::THETA, "rad", "Rotation theta, counter-clockwise").with_display("deg"),
-    V::output("vx", vr::VX, "m/s", "Velocity dx/dt"),
-    V::output("vy", vr::VY, "m/s", "Velocity dy/dt"),
-    V::output("omega", vr::OMEGA, "rad/s", "Angular velocity dtheta/dt"),
+    V::output("x", vr::X, "m", "Displacement x of the rotation centre").with_dependencies(&[vr::X]),
+    V::output("y", vr::Y, "m", "Displacement y of the rotation centre").with_dependencies(&[vr::Y]),
+    V::output("theta", vr::THETA, "rad", "Rotation theta, counter-clockwise").with_display("deg")
+        .with_dependencies(&[vr::THETA]),
+    V::output("vx", vr::VX, "m/s", "Velocity dx/dt").with_dependencies(&[vr::VX]),
+    V::output("vy", vr::VY, "m/s", "Velocity dy/dt").with_dependencies(&[vr::VY]),
+    V::output("omega", vr::OMEGA, "rad/s", "Angular velocity dtheta/dt").with_dependencies(&[vr::OMEGA]),
     V::output("F_x", vr::FX, "N/m", "Aerodynamic force per unit length along x (seed Eq. 11)")
-        .with_dependencies(WIND_INPUTS),
+        .with_dependencies(FLOW_KNOWNS),
     V::output("F_y", vr::FY, "N/m", "Aerodynamic force per unit length along y (seed Eq. 12)")
-        .with_dependencies(WIND_INPUTS),
+        .with_dependencies(FLOW_KNOWNS),
     V::output("M_theta", vr::MZ, "N.m/m",
         "Aerodynamic moment per unit length about the rotation centre, counter-clockwise (seed Eq. 13)")
-        .with_dependencies(WIND_INPUTS),
+        .with_dependencies(FLOW_KNOWNS),
     V::output("alpha", vr::ALPHA, "rad",
         "Instantaneous angle of attack alpha = psi + beta - theta, wrapped to [-180, 180) deg")
         .with_display("deg")
-        .with_dependencies(WIND_INPUTS),
+        .with_dependencies(FLOW_KNOWNS),
     V::output("U_rel", vr::U_REL, "m/s", "Relative wind speed U_R at the reference point (seed Eq. 2)")
-        .with_dependencies(WIND_INPUTS),
-    V::output("Re", vr::RE, "1", "Reynolds number Re_R = U_R D / nu").with_dependencies(WIND_INPUTS),
+        .with_dependencies(FLOW_KNOWNS),
+    V::output("Re", vr::RE, "1", "Reynolds number Re_R = U_R D / nu").with_dependencies(FLOW_KNOWNS),
     V::output("E_mech", vr::ENERGY, "J/m",
         "Mechanical energy T + V per unit length, spring energy measured from the support (seed Eqs. 6-7)")
-        .with_dependencies(SUPPORT_INPUTS),
+        .with_dependencies(ENERGY_KNOWNS),
     V::output("R_x", vr::R_X, "N/m", "Reaction on the support along x: k_x (x - x_s) + c_x (vx - vx_s)")
-        .with_dependencies(SUPPORT_INPUTS),
+        .with_dependencies(&[vr::X_S, vr::VX_S, vr::X, vr::VX]),
     V::output("R_y", vr::R_Y, "N/m", "Reaction on the support along y: k_y (y - y_s) + c_y (vy - vy_s)")
-        .with_dependencies(SUPPORT_INPUTS),
+        .with_dependencies(&[vr::Y_S, vr::VY_S, vr::Y, vr::VY]),
     V::output("R_theta", vr::R_THETA, "N.m/m",
         "Reaction moment on the support: k_theta (theta - theta_s) + c_theta (omega - omega_s)")
-        .with_dependencies(SUPPORT_INPUTS),
+        .with_dependencies(&[vr::THETA_S, vr::OMEGA_S, vr::THETA, vr::OMEGA]),
     V::output("R_delta_now", vr::R_DELTA_NOW, "m",
         "Reference-point distance R_delta in use: the geometry's leading edge at the angle of attack psi - theta, or the constant R_delta")
-        .with_dependencies(PSI_INPUT),
+        .with_dependencies(REFERENCE_KNOWNS),
     V::output("delta_now", vr::DELTA_NOW, "rad",
         "Reference-point angle delta in use, counter-clockwise from upstream: the geometry's leading edge at psi - theta, or the constant delta")
         .with_display("deg")
-        .with_dependencies(PSI_INPUT),
+        .with_dependencies(REFERENCE_KNOWNS),
+    // --- state derivatives (Model Exchange) ---
+    V::derivative("der(x)", vr::DER_X, vr::X, "m/s", "dx/dt (0 when x is locked)")
+        .with_dependencies(&[vr::VX]),
+    V::derivative("der(y)", vr::DER_X + 1, vr::Y, "m/s", "dy/dt (0 when y is locked)")
+        .with_dependencies(&[vr::VY]),
+    V::derivative("der(theta)", vr::DER_X + 2, vr::THETA, "rad/s", "dtheta/dt (0 when theta is locked)")
+        .with_dependencies(&[vr::OMEGA]),
+    V::derivative("der(vx)", vr::DER_X + 3, vr::VX, "m/s2", "d(vx)/dt (seed Eqs. 8-10)")
+        .with_dependencies(ALL_KNOWNS),
+    V::derivative("der(vy)", vr::DER_X + 4, vr::VY, "m/s2", "d(vy)/dt (seed Eqs. 8-10)")
+        .with_dependencies(ALL_KNOWNS),
+    V::derivative("der(omega)", vr::DER_OMEGA, vr::OMEGA, "rad/s2", "d(omega)/dt (seed Eqs. 8-10)")
+        .with_dependencies(ALL_KNOWNS),
     // --- structural and aerodynamic parameters ---
     V::parameter("m", vr::MASS, 1.8, "kg/m", "Mass per unit length m_tot (> 0)"),
     V::parameter("J", vr::INERTIA, 2.0e-4, "kg.m2/m",
@@ -231,6 +279,8 @@ pub static UNITS: &[UnitDef] = &[
     units::N_PER_M,
     units::N_M_PER_M,
     units::J_PER_M,
+    units::M_PER_S2,
+    units::RAD_PER_S2,
 ];
 
 /// The section's ports: its support (to a SupportTower's top) and its wind.
@@ -264,6 +314,6 @@ pub static INFO: ModelInfo = ModelInfo {
     variables: VARIABLES,
     units: UNITS,
     default_experiment: (0.0, 60.0, 1e-6, 0.01),
-    model_exchange: false,
+    model_exchange: true,
     terminals: TERMINALS,
 };

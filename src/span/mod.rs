@@ -14,7 +14,7 @@ use crate::physics::span::{
     EndMotion, SpanParams, SpanSystem, IN_PLANE, MAX_MODES, OUT_OF_PLANE, TWIST,
 };
 use crate::physics::{check_wind, Wind};
-use crate::section::{parse_load_formulation, set_wind_input, CoefficientTable, SectionModel};
+use crate::section::{parse_load_formulation, set_wind_input, CoefficientTable, Section};
 use crate::solver::{check_rel_tol, Dopri5};
 use variables::{vr, DEFAULT_MAX_STEPS, DEFAULT_REL_TOL, DEFAULT_STATIONS};
 
@@ -195,7 +195,7 @@ impl SpanModel {
             .f64(p.torsional_stiffness)
             .f64(p.gravity)
             .f64(p.reference_rotation);
-        SectionModel::serialize_params(w, &p.section);
+        Section::serialize_params(w, &p.section);
         for i in 0..3 {
             w.f64(p.damping_ratio[i]).u32(p.modes[i] as u32);
         }
@@ -216,7 +216,7 @@ impl SpanModel {
             torsional_stiffness: r.f64("GJ")?,
             gravity: r.f64("g")?,
             reference_rotation: r.f64("theta_ref")?,
-            section: SectionModel::deserialize_params(r)?,
+            section: Section::deserialize_params(r)?,
             ..SpanParams::default()
         };
         for i in 0..3 {
@@ -623,7 +623,7 @@ mod tests {
     fn corrupt_state_is_rejected_and_model_unchanged() {
         let mut b = initialised();
         b.set_real(vr::U, 3.0).unwrap();
-        assert_corrupt_state_is_rejected(&initialised(), b);
+        assert_corrupt_state_is_rejected(&initialised(), b, 0);
     }
 
     #[test]
