@@ -8,8 +8,13 @@ use std::time::Instant;
 
 use icedsection::fmi2::continuous::Continuous;
 use icedsection::fmi2::Model;
+use icedsection::physics::{
+    state_derivative_with_support, AeroTable, SectionParams, Support, Wind,
+};
 use icedsection::rotorcraft::variables::vr as rc;
 use icedsection::rotorcraft::RotorcraftModel;
+use icedsection::section::variables::vr as sec;
+use icedsection::section::SectionModel;
 use icedsection::tower::variables::vr as tw;
 use icedsection::tower::TowerModel;
 
@@ -65,4 +70,45 @@ fn main() {
     rotorcraft.set_real(rc::THETA_START, 0.001).unwrap();
     rotorcraft.exit_initialization().unwrap();
     report("TetheredRotorcraft (4 states)", &rotorcraft, rc::THETA);
+
+    // The galloping section (nonlinear loads, 3x3 mass matrix): also against the bare physics
+    // right-hand side on arrays, without the view's vectors.
+    let res = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources");
+    let mut section = SectionModel::new(Some(res.clone()));
+    for (r, v) in [
+        (sec::U, 15.0),
+        (sec::PSI, 0.7),
+        (sec::L_E, 0.004),
+        (sec::Y0, 0.01),
+        (sec::OMEGA0, 0.3),
+    ] {
+        section.set_real(r, v).unwrap();
+    }
+    section.exit_initialization().unwrap();
+    let table = AeroTable::from_file(&res.join("iced_conductor_illustrative.csv")).unwrap();
+    let p = SectionParams {
+        eccentricity: 0.004,
+        ..Default::default()
+    };
+    let wind = Wind {
+        speed: 15.0,
+        psi: 0.7,
+        phi: std::f64::consts::FRAC_PI_2,
+    };
+    let x = [0.0, 0.01, 0.0, 0.0, 0.0, 0.3];
+    let bare = median_ns(|| {
+        black_box(state_derivative_with_support(
+            &p,
+            &table,
+            &wind,
+            &Support::AT_REST,
+            black_box(&x),
+        ));
+    });
+    println!("IcedSection bare physics right-hand side: {bare:.1} ns");
+    report(
+        "IcedSection (6 states, column of theta)",
+        &section,
+        sec::THETA,
+    );
 }
