@@ -28,7 +28,7 @@ def test_archive_is_valid_fmi3(out_dir, model):
     assert validate_fmu(path) == []
     md = read_model_description(path)
     assert md.fmiVersion == "3.0" and md.coSimulation is not None
-    with_me = model in ("SupportTower", "WindSource", "TetheredRotorcraft")
+    with_me = model != "CableSpan"
     assert (md.modelExchange is not None) == with_me
     names = set(__import__("zipfile").ZipFile(path).namelist())
     assert f"binaries/x86_64-linux/{model}.so" in names
@@ -130,7 +130,7 @@ def test_fmu_state_round_trip_and_co_simulation_step(out_dir, tmp_path):
 def test_model_exchange_of_a_co_simulation_only_model_is_refused(out_dir, tmp_path):
     from fmpy.fmi3 import FMU3Model
 
-    path = fmi3(out_dir, "IcedSection")
+    path = fmi3(out_dir, "CableSpan")
     md = read_model_description(path)
     fmu = FMU3Model(guid=md.instantiationToken, unzipDirectory=extract(path, str(tmp_path)),
                     modelIdentifier=md.coSimulation.modelIdentifier, instanceName="i")

@@ -41,8 +41,10 @@ def test_model_description_declares_capabilities_and_units(fmu_path):
     assert all(v.unit for v in md.modelVariables if v.type == "Real")
     assert by_name["psi"].displayUnit == "deg"
     deps = {u.variable.name: u.dependencies for u in md.outputs}
-    assert deps["x"] == []
-    assert sorted(v.name for v in deps["F_y"]) == ["U", "phi", "psi"]
+    # Exact dependencies on inputs and states (providesDirectionalDerivative="true").
+    assert [v.name for v in deps["x"]] == ["x"]
+    assert sorted(v.name for v in deps["F_y"]) == ["U", "omega", "phi", "psi", "theta", "vx", "vy"]
+    assert sorted(v.name for v in deps["R_x"]) == ["vx", "vx_s", "x", "x_s"]
 
 
 def test_default_experiment_settles_at_the_static_drag_deflection(fmu_path):
