@@ -167,12 +167,32 @@ fn checked_columns<M: Model>(
     columns
 }
 
+/// Every nonzero ∂unknown/∂known of `columns` is declared: the known is in the unknown's
+/// ModelStructure dependencies (design §5.5, test 3: a missing dependency is a wrong sparsity
+/// pattern a master would trust).
+fn assert_dependencies_cover<M: Model>(columns: &[(u32, Vec<f64>)], unknowns: &[u32]) {
+    let info = M::info();
+    for (known, column) in columns {
+        for (u, value) in unknowns.iter().zip(column) {
+            assert!(value.is_finite(), "∂{u}/∂{known} = {value}");
+            let v = info.variables.iter().find(|v| v.vr == *u).unwrap();
+            let k = icedsection::fmi2::model::variable_name(info.variables, *known);
+            assert!(
+                *value == 0.0 || v.depends_on.contains(known),
+                "∂{}/∂{k} = {value} but {k} is not among its dependencies",
+                v.name
+            );
+        }
+    }
+}
+
 #[test]
 fn directional_derivatives_equal_central_differences_for_any_subset_and_order() {
     let g = tower_in_continuous_time_mode();
     let x = [0.012, -0.004, 0.05, 0.02, -0.003, 0.01];
     let unknowns: Vec<u32> = STATES.iter().chain(&DERIVATIVES).copied().collect();
     let columns = checked_columns(&g, (&STATES, &INPUTS, &unknowns), &x, 1e-4);
+    assert_dependencies_cover::<TowerModel>(&columns, &unknowns);
     let column = |k: u32| &columns.iter().find(|(c, _)| *c == k).unwrap().1;
     let at = |u: u32| unknowns.iter().position(|&v| v == u).unwrap();
     // A subset of unknowns in reverse order, two knowns with a combined seed, as a master passes
@@ -253,6 +273,7 @@ fn rotorcraft_jacobian_is_the_stability_state_matrix() {
         .copied()
         .collect();
     let columns = checked_columns(&g, (&states, &inputs, &unknowns), &x, 1e-5);
+    assert_dependencies_cover::<RotorcraftModel>(&columns, &unknowns);
     // ∂ẋ/∂x and ∂ẋ/∂u are the A and B of the linear model the stability analysis uses, exactly.
     let lin = g.instance_model().inner().linear().unwrap().clone();
     for (j, (_, col)) in columns.iter().enumerate() {
@@ -409,10 +430,7 @@ fn section_directional_derivatives_equal_central_differences() {
             &SECTION_X,
             1e-6,
         );
-        assert!(
-            columns.iter().all(|(_, c)| c.iter().all(|v| v.is_finite())),
-            "{name}"
-        );
+        assert_dependencies_cover::<SectionModel>(&columns, &unknowns);
         // A subset in reverse order with a combined seed is the same combination of columns.
         let column = |k: u32| &columns.iter().find(|(c, _)| *c == k).unwrap().1;
         let at = |u: u32| unknowns.iter().position(|&v| v == u).unwrap();
