@@ -22,13 +22,84 @@ pub fn get_version() -> *const c_char {
     c"3.0".as_ptr()
 }
 
-/// The FMI 3.0 logger: no instance name, the message is plain text (no format string).
+/// The FMI 2.0 functions the shared instance core names in its messages, and the FMI 3.0
+/// function an FMI 3.0 master called for the same work (the setup of fmi2SetupExperiment is
+/// fmi3EnterInitializationMode's). Names that are prefixes of others come after them.
+const FMI3_NAME_OF: &[(&str, &str)] = &[
+    ("fmi2SetupExperiment", "fmi3EnterInitializationMode"),
+    ("fmi2EnterInitializationMode", "fmi3EnterInitializationMode"),
+    ("fmi2ExitInitializationMode", "fmi3ExitInitializationMode"),
+    ("fmi2GetRealOutputDerivatives", "fmi3GetOutputDerivatives"),
+    ("fmi2GetReal", "fmi3GetFloat64"),
+    ("fmi2SetReal", "fmi3SetFloat64"),
+    ("fmi2GetInteger", "fmi3GetInt32"),
+    ("fmi2SetInteger", "fmi3SetInt32"),
+    ("fmi2GetBoolean", "fmi3GetBoolean"),
+    ("fmi2SetBoolean", "fmi3SetBoolean"),
+    ("fmi2GetString", "fmi3GetString"),
+    ("fmi2SetString", "fmi3SetString"),
+    ("fmi2DoStep", "fmi3DoStep"),
+    ("fmi2NewDiscreteStates", "fmi3UpdateDiscreteStates"),
+    ("fmi2EnterEventMode", "fmi3EnterEventMode"),
+    ("fmi2EnterContinuousTimeMode", "fmi3EnterContinuousTimeMode"),
+    ("fmi2CompletedIntegratorStep", "fmi3CompletedIntegratorStep"),
+    ("fmi2SetTime", "fmi3SetTime"),
+    ("fmi2SetContinuousStates", "fmi3SetContinuousStates"),
+    ("fmi2GetContinuousStates", "fmi3GetContinuousStates"),
+    ("fmi2GetDerivatives", "fmi3GetContinuousStateDerivatives"),
+    (
+        "fmi2GetNominalsOfContinuousStates",
+        "fmi3GetNominalsOfContinuousStates",
+    ),
+    ("fmi2GetEventIndicators", "fmi3GetEventIndicators"),
+    (
+        "fmi2GetDirectionalDerivative",
+        "fmi3GetDirectionalDerivative",
+    ),
+    ("fmi2GetFMUstate", "fmi3GetFMUState"),
+    ("fmi2SetFMUstate", "fmi3SetFMUState"),
+    ("fmi2FreeFMUstate", "fmi3FreeFMUState"),
+    ("fmi2SerializedFMUstateSize", "fmi3SerializedFMUStateSize"),
+    ("fmi2SerializeFMUstate", "fmi3SerializeFMUState"),
+    ("fmi2DeSerializeFMUstate", "fmi3DeserializeFMUState"),
+    ("fmi2SetDebugLogging", "fmi3SetDebugLogging"),
+    ("fmi2Terminate", "fmi3Terminate"),
+    ("fmi2Reset", "fmi3Reset"),
+];
+
+/// A message of the shared instance core in FMI 3.0's function names.
+fn in_fmi3_names(msg: &str) -> String {
+    if !msg.contains("fmi2") {
+        return msg.to_owned();
+    }
+    let mut out = String::with_capacity(msg.len());
+    let mut rest = msg;
+    while let Some(i) = rest.find("fmi2") {
+        out.push_str(&rest[..i]);
+        rest = &rest[i..];
+        match FMI3_NAME_OF.iter().find(|(old, _)| rest.starts_with(old)) {
+            Some((old, new)) => {
+                out.push_str(new);
+                rest = &rest[old.len()..];
+            }
+            None => {
+                out.push_str("fmi2");
+                rest = &rest[4..];
+            }
+        }
+    }
+    out.push_str(rest);
+    out
+}
+
+/// The FMI 3.0 logger: no instance name, the message is plain text (no format string) in FMI
+/// 3.0's function names.
 fn fmi3_sink(logger: fmi3LogMessageCallback, env: fmi3InstanceEnvironment) -> Option<LogSink> {
     let logger = logger?;
     Some(Box::new(
         move |status: Status, _name: &str, category: &str, msg: &str| {
             let text = |s: &str| CString::new(s.replace('\0', " ")).expect("NUL bytes removed");
-            let (cat, msg) = (text(category), text(msg));
+            let (cat, msg) = (text(category), text(&in_fmi3_names(msg)));
             // SAFETY: NUL-terminated strings that outlive the call, the master's callback.
             unsafe { logger(env, status.raw(), cat.as_ptr(), msg.as_ptr()) };
         },
@@ -942,4 +1013,25 @@ macro_rules! fmi3_no_variables {
             unsafe { api::no_variables_of_type::<M>(c, stringify!($set), vr, n) }
         }
     )*};
+}
+
+#[cfg(test)]
+mod tests {
+    use super::in_fmi3_names;
+
+    #[test]
+    fn core_messages_name_the_fmi3_functions() {
+        assert_eq!(
+            in_fmi3_names(
+                "fmi2DoStep: step to t = 2 goes past the stopTime set in fmi2SetupExperiment"
+            ),
+            "fmi3DoStep: step to t = 2 goes past the stopTime set in fmi3EnterInitializationMode"
+        );
+        assert_eq!(
+            in_fmi3_names("fmi2GetRealOutputDerivatives and fmi2GetReal: x"),
+            "fmi3GetOutputDerivatives and fmi3GetFloat64: x"
+        );
+        assert_eq!(in_fmi3_names("fmi2Foo, fmi2"), "fmi2Foo, fmi2");
+        assert_eq!(in_fmi3_names("no names"), "no names");
+    }
 }

@@ -161,3 +161,26 @@ def test_terminals_and_icons_validate_and_name_the_ports(out_dir, model, termina
     names = {v.name for v in read_model_description(path).modelVariables}
     for member in doc.iter("TerminalMemberVariable"):
         assert member.get("variableName") in names
+
+
+def test_error_messages_name_the_fmi3_functions(out_dir, tmp_path):
+    """The instance core is shared with FMI 2.0; its messages reach an FMI 3.0 master in FMI 3.0's
+    function names."""
+    from fmpy.fmi3 import FMU3Slave
+
+    path = fmi3(out_dir, "IcedSection")
+    md = read_model_description(path)
+    fmu = FMU3Slave(guid=md.instantiationToken, unzipDirectory=extract(path, str(tmp_path)),
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="i")
+    messages = []
+    fmu.instantiate(loggingOn=True,
+                    logMessage=lambda env, status, category, message: messages.append(
+                        message.decode()))
+    fmu.enterInitializationMode(startTime=0.0, stopTime=1.0)
+    fmu.exitInitializationMode()
+    with pytest.raises(Exception):
+        fmu.doStep(0.0, 2.0)
+    text = "\n".join(messages)
+    assert "fmi3DoStep: step to t = 2 goes past the stopTime" in text, text
+    assert "fmi2" not in text, text
+    fmu.freeInstance()
