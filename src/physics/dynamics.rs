@@ -175,12 +175,19 @@ pub fn state_derivative_with_support(
     state: &State,
 ) -> Option<State> {
     let e = evaluate_with_support(p, table, wind, support, state)?;
-    let mut ds = [0.0; STATE_LEN];
-    for i in 0..3 {
-        ds[i] = if p.locked[i] { 0.0 } else { state[3 + i] };
-        ds[3 + i] = e.acceleration[i];
+    Some(e.state_derivative(p, state))
+}
+
+impl Evaluation {
+    /// ṡ = (q̇, q̈) at `state`, the evaluated state; velocities of locked DOFs are zero.
+    pub fn state_derivative(&self, p: &SectionParams, state: &State) -> State {
+        let mut ds = [0.0; STATE_LEN];
+        for i in 0..3 {
+            ds[i] = if p.locked[i] { 0.0 } else { state[3 + i] };
+            ds[3 + i] = self.acceleration[i];
+        }
+        ds
     }
-    Some(ds)
 }
 
 /// Mechanical energy T + V (Eqs. 6–7), conserved when U = 0 and ζ = 0.

@@ -311,11 +311,7 @@ impl Section {
             energy: mechanical_energy_with_support(params, &self.state, &support),
             reaction: support_reaction(params, &self.state, &support),
             reference: [e.aero.reference.r_delta, e.aero.reference.delta],
-            derivative: std::array::from_fn(|i| match i {
-                0..=2 if params.locked[i] => 0.0,
-                0..=2 => self.state[3 + i],
-                _ => e.acceleration[i - 3],
-            }),
+            derivative: e.state_derivative(params, &self.state),
         };
         Ok(())
     }
