@@ -1,0 +1,268 @@
+"""Model Exchange of the galloping case and of the tower-cable system (issue 9).
+
+* The ME master (tests/python/me_master.py: the FMUs as FMI 2.0 ME, stacked states in scipy's
+  DOP853, connections resolved in output-dependency order at every right-hand-side evaluation)
+  checked on its own: the tower alone against fmpy's CVode and the closed-form free decay, a
+  wind -> tower wiring against an independent ODE, the wind against its co-simulation.
+* The tower-cable system (examples/tower_cable): the Jacobi co-simulation of examples/cosim.py
+  (section holds the support motion to first order, tower and wind inputs held constant over a
+  step: a first-order coupling) converges to the ME-coupled solution at first order in the
+  communication step h.
+* The galloping case (the section alone, U = 15 m/s, psi = 42 deg, y0 = 1 cm as in
+  scripts/simulate_default.py): fmpy's CVode and Euler on the section's ME, and the FMI 3.0
+  archive as ME and CS, against the FMI 2.0 co-simulation.
+
+Run with `pytest -s` to see the measured differences.
+"""
+import math
+import pathlib
+import sys
+
+import numpy as np
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
+from scipy.integrate import solve_ivp
+
+from me_master import AlgebraicLoop, System, evaluation_order
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "examples"))
+import cosim  # noqa: E402
+
+GALLOPING = {"U": 15.0, "psi": math.radians(42.0), "y0": 0.01}
+SECTION_STATES = ["x", "y", "theta", "vx", "vy", "omega"]
+
+
+@pytest.fixture(scope="module")
+def out_dir(fmu_path):
+    return pathlib.Path(fmu_path).parent
+
+
+@pytest.fixture(scope="module")
+def tower_fmu(out_dir):
+    return str(out_dir / "SupportTower.fmu")
+
+
+def starts(path):
+    return {v.name: float(v.start) for v in read_model_description(path).modelVariables
+            if v.causality == "parameter" and v.type == "Real"}
+
+
+def relative_difference(a, b):
+    """max |a - b| relative to the range of a."""
+    return float(np.max(np.abs(a - b)) / np.ptp(a))
+
+
+# --- the master itself ---------------------------------------------------------------------
+
+
+def test_evaluation_order_follows_the_output_dependencies():
+    # The tower-cable pattern: the section's reaction depends on the support motion it receives,
+    # the tower's motion only on its states: the tower's outputs come first.
+    connections = [("tower", "x", "section", "x_s"), ("section", "R_x", "tower", "R_x"),
+                   ("wind", "U", "section", "U"), ("section", "x", "log", "u")]
+    depends = {("tower", "x"): set(), ("section", "R_x"): {"x_s", "U"},
+               ("wind", "U"): set(), ("section", "x"): set()}
+    order = evaluation_order(connections, depends)
+    assert sorted(order) == sorted(depends)
+    assert order.index(("tower", "x")) < order.index(("section", "R_x"))
+    assert order.index(("wind", "U")) < order.index(("section", "R_x"))
+
+
+def test_an_algebraic_loop_is_an_error_naming_the_variables():
+    connections = [("a", "y", "b", "u"), ("b", "y", "a", "u"), ("b", "z", "c", "u")]
+    depends = {("a", "y"): {"u"}, ("b", "y"): {"u"}, ("b", "z"): set()}
+    with pytest.raises(AlgebraicLoop, match=r"a\.y -> b\.y -> a\.y|b\.y -> a\.y -> b\.y"):
+        evaluation_order(connections, depends)
+    # Without the feedthrough of b there is no loop.
+    depends[("b", "y")] = set()
+    assert evaluation_order(connections, depends)[0] == ("b", "y")
+
+
+def test_tower_alone_through_the_master_equals_fmpy_cvode(tower_fmu):
+    start = {"x0": 0.01, "vz0": 0.02, "F_y": 300.0}
+    grid = np.arange(0.0, 5.0 + 1e-9, 0.01)
+    out = ["x", "y", "z"]
+    master = System({"tower": (tower_fmu, start)}, []).simulate(
+        5.0, grid, [f"tower.{n}" for n in out], rtol=1e-10)
+    cvode = simulate_fmu(tower_fmu, fmi_type="ModelExchange", solver="CVode",
+                         relative_tolerance=1e-10, stop_time=5.0, output_interval=0.01,
+                         start_values=start, output=out)
+    assert np.allclose(cvode["time"], grid, atol=1e-12)
+    for name in out:
+        d = relative_difference(cvode[name], master[f"tower.{name}"])
+        print(f"tower alone, master DOP853 vs fmpy CVode (rtol 1e-10): {name} {d:.1e} of range")
+        assert d < 1e-7, name
+
+
+def test_tower_free_decay_equals_the_closed_form(tower_fmu):
+    """x(t) = x0 e^(-zeta w t) (cos wd t + zeta w / wd sin wd t), wd = w sqrt(1 - zeta^2)."""
+    p = starts(tower_fmu)
+    x0 = 0.01
+    grid = np.linspace(0.0, 3.0, 301)
+    run = System({"tower": (tower_fmu, {"x0": x0})}, []).simulate(3.0, grid, ["tower.x"],
+                                                                    rtol=1e-11)
+    w, zeta = 2 * math.pi * p["f_x"], p["zeta_x"]
+    wd = w * math.sqrt(1 - zeta**2)
+    exact = x0 * np.exp(-zeta * w * grid) * (np.cos(wd * grid) + zeta * w / wd * np.sin(wd * grid))
+    d = relative_difference(exact, run["tower.x"])
+    print(f"tower free decay vs closed form: {d:.1e} of range")
+    assert d < 1e-8
+
+
+def test_wind_ramp_drives_the_tower_like_an_independent_ode(tower_fmu, wind_fmu):
+    """wind.U -> tower.R_y (a test wiring: the force is span_length * U): the master's coupled
+    run against M y'' + 2 zeta w M y' + M w^2 y = span_length U(t), U the ramp, solved here."""
+    p = starts(tower_fmu)
+    ramp = {"mode": "ramp", "U_start": 0.0, "U_end": 20.0, "t_ramp_start": 0.5,
+            "t_ramp_end": 1.5}
+    grid = np.linspace(0.0, 4.0, 401)
+    run = System({"wind": (wind_fmu, ramp), "tower": (tower_fmu, {})},
+                 [("wind", "U", "tower", "R_y")]).simulate(4.0, grid,
+                                                           ["tower.y", "tower.R_y", "wind.U"])
+    u = lambda t: 20.0 * min(max((t - 0.5) / 1.0, 0.0), 1.0)  # noqa: E731
+    assert np.array_equal(run["tower.R_y"], run["wind.U"])
+    assert np.allclose(run["wind.U"], [u(t) for t in grid], rtol=0, atol=1e-12)
+    w, zeta, m, span = 2 * math.pi * p["f_y"], p["zeta_y"], p["M"], p["span_length"]
+
+    def f(t, s):
+        return [s[1], -w * w * s[0] - 2 * zeta * w * s[1] + span * u(t) / m]
+
+    y, state = np.empty_like(grid), [0.0, 0.0]
+    for a, b in [(0.0, 0.5), (0.5, 1.5), (1.5, 4.0)]:  # the ramp's kinks at segment ends
+        sol = solve_ivp(f, (a, b), state, method="DOP853", rtol=1e-12, atol=1e-15,
+                        dense_output=True)
+        inside = (grid >= a) & (grid <= b)
+        y[inside] = sol.sol(grid[inside])[0]
+        state = sol.y[:, -1]
+    d = relative_difference(y, run["tower.y"])
+    print(f"wind ramp -> tower: master vs independent ODE {d:.1e} of range "
+          f"(static {span * 20.0 / (m * w * w) * 1e3:.2f} mm)")
+    assert np.max(y) > 0.5 * span * 20.0 / (m * w * w)  # it did move
+    assert d < 1e-7
+
+
+def test_wind_outputs_through_the_master_equal_its_co_simulation(wind_fmu):
+    ex = cosim.Example(ROOT / "examples" / "tower_cable")
+    params = {name: value for name, _, value in ex.parameters("wind")}
+    grid = np.arange(0.0, 5.0 + 1e-9, 0.05)
+    me = System({"wind": (wind_fmu, params)}, []).simulate(5.0, grid, ["wind.U", "wind.psi"])
+    cs = simulate_fmu(wind_fmu, stop_time=5.0, output_interval=0.05, start_values=params,
+                      output=["U", "psi"])
+    for name in ["U", "psi"]:
+        assert np.max(np.abs(me[f"wind.{name}"] - cs[name])) < 1e-12, name
+    assert np.ptp(me["wind.U"]) > 1.0  # turbulence
+
+
+# --- tower-cable: co-simulation converges to the ME-coupled solution ---------------------------
+
+TOWER_CABLE_STOP = 5.0
+SIGNALS = ["section.x", "section.y", "section.theta", "section.R_y", "tower.x", "tower.y"]
+
+
+@pytest.fixture(scope="module")
+def tower_cable():
+    return cosim.Example(ROOT / "examples" / "tower_cable")
+
+
+@pytest.fixture(scope="module")
+def tower_cable_me(tower_cable, out_dir):
+    grid = np.arange(1, int(round(TOWER_CABLE_STOP / 0.01)) + 1) * 0.01
+    system = System.from_example(tower_cable, out_dir)
+    run = system.simulate(TOWER_CABLE_STOP, grid, SIGNALS, rtol=1e-10)
+    print(f"tower-cable ME: {system.evaluations} right-hand-side evaluations")
+    return run
+
+
+def test_tower_cable_co_simulation_converges_to_model_exchange_at_first_order(
+        tower_cable, tower_cable_me, out_dir):
+    """Jacobi co-simulation at h = 10, 5, 2.5, 1.25, 0.625 ms (examples/cosim.py's reference
+    master, libcosim-like initialisation), compared on the 10 ms grid with the ME-coupled run
+    (DOP853, rtol 1e-10): the error halves with h (first-order coupling)."""
+    steps = [0.01 / 2**k for k in range(5)]
+    errors = {name: [] for name in SIGNALS}
+    for h in steps:
+        tower_cable.step = h
+        m = int(round(0.01 / h))
+        run = tower_cable.run_reference(out_dir, stop=TOWER_CABLE_STOP)
+        assert np.allclose(run["time"][m - 1::m], tower_cable_me["time"], atol=1e-9)
+        for name in SIGNALS:
+            errors[name].append(relative_difference(tower_cable_me[name],
+                                                    run[name][m - 1::m]))
+    tower_cable.step = tower_cable.config["step"]
+    for name, e in errors.items():
+        orders = [math.log2(e[i] / e[i + 1]) for i in range(len(e) - 1)]
+        print(f"tower-cable {name:14s} max|CS - ME| / range at h = 10 ... 0.625 ms: "
+              + ", ".join(f"{x:.1e}" for x in e) + "; order " + ", ".join(f"{p:.2f}"
+                                                                        for p in orders))
+        assert 0.8 < orders[-1] < 1.25 and 0.8 < orders[-2] < 1.25, (name, orders)
+        assert e[-1] < 5e-3, (name, e)
+
+
+# --- the galloping case: the section alone ----------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def section_fmi3(out_dir):
+    return str(out_dir / "IcedSection-fmi3.fmu")
+
+
+def test_section_archives_are_valid_and_carry_model_exchange(fmu_path, section_fmi3):
+    for path in (fmu_path, section_fmi3):
+        assert validate_fmu(path) == [], path
+        md = read_model_description(path)
+        assert md.modelExchange is not None and md.coSimulation is not None, path
+        assert md.modelExchange.modelIdentifier == md.coSimulation.modelIdentifier == "IcedSection"
+        names = {v.name for v in md.modelVariables}
+        assert {f"der({s})" for s in SECTION_STATES} <= names, path
+    md = read_model_description(fmu_path)
+    assert md.numberOfContinuousStates == 6
+    assert [d.variable.derivative.name for d in md.derivatives] == SECTION_STATES
+
+
+def galloping(path, stop=10.0, **kw):
+    return simulate_fmu(path, stop_time=stop, output_interval=0.01, start_values=GALLOPING,
+                        output=["x", "y", "theta"], **kw)
+
+
+@pytest.fixture(scope="module")
+def galloping_cs(fmu_path):
+    """FMI 2.0 co-simulation, the FMU's Dormand-Prince at rtol 1e-10 (fmpy passes the tolerance
+    to fmi2SetupExperiment, which overrides the rel_tol parameter)."""
+    return galloping(fmu_path, relative_tolerance=1e-10)
+
+
+def test_galloping_cvode_equals_co_simulation(fmu_path, galloping_cs):
+    me = galloping(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-10)
+    assert np.max(np.abs(galloping_cs["y"])) > 0.02  # it gallops
+    for name in ["x", "y", "theta"]:
+        d = relative_difference(galloping_cs[name], me[name])
+        print(f"galloping {name}: CVode (rtol 1e-10) vs FMI 2.0 CS (rtol 1e-10): {d:.1e} of range")
+        assert d < 1e-6, name
+
+
+def test_galloping_euler_converges_at_first_order(fmu_path):
+    """fmpy's forward Euler at h = 1e-3 and 1e-4 s (1 s) against the co-simulation: the error
+    ratio is about 10."""
+    errors = []
+    for h in (1e-3, 1e-4):
+        kw = dict(stop_time=1.0, output_interval=h, start_values=GALLOPING, output=["y"])
+        cs = simulate_fmu(fmu_path, relative_tolerance=1e-10, **kw)
+        me = simulate_fmu(fmu_path, fmi_type="ModelExchange", solver="Euler", step_size=h, **kw)
+        errors.append(np.max(np.abs(me["y"] - cs["y"])))
+    print(f"galloping Euler errors in y at h = 1e-3, 1e-4 s: {errors[0]:.2e}, {errors[1]:.2e} m "
+          f"(ratio {errors[0] / errors[1]:.2f})")
+    assert 8.0 < errors[0] / errors[1] < 12.0, errors
+
+
+def test_galloping_fmi3_model_exchange_and_co_simulation_equal_fmi2(section_fmi3, galloping_cs):
+    me = galloping(section_fmi3, fmi_type="ModelExchange", solver="CVode",
+                   relative_tolerance=1e-10)
+    cs = galloping(section_fmi3, fmi_type="CoSimulation", relative_tolerance=1e-10)
+    for name in ["x", "y", "theta"]:
+        d_me = relative_difference(galloping_cs[name], me[name])
+        d_cs = relative_difference(galloping_cs[name], cs[name])
+        print(f"galloping {name}: FMI 3.0 ME (CVode 1e-10) {d_me:.1e}, FMI 3.0 CS {d_cs:.1e} "
+              "of range from FMI 2.0 CS")
+        assert d_me < 1e-6 and d_cs < 1e-12, name
