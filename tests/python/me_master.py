@@ -11,12 +11,12 @@ scipy integrator (`scipy.integrate.DOP853` or `LSODA`, the step-by-step solvers 
 The dependency order is topological over the connected outputs: an output is read only once every
 input it depends on (its `ModelStructure/Outputs` dependencies; no attribute = all inputs) has been
 set. A cycle is an algebraic loop, which this master does not solve: it is an error naming the
-variables. After each accepted integrator step every component gets fmi2CompletedIntegratorStep;
-an event it requests, or a time event announced by fmi2NewDiscreteStates, ends the integration
-segment there (event mode, event iteration, continuous-time mode, a fresh integrator).
+variables. After each accepted integrator step every component gets fmi2CompletedIntegratorStep.
+None of the project's FMUs has events (no event indicators, no time events): an FMU that asks
+for one stops the run with an error rather than being integrated across it.
 
 Call sequence per component: fmi2Instantiate, fmi2SetupExperiment, parameters (fmi2SetXXX),
-fmi2EnterInitializationMode, connected outputs propagated to inputs (same order), 
+fmi2EnterInitializationMode, connected outputs propagated to inputs (same order),
 fmi2ExitInitializationMode, fmi2NewDiscreteStates until no new ones are needed,
 fmi2EnterContinuousTimeMode; at the end fmi2Terminate and fmi2FreeInstance.
 
@@ -78,6 +78,9 @@ class Component:
         self.md = md = read_model_description(fmu_path)
         if md.modelExchange is None:
             raise ValueError(f"{name}: {fmu_path} has no <ModelExchange> interface")
+        if md.numberOfEventIndicators:
+            raise NotImplementedError(f"{name}: {md.numberOfEventIndicators} event indicators: "
+                                      "this master handles no state events")
         self.variables = {v.name: v for v in md.modelVariables}
         self.nx = md.numberOfContinuousStates
         self.fmu = FMU2Model(guid=md.guid, unzipDirectory=extract(fmu_path, unzip_dir),
@@ -200,19 +203,19 @@ class System:
                               or [np.zeros(0)])
 
     def _event_iteration(self):
-        """fmi2NewDiscreteStates until no component needs another; the earliest announced time
-        event (or None)."""
-        next_events = []
+        """fmi2NewDiscreteStates until no component needs another. None of the project's FMUs has
+        events; one that announces a time event stops the run (this master does not handle
+        events)."""
         for comp in self.components.values():
             while True:
-                needed, terminate, _, _, defined, t_next = comp.fmu.newDiscreteStates()
+                needed, terminate, _, _, time_event, t_next = comp.fmu.newDiscreteStates()
                 if terminate:
                     raise RuntimeError(f"{comp.name} requested termination")
+                if time_event:
+                    raise NotImplementedError(f"{comp.name} announces a time event at "
+                                              f"t = {t_next}: this master handles no events")
                 if not needed:
                     break
-            if defined:
-                next_events.append(t_next)
-        return min(next_events) if next_events else None
 
     def initialize(self, start=0.0, stop=None):
         for comp in self.components.values():
@@ -224,62 +227,48 @@ class System:
         self.resolve_connections()
         for comp in self.components.values():
             comp.fmu.exitInitializationMode()
-        next_event = self._event_iteration()
+        self._event_iteration()
         for comp in self.components.values():
             comp.fmu.enterContinuousTimeMode()
-        return next_event
 
     def simulate(self, stop, grid, record, rtol=1e-10, method="DOP853", start=0.0):
         """Integrates from `start` to `stop` and returns {"time": grid, "comp.var": values} for the
-        requested variables `record` (["comp.var"]) on the output grid (start <= grid <= stop,
-        increasing). Frees the instances."""
+        requested variables `record` (["comp.var"]) on the output grid (increasing, within
+        [start, stop]). Frees the instances."""
         grid = np.asarray(grid, dtype=float)
         signals = [tuple(s.split(".", 1)) for s in record]
+        solver_class = {"DOP853": integrate.DOP853, "LSODA": integrate.LSODA}[method]
         rows = []
-        solver_class = {"DOP853": integrate.DOP853, "LSODA": integrate.LSODA,
-                        "Radau": integrate.Radau}[method]
+
+        def sample(t, x):
+            self.set_point(t, x)
+            rows.append([self.components[c].get(v) for c, v in signals])
+
         try:
-            next_event = self.initialize(start, stop)
-            atol = rtol * self.nominals()
-            t, x = start, self.states()
-            k = 0
-            while k < len(grid) and grid[k] <= t:  # grid points at the start
-                self.set_point(t, x)
-                rows.append([self.components[c].get(v) for c, v in signals])
-                k += 1
-            while t < stop:
-                t_end = stop if next_event is None else min(stop, next_event)
-                solver = solver_class(self.rhs, t, x, t_end, rtol=rtol, atol=atol)
-                event = False
-                while solver.status == "running" and not event:
-                    message = solver.step()
-                    if solver.status == "failed":
-                        raise RuntimeError(f"{method} failed at t = {solver.t}: {message}")
-                    dense = solver.dense_output()
-                    while k < len(grid) and grid[k] <= solver.t:
-                        self.set_point(grid[k], dense(grid[k]))
-                        rows.append([self.components[c].get(v) for c, v in signals])
-                        k += 1
-                    self.set_point(solver.t, solver.y)
-                    for comp in self.components.values():
-                        enter, terminate = comp.fmu.completedIntegratorStep()
-                        if terminate:
-                            raise RuntimeError(f"{comp.name} requested termination")
-                        event = event or enter
-                t, x = solver.t, solver.y.copy()
-                if event or (next_event is not None and t >= next_event):
-                    for comp in self.components.values():
-                        comp.fmu.enterEventMode()
-                    self.resolve_connections()
-                    next_event = self._event_iteration()
-                    for comp in self.components.values():
-                        comp.fmu.enterContinuousTimeMode()
-                    x = self.states()
+            self.initialize(start, stop)
+            solver = solver_class(self.rhs, start, self.states(), stop, rtol=rtol,
+                                  atol=rtol * self.nominals())
+            for t in grid[grid <= start]:
+                sample(t, solver.y)
+            while solver.status == "running":
+                message = solver.step()
+                if solver.status == "failed":
+                    raise RuntimeError(f"{method} failed at t = {solver.t}: {message}")
+                dense = solver.dense_output()
+                for t in grid[(grid > solver.t_old) & (grid <= solver.t)]:
+                    sample(t, dense(t))
+                self.set_point(solver.t, solver.y)  # the accepted step's end point
+                for comp in self.components.values():
+                    enter_event_mode, terminate = comp.fmu.completedIntegratorStep()
+                    if terminate or enter_event_mode:
+                        raise NotImplementedError(
+                            f"{comp.name} requests {'termination' if terminate else 'an event'}"
+                            f" at t = {solver.t}: this master handles no events")
             for comp in self.components.values():
                 comp.fmu.terminate()
         finally:
             self.free()
-        out = {"time": grid[:len(rows)]}
+        out = {"time": grid}
         for j, name in enumerate(record):
             out[name] = np.array([r[j] for r in rows])
         return out
