@@ -80,19 +80,20 @@ def test_an_algebraic_loop_is_an_error_naming_the_variables():
     assert evaluation_order(connections, depends)[0] == ("b", "y")
 
 
-def test_tower_alone_through_the_master_equals_fmpy_cvode(tower_fmu):
+@pytest.mark.parametrize("method", ["DOP853", "LSODA"])
+def test_tower_alone_through_the_master_equals_fmpy_cvode(tower_fmu, method):
     start = {"x0": 0.01, "vz0": 0.02, "F_y": 300.0}
     grid = np.arange(0.0, 5.0 + 1e-9, 0.01)
     out = ["x", "y", "z"]
     master = System({"tower": (tower_fmu, start)}, []).simulate(
-        5.0, grid, [f"tower.{n}" for n in out], rtol=1e-10)
+        5.0, grid, [f"tower.{n}" for n in out], rtol=1e-10, method=method)
     cvode = simulate_fmu(tower_fmu, fmi_type="ModelExchange", solver="CVode",
                          relative_tolerance=1e-10, stop_time=5.0, output_interval=0.01,
                          start_values=start, output=out)
     assert np.allclose(cvode["time"], grid, atol=1e-12)
     for name in out:
         d = relative_difference(cvode[name], master[f"tower.{name}"])
-        print(f"tower alone, master DOP853 vs fmpy CVode (rtol 1e-10): {name} {d:.1e} of range")
+        print(f"tower alone, master {method} vs fmpy CVode (rtol 1e-10): {name} {d:.1e} of range")
         assert d < 1e-7, name
 
 
@@ -163,7 +164,7 @@ SIGNALS = ["section.x", "section.y", "section.theta", "section.R_y", "tower.x", 
 
 @pytest.fixture(scope="module")
 def tower_cable():
-    return cosim.Example(ROOT / "examples" / "tower_cable")
+    return cosim.Example(ROOT / "examples" / "tower_cable")  # its CS step is varied below
 
 
 @pytest.fixture(scope="module")
@@ -180,17 +181,14 @@ def test_tower_cable_co_simulation_converges_to_model_exchange_at_first_order(
     """Jacobi co-simulation at h = 10, 5, 2.5, 1.25, 0.625 ms (examples/cosim.py's reference
     master, libcosim-like initialisation), compared on the 10 ms grid with the ME-coupled run
     (DOP853, rtol 1e-10): the error halves with h (first-order coupling)."""
-    steps = [0.01 / 2**k for k in range(5)]
     errors = {name: [] for name in SIGNALS}
-    for h in steps:
-        tower_cable.step = h
-        m = int(round(0.01 / h))
+    for m in [1, 2, 4, 8, 16]:
+        tower_cable.step = 0.01 / m
         run = tower_cable.run_reference(out_dir, stop=TOWER_CABLE_STOP)
         assert np.allclose(run["time"][m - 1::m], tower_cable_me["time"], atol=1e-9)
         for name in SIGNALS:
             errors[name].append(relative_difference(tower_cable_me[name],
                                                     run[name][m - 1::m]))
-    tower_cable.step = tower_cable.config["step"]
     for name, e in errors.items():
         orders = [math.log2(e[i] / e[i + 1]) for i in range(len(e) - 1)]
         print(f"tower-cable {name:14s} max|CS - ME| / range at h = 10 ... 0.625 ms: "
