@@ -158,44 +158,48 @@ def test_wind_outputs_through_the_master_equal_its_co_simulation(wind_fmu):
 
 # --- tower-cable: co-simulation converges to the ME-coupled solution ---------------------------
 
-TOWER_CABLE_STOP = 5.0
-SIGNALS = ["section.x", "section.y", "section.theta", "section.R_y", "tower.x", "tower.y"]
+# {example: (simulated time [s], compared signals, error bound at the smallest step)}
+SYSTEMS = {
+    "tower_cable": (5.0, ["section.x", "section.y", "section.theta", "section.R_y", "tower.x",
+                          "tower.y"], 5e-3),
+}
 
 
-@pytest.fixture(scope="module")
-def tower_cable():
-    return cosim.Example(ROOT / "examples" / "tower_cable")  # its CS step is varied below
+@pytest.fixture(scope="module", params=sorted(SYSTEMS))
+def system(request, out_dir):
+    """The example and its ME-coupled run (DOP853, rtol 1e-10) on the example's 10 ms grid."""
+    ex = cosim.Example(ROOT / "examples" / request.param)  # its CS step is varied below
+    stop, signals, _ = SYSTEMS[ex.name]
+    grid = np.arange(1, int(round(stop / ex.step)) + 1) * ex.step
+    me = System.from_example(ex, out_dir)
+    run = me.simulate(stop, grid, signals, rtol=1e-10)
+    print(f"{ex.name} ME: {me.evaluations} right-hand-side evaluations")
+    return ex, run
 
 
-@pytest.fixture(scope="module")
-def tower_cable_me(tower_cable, out_dir):
-    grid = np.arange(1, int(round(TOWER_CABLE_STOP / 0.01)) + 1) * 0.01
-    system = System.from_example(tower_cable, out_dir)
-    run = system.simulate(TOWER_CABLE_STOP, grid, SIGNALS, rtol=1e-10)
-    print(f"tower-cable ME: {system.evaluations} right-hand-side evaluations")
-    return run
-
-
-def test_tower_cable_co_simulation_converges_to_model_exchange_at_first_order(
-        tower_cable, tower_cable_me, out_dir):
-    """Jacobi co-simulation at h = 10, 5, 2.5, 1.25, 0.625 ms (examples/cosim.py's reference
-    master, libcosim-like initialisation), compared on the 10 ms grid with the ME-coupled run
-    (DOP853, rtol 1e-10): the error halves with h (first-order coupling)."""
-    errors = {name: [] for name in SIGNALS}
-    for m in [1, 2, 4, 8, 16]:
-        tower_cable.step = 0.01 / m
-        run = tower_cable.run_reference(out_dir, stop=TOWER_CABLE_STOP)
-        assert np.allclose(run["time"][m - 1::m], tower_cable_me["time"], atol=1e-9)
-        for name in SIGNALS:
-            errors[name].append(relative_difference(tower_cable_me[name],
-                                                    run[name][m - 1::m]))
+def test_co_simulation_converges_to_model_exchange_at_first_order(system, out_dir):
+    """Jacobi co-simulation at h = step, step/2 ... step/16 (examples/cosim.py's reference
+    master, libcosim-like initialisation), compared on the example's grid with the ME-coupled
+    run: the error halves with h (the coupling is first order: inputs held constant over a step,
+    the support motion extrapolated to first order)."""
+    ex, me = system
+    stop, signals, bound = SYSTEMS[ex.name]
+    step = ex.config["step"]
+    divisors = [1, 2, 4, 8, 16]
+    errors = {name: [] for name in signals}
+    for m in divisors:
+        ex.step = step / m
+        run = ex.run_reference(out_dir, stop=stop)
+        assert np.allclose(run["time"][m - 1::m], me["time"], atol=1e-9)
+        for name in signals:
+            errors[name].append(relative_difference(me[name], run[name][m - 1::m]))
     for name, e in errors.items():
         orders = [math.log2(e[i] / e[i + 1]) for i in range(len(e) - 1)]
-        print(f"tower-cable {name:14s} max|CS - ME| / range at h = 10 ... 0.625 ms: "
-              + ", ".join(f"{x:.1e}" for x in e) + "; order " + ", ".join(f"{p:.2f}"
-                                                                        for p in orders))
+        print(f"{ex.name} {name:14s} max|CS - ME| / range at h = {step * 1e3:g} ms / "
+              + ", ".join(map(str, divisors)) + ": " + ", ".join(f"{x:.1e}" for x in e)
+              + "; order " + ", ".join(f"{p:.2f}" for p in orders))
         assert 0.8 < orders[-1] < 1.25 and 0.8 < orders[-2] < 1.25, (name, orders)
-        assert e[-1] < 5e-3, (name, e)
+        assert e[-1] < bound, (name, e)
 
 
 # --- the galloping case: the section alone ----------------------------------------------------
