@@ -3,6 +3,7 @@
 //! [`rotorcraft`]) and the standard atmosphere ([`atmosphere`]). Free of FMI types: the FMUs, the
 //! stability analyses and the tests all call these functions.
 
+pub mod aero_derivatives;
 pub mod aero_table;
 pub mod aerodynamics;
 pub mod atmosphere;
@@ -20,6 +21,6 @@ pub use aerodynamics::{
 pub use dynamics::{
     evaluate, evaluate_with_support, mechanical_energy, mechanical_energy_with_support,
     state_derivative, state_derivative_with_support, support_reaction, Evaluation, State, Support,
-    STATE_LEN,
+    Tangent, STATE_LEN,
 };
 pub use params::{ParamError, SectionParams, THETA, X, Y};
