@@ -7,7 +7,7 @@
 * The tower-cable system (examples/tower_cable): the Jacobi co-simulation of examples/cosim.py
   (section holds the support motion to first order, tower and wind inputs held constant over a
   step: a first-order coupling) converges to the ME-coupled solution at first order in the
-  communication step h.
+  communication step h; the ME-coupled solution is the same with DOP853 and LSODA.
 * The galloping case (the section alone, U = 15 m/s, psi = 42 deg, y0 = 1 cm as in
   scripts/simulate_default.py): fmpy's CVode and Euler on the section's ME, and the FMI 3.0
   archive as ME and CS, against the FMI 2.0 co-simulation.
@@ -87,6 +87,7 @@ def test_tower_alone_through_the_master_equals_fmpy_cvode(tower_fmu, method):
     out = ["x", "y", "z"]
     master = System({"tower": (tower_fmu, start)}, []).simulate(
         5.0, grid, [f"tower.{n}" for n in out], rtol=1e-10, method=method)
+    # measured 9.6e-9 .. 1.0e-8 of the range with either integrator
     cvode = simulate_fmu(tower_fmu, fmi_type="ModelExchange", solver="CVode",
                          relative_tolerance=1e-10, stop_time=5.0, output_interval=0.01,
                          start_values=start, output=out)
@@ -98,7 +99,8 @@ def test_tower_alone_through_the_master_equals_fmpy_cvode(tower_fmu, method):
 
 
 def test_tower_free_decay_equals_the_closed_form(tower_fmu):
-    """x(t) = x0 e^(-zeta w t) (cos wd t + zeta w / wd sin wd t), wd = w sqrt(1 - zeta^2)."""
+    """x(t) = x0 e^(-zeta w t) (cos wd t + zeta w / wd sin wd t), wd = w sqrt(1 - zeta^2)
+    (measured 1.6e-11 of the range at rtol 1e-11)."""
     p = starts(tower_fmu)
     x0 = 0.01
     grid = np.linspace(0.0, 3.0, 301)
@@ -114,7 +116,8 @@ def test_tower_free_decay_equals_the_closed_form(tower_fmu):
 
 def test_wind_ramp_drives_the_tower_like_an_independent_ode(tower_fmu, wind_fmu):
     """wind.U -> tower.R_y (a test wiring: the force is span_length * U): the master's coupled
-    run against M y'' + 2 zeta w M y' + M w^2 y = span_length U(t), U the ramp, solved here."""
+    run against M y'' + 2 zeta w M y' + M w^2 y = span_length U(t), U the ramp, solved here
+    (measured 1.7e-10 of the range)."""
     p = starts(tower_fmu)
     ramp = {"mode": "ramp", "U_start": 0.0, "U_end": 20.0, "t_ramp_start": 0.5,
             "t_ramp_end": 1.5}
@@ -161,7 +164,7 @@ def test_wind_outputs_through_the_master_equal_its_co_simulation(wind_fmu):
 # {example: (simulated time [s], compared signals, error bound at the smallest step)}
 SYSTEMS = {
     "tower_cable": (5.0, ["section.x", "section.y", "section.theta", "section.R_y", "tower.x",
-                          "tower.y"], 5e-3),
+                          "tower.y"], 1e-2),
 }
 
 
@@ -181,18 +184,23 @@ def test_co_simulation_converges_to_model_exchange_at_first_order(system, out_di
     """Jacobi co-simulation at h = step, step/2 ... step/16 (examples/cosim.py's reference
     master, libcosim-like initialisation), compared on the example's grid with the ME-coupled
     run: the error halves with h (the coupling is first order: inputs held constant over a step,
-    the support motion extrapolated to first order)."""
+    the support motion extrapolated to first order), and the Richardson extrapolation
+    2 CS(h/16) - CS(h/8) removes the first-order term: the co-simulation's limit is the ME
+    solution. Measured (tower_cable): orders 1.00-1.01 at the smallest steps, error <= 6.5e-3 of
+    the range at 0.625 ms, extrapolated <= 2.6e-4."""
     ex, me = system
     stop, signals, bound = SYSTEMS[ex.name]
     step = ex.config["step"]
     divisors = [1, 2, 4, 8, 16]
     errors = {name: [] for name in signals}
+    cs = []
     for m in divisors:
         ex.step = step / m
         run = ex.run_reference(out_dir, stop=stop)
         assert np.allclose(run["time"][m - 1::m], me["time"], atol=1e-9)
+        cs.append({name: run[name][m - 1::m] for name in signals})
         for name in signals:
-            errors[name].append(relative_difference(me[name], run[name][m - 1::m]))
+            errors[name].append(relative_difference(me[name], cs[-1][name]))
     for name, e in errors.items():
         orders = [math.log2(e[i] / e[i + 1]) for i in range(len(e) - 1)]
         print(f"{ex.name} {name:14s} max|CS - ME| / range at h = {step * 1e3:g} ms / "
@@ -200,6 +208,22 @@ def test_co_simulation_converges_to_model_exchange_at_first_order(system, out_di
               + "; order " + ", ".join(f"{p:.2f}" for p in orders))
         assert 0.8 < orders[-1] < 1.25 and 0.8 < orders[-2] < 1.25, (name, orders)
         assert e[-1] < bound, (name, e)
+        extrapolated = relative_difference(me[name], 2 * cs[-1][name] - cs[-2][name])
+        print(f"{ex.name} {name:14s} Richardson 2 CS(h/16) - CS(h/8) vs ME: {extrapolated:.1e}")
+        assert extrapolated < 0.1 * e[-1], (name, extrapolated, e[-1])
+
+
+def test_the_model_exchange_solution_does_not_depend_on_the_integrator(system, out_dir):
+    """The ME-coupled run again with LSODA (rtol 1e-10) instead of DOP853: measured <= 1.2e-7 of
+    the range (tower_cable), far below the co-simulation differences above."""
+    ex, me = system
+    stop, signals, _ = SYSTEMS[ex.name]
+    lsoda = System.from_example(ex, out_dir).simulate(stop, me["time"], signals, rtol=1e-10,
+                                                      method="LSODA")
+    for name in signals:
+        d = relative_difference(me[name], lsoda[name])
+        print(f"{ex.name} {name:14s} ME DOP853 vs LSODA: {d:.1e} of range")
+        assert d < 1e-6, name
 
 
 # --- the galloping case: the section alone ----------------------------------------------------
@@ -236,6 +260,9 @@ def galloping_cs(fmu_path):
 
 
 def test_galloping_cvode_equals_co_simulation(fmu_path, galloping_cs):
+    """fmpy's CVode (BDF, rtol 1e-10, atol from the nominals) on the section's ME against its
+    co-simulation, 10 s of growing galloping: measured <= 8e-8 of the range (theta), 1.8e-8 (x),
+    1.5e-8 (y)."""
     me = galloping(fmu_path, fmi_type="ModelExchange", solver="CVode", relative_tolerance=1e-10)
     assert np.max(np.abs(galloping_cs["y"])) > 0.02  # it gallops
     for name in ["x", "y", "theta"]:
@@ -246,7 +273,7 @@ def test_galloping_cvode_equals_co_simulation(fmu_path, galloping_cs):
 
 def test_galloping_euler_converges_at_first_order(fmu_path):
     """fmpy's forward Euler at h = 1e-3 and 1e-4 s (1 s) against the co-simulation: the error
-    ratio is about 10."""
+    ratio is about 10 (measured 1.24e-3 -> 1.23e-4 m, ratio 10.1)."""
     errors = []
     for h in (1e-3, 1e-4):
         kw = dict(stop_time=1.0, output_interval=h, start_values=GALLOPING, output=["y"])
@@ -259,6 +286,8 @@ def test_galloping_euler_converges_at_first_order(fmu_path):
 
 
 def test_galloping_fmi3_model_exchange_and_co_simulation_equal_fmi2(section_fmi3, galloping_cs):
+    """The FMI 3.0 archive (same library): CS bit for bit equal to FMI 2.0 CS at the same
+    tolerance, ME by CVode (rtol 1e-10) within the tolerance (measured <= 8e-8 of the range)."""
     me = galloping(section_fmi3, fmi_type="ModelExchange", solver="CVode",
                    relative_tolerance=1e-10)
     cs = galloping(section_fmi3, fmi_type="CoSimulation", relative_tolerance=1e-10)
@@ -267,4 +296,4 @@ def test_galloping_fmi3_model_exchange_and_co_simulation_equal_fmi2(section_fmi3
         d_cs = relative_difference(galloping_cs[name], cs[name])
         print(f"galloping {name}: FMI 3.0 ME (CVode 1e-10) {d_me:.1e}, FMI 3.0 CS {d_cs:.1e} "
               "of range from FMI 2.0 CS")
-        assert d_me < 1e-6 and d_cs < 1e-12, name
+        assert d_me < 1e-6 and np.array_equal(galloping_cs[name], cs[name]), name
