@@ -271,6 +271,20 @@ def test_galloping_cvode_equals_co_simulation(fmu_path, galloping_cs):
         assert d < 1e-6, name
 
 
+def test_galloping_through_the_master_equals_co_simulation(fmu_path, galloping_cs):
+    """The section alone in the ME master (scipy's DOP853, rtol 1e-10): a third integrator on
+    the same right-hand side. Measured <= 1.4e-7 of the range (theta); DOP853's own error: it is
+    6.5e-9 at rtol 1e-12, and the FMU's co-simulation at rtol 1e-10 is within 1.1e-9 of its run
+    at 1e-12."""
+    grid = galloping_cs["time"]
+    run = System({"section": (fmu_path, GALLOPING)}, []).simulate(
+        10.0, grid, [f"section.{n}" for n in ["x", "y", "theta"]], rtol=1e-10)
+    for name in ["x", "y", "theta"]:
+        d = relative_difference(galloping_cs[name], run[f"section.{name}"])
+        print(f"galloping {name}: master DOP853 (rtol 1e-10) vs FMI 2.0 CS: {d:.1e} of range")
+        assert d < 1e-6, name
+
+
 def test_galloping_euler_converges_at_first_order(fmu_path):
     """fmpy's forward Euler at h = 1e-3 and 1e-4 s (1 s) against the co-simulation: the error
     ratio is about 10 (measured 1.24e-3 -> 1.23e-4 m, ratio 10.1)."""
