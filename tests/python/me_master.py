@@ -71,7 +71,7 @@ def evaluation_order(connections, depends_on):
 
 
 class Component:
-    """One ME instance: its model description, value references and its slice of the states."""
+    """One ME instance: its model description, its variables by name and its state buffers."""
 
     def __init__(self, name, fmu_path, parameters, unzip_dir):
         self.name = name
@@ -179,7 +179,7 @@ class System:
             a, a_out = node
             value = self.components[a].get(a_out)
             for b, b_in in self.targets[node]:
-                self.components[b].fmu.setReal([self.components[b].vr(b_in)], [value])
+                self.components[b].set(b_in, value)
 
     def set_point(self, t, x):
         """Time and states of every component, then the connections: the system is evaluated

@@ -180,6 +180,21 @@ def system(request, out_dir):
     return ex, run
 
 
+def test_tower_cable_reactions_are_read_after_the_support_motion_is_set(out_dir):
+    """From the FMUs' declared dependencies: the section's reaction R_x depends on the support
+    motion x_s, vx_s (R_y on y_s, vy_s), the tower's motion on no input."""
+    system = System.from_example(cosim.Example(ROOT / "examples" / "tower_cable"), out_dir)
+    try:
+        position = {node: i for i, node in enumerate(system.order)}
+        for d in "xy":
+            assert system.components["section"].inputs_of(f"R_{d}") == {f"{d}_s", f"v{d}_s"}
+            for motion in [d, f"v{d}"]:
+                assert system.components["tower"].inputs_of(motion) == set()
+                assert position[("tower", motion)] < position[("section", f"R_{d}")]
+    finally:
+        system.free()
+
+
 def test_co_simulation_converges_to_model_exchange_at_first_order(system, out_dir):
     """Jacobi co-simulation at h = step, step/2 ... step/16 (examples/cosim.py's reference
     master, libcosim-like initialisation), compared on the example's grid with the ME-coupled
