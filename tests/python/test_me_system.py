@@ -10,8 +10,8 @@
   communication step h; the ME-coupled solution is the same with DOP853 and LSODA. Likewise the
   tower-line system (examples/tower_line, wind -> span <-> towers A and B) once CableSpan has
   Model Exchange (skipped, with the reason, while it has not).
-* The galloping case (the section alone, U = 15 m/s, psi = 42 deg, y0 = 1 cm as in
-  scripts/simulate_default.py): fmpy's CVode and Euler on the section's ME, and the FMI 3.0
+* The galloping case (the section alone, scripts/simulate_default.py's: U = 15 m/s,
+  psi = 42 deg, y0 = 1 cm): fmpy's CVode and Euler on the section's ME, and the FMI 3.0
   archive as ME and CS, against the FMI 2.0 co-simulation.
 
 Run with `pytest -s` to see the measured differences.
@@ -29,10 +29,11 @@ from scipy.integrate import solve_ivp
 from me_master import AlgebraicLoop, System, evaluation_order
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-sys.path.insert(0, str(ROOT / "examples"))
+sys.path[:0] = [str(ROOT / "examples"), str(ROOT / "scripts")]
 import cosim  # noqa: E402
+import simulate_default  # noqa: E402
 
-GALLOPING = {"U": 15.0, "psi": math.radians(42.0), "y0": 0.01}
+GALLOPING = simulate_default.CASES["galloping"]  # U = 15 m/s, psi = 42 deg, y0 = 1 cm
 SECTION_STATES = ["x", "y", "theta", "vx", "vy", "omega"]
 
 
@@ -52,8 +53,8 @@ def starts(path):
 
 
 def relative_difference(a, b):
-    """max |a - b| relative to the range of a."""
-    return float(np.max(np.abs(a - b)) / np.ptp(a))
+    """max |a - b| relative to the range of a (examples/cosim.py's measure, on two arrays)."""
+    return cosim.max_difference({"s": a}, {"s": b}, "s")
 
 
 # --- the master itself ---------------------------------------------------------------------
