@@ -147,11 +147,16 @@ class System:
     def __init__(self, components, connections):
         self.connections = list(connections)
         self.tmp = tempfile.mkdtemp()
-        self.components = {name: Component(name, path, params, f"{self.tmp}/{name}")
-                           for name, (path, params) in components.items()}
-        depends = {(a, out): self.components[a].inputs_of(out)
-                   for a, out, _, _ in self.connections}
-        self.order = evaluation_order(self.connections, depends)
+        self.components = {}
+        try:
+            for name, (path, params) in components.items():
+                self.components[name] = Component(name, path, params, f"{self.tmp}/{name}")
+            depends = {(a, out): self.components[a].inputs_of(out)
+                       for a, out, _, _ in self.connections}
+            self.order = evaluation_order(self.connections, depends)
+        except Exception:
+            self.free()
+            raise
         self.targets = {node: [(b, b_in) for a, a_out, b, b_in in self.connections
                                if (a, a_out) == node] for node in self.order}
         self.slices, start = {}, 0

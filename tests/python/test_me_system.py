@@ -83,6 +83,14 @@ def test_an_algebraic_loop_is_an_error_naming_the_variables():
     assert evaluation_order(connections, depends)[0] == ("b", "y")
 
 
+def test_a_loop_through_the_section_feedthrough_is_named(fmu_path):
+    # R_x depends on the support displacement x_s: feeding it back is a loop.
+    with pytest.raises(AlgebraicLoop, match=r"^algebraic loop through section\.R_x -> "
+                                            r"section\.R_x$"):
+        System({"section": (fmu_path, {})}, [("section", "R_x", "section", "x_s")])
+    System({"section": (fmu_path, {})}, [("section", "x", "section", "x_s")]).free()
+
+
 @pytest.mark.parametrize("method", ["DOP853", "LSODA"])
 def test_tower_alone_through_the_master_equals_fmpy_cvode(tower_fmu, method):
     start = {"x0": 0.01, "vz0": 0.02, "F_y": 300.0}
