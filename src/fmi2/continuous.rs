@@ -57,9 +57,9 @@ pub trait Continuous: Clone + Send + 'static {
     fn active_states(&self) -> Vec<usize> {
         (0..self.states().len()).collect()
     }
-    /// Absolute tolerances of the co-simulation solver over the active states (default
-    /// 10⁻³ · rtol · nominal).
-    fn abs_tolerances(&self) -> Vec<f64> {
+    /// The co-simulation solver's absolute tolerances over the active states: 10⁻³ · rtol ·
+    /// nominal unless a model keeps an older rounding of the same scale.
+    fn absolute_tolerances(&self) -> Vec<f64> {
         let nominals = self.nominals();
         let rtol = self.rtol();
         self.active_states()
@@ -110,7 +110,7 @@ impl<M: Continuous> CoSim<M> {
 
     /// A solver for the model's tolerance and absolute tolerances over its active states.
     fn new_solver(model: &M) -> Dopri5<Vec<f64>> {
-        Dopri5::new(model.rtol(), model.abs_tolerances())
+        Dopri5::new(model.rtol(), model.absolute_tolerances())
     }
 
     /// Checks a state vector from the master: the declared length, every value finite. (Values
@@ -184,6 +184,8 @@ impl<M: Continuous> Model for CoSim<M> {
         self.model.time()
     }
 
+    /// Integrates from the model's own time (the master's `t` agrees with it to the glue's time
+    /// resolution) to `t + h`, as the models' own solvers did.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
         let t_end = t + h;
         let mut trial_solver = self.solver.clone();

@@ -21,7 +21,7 @@ use crate::physics::span::{
     Direction, EndMotion, SpanParams, SpanSystem, IN_PLANE, MAX_MODES, OUT_OF_PLANE, TWIST,
 };
 use crate::physics::{check_wind, Wind};
-use crate::section::{parse_load_formulation, set_wind_input, CoefficientTable, SectionModel};
+use crate::section::{parse_load_formulation, set_wind_input, CoefficientTable, Section};
 use crate::solver::check_rel_tol;
 use variables::{vr, DEFAULT_MAX_STEPS, DEFAULT_REL_TOL, DEFAULT_STATIONS};
 
@@ -251,7 +251,7 @@ impl Span {
             .f64(p.torsional_stiffness)
             .f64(p.gravity)
             .f64(p.reference_rotation);
-        SectionModel::serialize_params(w, &p.section);
+        Section::serialize_params(w, &p.section);
         for i in 0..3 {
             w.f64(p.damping_ratio[i]).u32(p.modes[i] as u32);
         }
@@ -272,7 +272,7 @@ impl Span {
             torsional_stiffness: r.f64("GJ")?,
             gravity: r.f64("g")?,
             reference_rotation: r.f64("theta_ref")?,
-            section: SectionModel::deserialize_params(r)?,
+            section: Section::deserialize_params(r)?,
             ..SpanParams::default()
         };
         for i in 0..3 {
@@ -580,7 +580,7 @@ impl Continuous for Span {
     }
 
     /// Exactly the absolute tolerances of the span's solver before Model Exchange ([`Span::atol`]).
-    fn abs_tolerances(&self) -> Vec<f64> {
+    fn absolute_tolerances(&self) -> Vec<f64> {
         match &self.system {
             Some(system) => self.atol(system),
             None => vec![1e-3 * self.clock.rtol(); self.active_states().len()],
@@ -756,7 +756,9 @@ impl Continuous for Span {
 mod tests {
     use super::*;
     use crate::fmi2::model::Model;
-    use crate::fmi2::state_tests::assert_round_trip_continues_identically;
+    use crate::fmi2::state_tests::{
+        assert_corrupt_state_is_rejected, assert_round_trip_continues_identically,
+    };
 
     fn resources() -> PathBuf {
         PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources")
@@ -783,14 +785,8 @@ mod tests {
     fn corrupt_state_is_rejected_and_model_unchanged() {
         let mut b = initialised();
         b.set_real(vr::U, 3.0).unwrap();
-        let before = b.serialize();
-        let mut bytes = initialised().serialize();
-        assert!(b.deserialize(&bytes[..bytes.len() - 3]).is_err());
-        // The model's bytes (version first) follow the 8-byte length of `CoSim`'s blob; version 2
-        // (the solver step inside the span's bytes) is refused with its version named.
-        bytes[8..12].copy_from_slice(&2u32.to_le_bytes());
-        assert!(b.deserialize(&bytes).unwrap_err().0.contains("version 2"));
-        assert_eq!(b.serialize(), before);
+        // The model's bytes (version first) follow the 8-byte length of `CoSim`'s blob.
+        assert_corrupt_state_is_rejected(&initialised(), b, 8);
     }
 
     #[test]

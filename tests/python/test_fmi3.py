@@ -28,8 +28,7 @@ def test_archive_is_valid_fmi3(out_dir, model):
     assert validate_fmu(path) == []
     md = read_model_description(path)
     assert md.fmiVersion == "3.0" and md.coSimulation is not None
-    with_me = model in ("CableSpan", "SupportTower", "WindSource", "TetheredRotorcraft")
-    assert (md.modelExchange is not None) == with_me
+    assert md.modelExchange is not None, "every model has Model Exchange"
     names = set(__import__("zipfile").ZipFile(path).namelist())
     assert f"binaries/x86_64-linux/{model}.so" in names
     # The same modelDescription facts as the FMI 2.0 archive.
@@ -130,7 +129,7 @@ def test_fmu_state_round_trip_and_co_simulation_step(out_dir, tmp_path):
 def test_model_exchange_of_a_co_simulation_only_model_is_refused(out_dir, tmp_path):
     from fmpy.fmi3 import FMU3Model
 
-    path = fmi3(out_dir, "IcedSection")
+    path = fmi3(out_dir, "CableSpan")
     md = read_model_description(path)
     fmu = FMU3Model(guid=md.instantiationToken, unzipDirectory=extract(path, str(tmp_path)),
                     modelIdentifier=md.coSimulation.modelIdentifier, instanceName="i")
@@ -161,3 +160,26 @@ def test_terminals_and_icons_validate_and_name_the_ports(out_dir, model, termina
     names = {v.name for v in read_model_description(path).modelVariables}
     for member in doc.iter("TerminalMemberVariable"):
         assert member.get("variableName") in names
+
+
+def test_error_messages_name_the_fmi3_functions(out_dir, tmp_path):
+    """The instance core is shared with FMI 2.0; its messages reach an FMI 3.0 master in FMI 3.0's
+    function names."""
+    from fmpy.fmi3 import FMU3Slave
+
+    path = fmi3(out_dir, "IcedSection")
+    md = read_model_description(path)
+    fmu = FMU3Slave(guid=md.instantiationToken, unzipDirectory=extract(path, str(tmp_path)),
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="i")
+    messages = []
+    fmu.instantiate(loggingOn=True,
+                    logMessage=lambda env, status, category, message: messages.append(
+                        message.decode()))
+    fmu.enterInitializationMode(startTime=0.0, stopTime=1.0)
+    fmu.exitInitializationMode()
+    with pytest.raises(Exception):
+        fmu.doStep(0.0, 2.0)
+    text = "\n".join(messages)
+    assert "fmi3DoStep: step to t = 2 goes past the stopTime" in text, text
+    assert "fmi2" not in text, text
+    fmu.freeInstance()
