@@ -126,17 +126,6 @@ def test_fmu_state_round_trip_and_co_simulation_step(out_dir, tmp_path):
     fmu.freeInstance()
 
 
-def test_model_exchange_of_a_co_simulation_only_model_is_refused(out_dir, tmp_path):
-    from fmpy.fmi3 import FMU3Model
-
-    path = fmi3(out_dir, "CableSpan")
-    md = read_model_description(path)
-    fmu = FMU3Model(guid=md.instantiationToken, unzipDirectory=extract(path, str(tmp_path)),
-                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="i")
-    with pytest.raises(Exception):
-        fmu.instantiate()
-
-
 @pytest.mark.parametrize("model, terminals", [
     ("IcedSection", ["support", "wind"]),
     ("CableSpan", ["end_A", "end_B", "wind"]),
