@@ -320,3 +320,49 @@ fn huge_values_in_every_model() {
     ];
     eprintln!("refused at initialisation: {refused:?}");
 }
+
+/// Every declared start value is the value a fresh instance has (FMI 2.0 §2.2.7: the start is
+/// the initial value), for every model and every variable with a start.
+fn starts_are_the_initial_values<M: Model>() -> usize {
+    let m = M::new(Some(
+        std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources"),
+    ));
+    let mut checked = 0;
+    for v in M::info().variables {
+        let same = match v.start {
+            Start::Real(s) => m
+                .get_real(v.vr)
+                .map(|x| x == s || (x.is_nan() && s.is_nan())),
+            Start::Integer(s) => m.get_integer(v.vr).map(|x| x == s),
+            Start::Boolean(s) => m.get_boolean(v.vr).map(|x| x == s),
+            Start::String(s) => m.get_string(v.vr).map(|x| x == s),
+            Start::None => continue,
+        };
+        assert_eq!(
+            same,
+            Ok(true),
+            "{}: {} declares start {:?}, a fresh instance differs",
+            M::info().model_name,
+            v.name,
+            v.start
+        );
+        checked += 1;
+    }
+    checked
+}
+
+#[test]
+fn declared_start_values_are_the_initial_values_of_every_model() {
+    for (model, n) in [
+        ("section", starts_are_the_initial_values::<SectionModel>()),
+        ("span", starts_are_the_initial_values::<SpanModel>()),
+        ("tower", starts_are_the_initial_values::<TowerModel>()),
+        ("wind", starts_are_the_initial_values::<WindModel>()),
+        (
+            "rotorcraft",
+            starts_are_the_initial_values::<RotorcraftModel>(),
+        ),
+    ] {
+        assert!(n >= 5, "{model}: only {n} start values");
+    }
+}

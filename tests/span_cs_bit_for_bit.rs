@@ -46,6 +46,9 @@ fn probe() -> Vec<String> {
     let mut out: Vec<f64> = Vec::new();
     for (reals, integers, quasi_static, h, steps) in cases {
         let mut m = SpanModel::new(Some(resources()));
+        // The reference code's instances had gamma0 = 0 whatever the declared start (−90°) said;
+        // fresh instances now start at the declared value, so the probe sets the old one.
+        m.set_real(vr::GAMMA0, 0.0).unwrap();
         for (r, v) in reals {
             m.set_real(r, v).unwrap();
         }

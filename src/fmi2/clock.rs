@@ -3,8 +3,7 @@
 //! initialised flag, and their place in the serialized FMU state.
 
 use super::bytes::{ByteReader, ByteWriter};
-use super::model::StepError;
-use crate::solver::{check_rel_tol, check_tolerance, Dopri5, OdeState};
+use crate::solver::{check_rel_tol, check_tolerance};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Clock {
@@ -53,33 +52,6 @@ impl Clock {
                 " (parameter rel_tol)"
             }
         )
-    }
-
-    /// Integrates `state` with `rhs(t, y)` from the model time to `t + h` in at most `max_steps`
-    /// internal steps and advances the clock; on failure `state`, `solver` and the clock are
-    /// unchanged and the step is discarded.
-    pub fn do_step<S: OdeState>(
-        &mut self,
-        solver: &mut Dopri5<S>,
-        max_steps: usize,
-        state: &mut S,
-        (t, h): (f64, f64),
-        rhs: impl FnMut(f64, &S) -> Option<S>,
-    ) -> Result<(), StepError> {
-        let mut trial = solver.clone();
-        trial.max_steps = max_steps;
-        let t_end = t + h;
-        match trial.integrate(rhs, self.time, state.clone(), t_end) {
-            Ok((y, _stats)) => {
-                *state = y;
-                *solver = trial;
-                self.time = t_end;
-                Ok(())
-            }
-            Err(e) => Err(StepError::Discard(format!(
-                "integration from t = {t} to {t_end} failed: {e}; state kept at t = {t}"
-            ))),
-        }
     }
 
     /// Appends rel_tol, tolerance, start time, time and the initialised flag (in that order) to a

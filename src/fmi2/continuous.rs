@@ -185,17 +185,24 @@ impl<M: Continuous> Model for CoSim<M> {
     }
 
     /// Integrates from the model's own time (the master's `t` agrees with it to the glue's time
-    /// resolution) to `t + h`, as the models' own solvers did.
+    /// resolution) to `t + h`, as the models' own solvers did, and only the active states.
     fn do_step(&mut self, t: f64, h: f64) -> Result<(), StepError> {
         let t_end = t + h;
         let mut trial_solver = self.solver.clone();
         trial_solver.max_steps = self.model.max_steps();
-        let mut x = self.model.states();
+        let x = self.model.states();
         let active = self.model.active_states();
-        if !active.is_empty() {
-            // Only the active sub-vector is integrated (gathered, scattered back for the model).
-            let model = &self.model;
-            let full = |xa: &Vec<f64>| {
+        let model = &self.model;
+        let integrated = if active.is_empty() {
+            Ok(x)
+        } else if active.len() == x.len() {
+            let rhs = |tau: f64, x: &Vec<f64>| model.derivatives_at(tau, x);
+            trial_solver
+                .integrate(rhs, model.time(), x, t_end)
+                .map(|(y, _stats)| y)
+        } else {
+            // The active sub-vector, gathered, and scattered back for the model.
+            let full = |xa: &[f64]| {
                 let mut y = x.clone();
                 for (&i, v) in active.iter().zip(xa) {
                     y[i] = *v;
@@ -207,16 +214,15 @@ impl<M: Continuous> Model for CoSim<M> {
                 Some(active.iter().map(|&i| d[i]).collect())
             };
             let xa = active.iter().map(|&i| x[i]).collect();
-            // From the model's own time (the glue checks t against it), as `Clock::do_step`.
-            match trial_solver.integrate(rhs, model.time(), xa, t_end) {
-                Ok((xa, _stats)) => x = full(&xa),
-                Err(e) => {
-                    return Err(StepError::Discard(format!(
-                        "integration from t = {t} to {t_end} failed: {e}; state kept at t = {t}"
-                    )))
-                }
-            }
-        }
+            trial_solver
+                .integrate(rhs, model.time(), xa, t_end)
+                .map(|(xa, _stats)| full(&xa))
+        };
+        let x = integrated.map_err(|e| {
+            StepError::Discard(format!(
+                "integration from t = {t} to {t_end} failed: {e}; state kept at t = {t}"
+            ))
+        })?;
         let mut trial = self.model.clone();
         trial.set_point(t_end, &x, true);
         trial.update_outputs().map_err(|e| {

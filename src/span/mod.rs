@@ -294,9 +294,11 @@ impl Continuous for Span {
     }
 
     fn new(resources: Option<PathBuf>) -> Self {
+        let mut params = SpanParams::default();
+        params.section.gamma0 = variables::DEFAULT_GAMMA0;
         Self {
             resources,
-            params: SpanParams::default(),
+            params,
             stations: DEFAULT_STATIONS,
             initial: [0.0; 3],
             wind: Wind {

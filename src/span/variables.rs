@@ -156,6 +156,8 @@ const DISPLACEMENTS_AND_AMPLITUDES: &[u32] = &{
 };
 
 pub const DEFAULT_REL_TOL: f64 = 1e-6;
+/// The mass centre below the axis in the reference configuration (ice hanging under the cable).
+pub const DEFAULT_GAMMA0: f64 = -std::f64::consts::FRAC_PI_2;
 pub const DEFAULT_MAX_STEPS: i32 = 100_000;
 pub const DEFAULT_STATIONS: [f64; 3] = [0.25, 0.5, 0.75];
 
@@ -382,7 +384,7 @@ pub static VARIABLES: &[Variable] = &[
     V::parameter("rho", vr::RHO, 1.25, "kg/m3", "Air density (> 0)"),
     V::parameter("nu", vr::NU, 1.5e-5, "m2/s", "Kinematic viscosity of air (> 0)"),
     V::parameter("L_e", vr::L_E, 0.0, "m", "Ice eccentricity: mass-centre offset from the elastic axis (>= 0)"),
-    V::parameter("gamma0", vr::GAMMA0, -std::f64::consts::FRAC_PI_2, "rad",
+    V::parameter("gamma0", vr::GAMMA0, DEFAULT_GAMMA0, "rad",
         "Angle of the mass centre in the reference configuration, counter-clockwise from +x (-90 deg: below the axis)")
         .with_display("deg"),
     V::parameter("R_delta", vr::R_DELTA, 0.0143, "m", "Distance of the aerodynamic reference point (>= 0)"),
