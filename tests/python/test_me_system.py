@@ -8,8 +8,7 @@
   (section holds the support motion to first order, tower and wind inputs held constant over a
   step: a first-order coupling) converges to the ME-coupled solution at first order in the
   communication step h; the ME-coupled solution is the same with DOP853 and LSODA. Likewise the
-  tower-line system (examples/tower_line, wind -> span <-> towers A and B) once CableSpan has
-  Model Exchange (skipped, with the reason, while it has not).
+  tower-line system (examples/tower_line, wind -> span <-> towers A and B).
 * The galloping case (the section alone, scripts/simulate_default.py's: U = 15 m/s,
   psi = 42 deg, y0 = 1 cm): fmpy's CVode and Euler on the section's ME, and the FMI 3.0
   archive as ME and CS, against the FMI 2.0 co-simulation.
@@ -184,9 +183,6 @@ SYSTEMS = {
 def system(request, out_dir):
     """The example and its ME-coupled run (DOP853, rtol 1e-10) on the example's 10 ms grid."""
     ex = cosim.Example(ROOT / "examples" / request.param)  # its CS step is varied below
-    span = out_dir / "CableSpan.fmu"
-    if ex.name == "tower_line" and read_model_description(str(span)).modelExchange is None:
-        pytest.skip(f"{span} has no Model Exchange interface yet (branch issue-9-span)")
     stop, signals, _ = SYSTEMS[ex.name]
     grid = np.arange(1, int(round(stop / ex.step)) + 1) * ex.step
     me = System.from_example(ex, out_dir)
