@@ -15,6 +15,38 @@ const X: u32 = 10;
 const DER_VX: u32 = 22;
 const X0: u32 = 110;
 
+/// Integrates an ME instance in continuous-time mode from its current states with the
+/// importer-side classical RK4 (step `h`, `steps` steps, fmi2CompletedIntegratorStep after each),
+/// returning the final states and time (the instance is left at them).
+fn rk4(inst: &mut fmi::fmi2::instance::InstanceME, h: f64, steps: usize) -> ([f64; 6], f64) {
+    let mut x = [0.0; 6];
+    inst.get_continuous_states(&mut x).unwrap();
+    let f = |inst: &mut fmi::fmi2::instance::InstanceME, t: f64, x: &[f64; 6]| {
+        inst.set_time(t).unwrap();
+        inst.set_continuous_states(x).unwrap();
+        let mut dx = [0.0; 6];
+        inst.get_derivatives(&mut dx).unwrap();
+        dx
+    };
+    let mut t = 0.0;
+    for _ in 0..steps {
+        let axpy = |a: &[f64; 6], k: &[f64; 6], s: f64| std::array::from_fn(|i| a[i] + s * k[i]);
+        let k1 = f(inst, t, &x);
+        let k2 = f(inst, t + h / 2.0, &axpy(&x, &k1, h / 2.0));
+        let k3 = f(inst, t + h / 2.0, &axpy(&x, &k2, h / 2.0));
+        let k4 = f(inst, t + h, &axpy(&x, &k3, h));
+        x = std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+        t += h;
+        let (mut enter, mut stop) = (true, true);
+        inst.completed_integrator_step(true, &mut enter, &mut stop)
+            .unwrap();
+        assert!(!enter && !stop);
+    }
+    inst.set_time(t).unwrap();
+    inst.set_continuous_states(&x).unwrap();
+    (x, t)
+}
+
 #[test]
 fn rust_fmi_model_exchange_integrates_the_free_decay() {
     let imp = common::fmu::import("SUPPORTTOWER_FMU", "SupportTower.fmu");
@@ -33,29 +65,7 @@ fn rust_fmi_model_exchange_integrates_the_free_decay() {
     let mut x = [0.0; 6];
     inst.get_continuous_states(&mut x).unwrap();
     assert_eq!(x, [0.01, 0.0, 0.0, 0.0, 0.0, 0.0]);
-    let f = |inst: &mut fmi::fmi2::instance::InstanceME, t: f64, x: &[f64; 6]| {
-        inst.set_time(t).unwrap();
-        inst.set_continuous_states(x).unwrap();
-        let mut dx = [0.0; 6];
-        inst.get_derivatives(&mut dx).unwrap();
-        dx
-    };
-    let (h, steps) = (1e-3, 2000);
-    let mut t = 0.0;
-    for _ in 0..steps {
-        let axpy = |a: &[f64; 6], k: &[f64; 6], s: f64| std::array::from_fn(|i| a[i] + s * k[i]);
-        let k1 = f(&mut inst, t, &x);
-        let k2 = f(&mut inst, t + h / 2.0, &axpy(&x, &k1, h / 2.0));
-        let k3 = f(&mut inst, t + h / 2.0, &axpy(&x, &k2, h / 2.0));
-        let k4 = f(&mut inst, t + h, &axpy(&x, &k3, h));
-        x = std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
-        t += h;
-        let (mut enter, mut stop) = (true, true);
-        inst.completed_integrator_step(true, &mut enter, &mut stop)
-            .unwrap();
-        assert!(!enter && !stop);
-    }
-    inst.set_continuous_states(&x).unwrap();
+    let (_, t) = rk4(&mut inst, 1e-3, 2000);
     // Free decay x(t) = x0 e^{−ζωt}(cos ω_d t + ζ/√(1−ζ²) sin ω_d t), f = 2 Hz, ζ = 0.02.
     let (w, z): (f64, f64) = (TAU * 2.0, 0.02);
     let wd = w * (1.0 - z * z).sqrt();
@@ -97,24 +107,7 @@ fn rust_fmi_model_exchange_integrates_the_galloping_section() {
     let mut x = [0.0; 6];
     inst.get_continuous_states(&mut x).unwrap();
     assert_eq!(x, [0.0, 0.01, 0.0, 0.0, 0.0, 0.0]);
-    let f = |inst: &mut fmi::fmi2::instance::InstanceME, t: f64, x: &[f64; 6]| {
-        inst.set_time(t).unwrap();
-        inst.set_continuous_states(x).unwrap();
-        let mut dx = [0.0; 6];
-        inst.get_derivatives(&mut dx).unwrap();
-        dx
-    };
-    let (h, steps) = (5e-4, 4000);
-    let mut t = 0.0;
-    for _ in 0..steps {
-        let axpy = |a: &[f64; 6], k: &[f64; 6], s: f64| std::array::from_fn(|i| a[i] + s * k[i]);
-        let k1 = f(&mut inst, t, &x);
-        let k2 = f(&mut inst, t + h / 2.0, &axpy(&x, &k1, h / 2.0));
-        let k3 = f(&mut inst, t + h / 2.0, &axpy(&x, &k2, h / 2.0));
-        let k4 = f(&mut inst, t + h, &axpy(&x, &k3, h));
-        x = std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
-        t += h;
-    }
+    let (x, t) = rk4(&mut inst, 5e-4, 4000);
     let mut cs = SectionModel::new(Some(
         std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources"),
     ));

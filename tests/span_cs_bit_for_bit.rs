@@ -4,11 +4,15 @@
 //! the port (main at dd65c9e):
 //!
 //! ```text
-//! git archive dd65c9e | tar -x -C /tmp/ref && cp tests/span_cs_bit_for_bit.rs /tmp/ref/tests/
+//! git archive dd65c9e | tar -x -C /tmp/ref && cp tests/span_cs_bit_for_bit.rs /tmp/ref/tests/ &&
+//!   cp tests/common/bits.rs /tmp/ref/tests/common/
 //! cd /tmp/ref && WRITE_BITS=$PWD/bits.txt cargo test --release --test span_cs_bit_for_bit
 //! ```
 
-use std::path::{Path, PathBuf};
+#[path = "common/bits.rs"]
+mod bits;
+
+use std::path::PathBuf;
 
 use icedsection::fmi2::model::Causality;
 use icedsection::fmi2::Model;
@@ -23,7 +27,7 @@ fn resources() -> PathBuf {
 type Case = (Vec<(u32, f64)>, Vec<(u32, i32)>, bool, f64, usize);
 
 /// Every Real output after each step of each case, as the hex bits of the f64.
-fn probe() -> Vec<String> {
+fn probe() -> Vec<f64> {
     #[rustfmt::skip]
     let cases: Vec<Case> = vec![
         // Moving ends, still air, two in-plane modes.
@@ -62,26 +66,10 @@ fn probe() -> Vec<String> {
             out.extend(outputs.iter().map(|&r| m.get_real(r).unwrap()));
         }
     }
-    out.iter()
-        .map(|v| format!("{:016x}", v.to_bits()))
-        .collect()
+    out
 }
 
 #[test]
 fn span_co_simulation_is_bit_for_bit_as_before_the_model_exchange_port() {
-    let bits = probe();
-    if let Some(path) = std::env::var_os("WRITE_BITS") {
-        std::fs::write(&path, bits.join("\n") + "\n").unwrap();
-        return;
-    }
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/span_cs_bits.txt");
-    let expected: Vec<String> = std::fs::read_to_string(&path)
-        .unwrap()
-        .lines()
-        .map(str::to_owned)
-        .collect();
-    assert_eq!(bits.len(), expected.len());
-    for (k, (a, b)) in bits.iter().zip(&expected).enumerate() {
-        assert_eq!(a, b, "number {k} differs from the code before the port");
-    }
+    bits::assert_as_recorded(&probe(), "span_cs_bits.txt", "the port");
 }

@@ -4,12 +4,16 @@
 //! code before the change (main at dbdbd7c):
 //!
 //! ```text
-//! git archive dbdbd7c | tar -x -C /tmp/ref && cp tests/without_geometry_bit_for_bit.rs /tmp/ref/tests/
+//! git archive dbdbd7c | tar -x -C /tmp/ref && cp tests/without_geometry_bit_for_bit.rs /tmp/ref/tests/ &&
+//!   cp tests/common/bits.rs /tmp/ref/tests/common/
 //! cd /tmp/ref && WRITE_BITS=$PWD/bits.txt cargo test --release --test without_geometry_bit_for_bit
 //! ```
 
+#[path = "common/bits.rs"]
+mod bits;
+
 use std::f64::consts::FRAC_PI_2;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use icedsection::fmi2::Model;
 use icedsection::physics::dynamics::state_derivative;
@@ -24,7 +28,7 @@ fn resources() -> PathBuf {
 }
 
 /// Every number the probe produces, as the hex bits of the f64.
-fn probe() -> Vec<String> {
+fn probe() -> Vec<f64> {
     let table = AeroTable::from_file(&resources().join("iced_conductor_illustrative.csv")).unwrap();
     let p = SectionParams {
         eccentricity: 0.004,
@@ -104,29 +108,10 @@ fn probe() -> Vec<String> {
         out.push(row.seed.required);
         out.extend(row.seed.required_per_dof);
     }
-    out.iter()
-        .map(|v| format!("{:016x}", v.to_bits()))
-        .collect()
+    out
 }
 
 #[test]
 fn without_a_geometry_file_every_number_is_as_before() {
-    let bits = probe();
-    if let Some(path) = std::env::var_os("WRITE_BITS") {
-        std::fs::write(&path, bits.join("\n") + "\n").unwrap();
-        return;
-    }
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/without_geometry_bits.txt");
-    let expected: Vec<String> = std::fs::read_to_string(&path)
-        .unwrap()
-        .lines()
-        .map(str::to_owned)
-        .collect();
-    assert_eq!(bits.len(), expected.len());
-    for (k, (a, b)) in bits.iter().zip(&expected).enumerate() {
-        assert_eq!(
-            a, b,
-            "number {k} differs from the code before the geometry work"
-        );
-    }
+    bits::assert_as_recorded(&probe(), "without_geometry_bits.txt", "the geometry work");
 }

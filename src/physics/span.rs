@@ -745,7 +745,7 @@ impl SpanSystem {
         twist: &DVector<f64>,
         twist_rates: &DVector<f64>,
     ) -> (DVector<f64>, DVector<f64>) {
-        let [n_in, n_out, n_tw] = self.params.modes;
+        let [n_in, n_out, _] = self.params.modes;
         let [o_in, o_out, _] = self.offsets;
         let (cy, cx) = self.coefficients(qs, q);
         let h = self.tension_increment(qs, &cy, &cx);
@@ -799,18 +799,32 @@ impl SpanSystem {
                 }
             }
             load[THETA] += self.gravity_torque(theta);
-            let w = self.gauss_w[g];
-            for k in 0..n_in {
-                f[o_in + k] += w * self.shapes_y[(g, 3 + k)] * load[Y];
-            }
-            for k in 0..n_out {
-                f[o_out + k] += w * self.shapes_x[(g, 2 + k)] * load[X];
-            }
-            for k in 0..n_tw {
-                f_tw[k] += w * self.shapes_t[(g, k)] * load[THETA];
-            }
+            self.add_station_load(g, load, &mut f, &mut f_tw);
         }
         (f, f_tw)
+    }
+
+    /// Adds the load (F_x, F_y, M_θ) at Gauss point `g` to the generalised forces, weighted:
+    /// ∫ Φᵀ F ds with in-plane modes from F_y, out-of-plane from F_x, twist from M_θ.
+    fn add_station_load(
+        &self,
+        g: usize,
+        load: [f64; 3],
+        f: &mut DVector<f64>,
+        f_tw: &mut DVector<f64>,
+    ) {
+        let [n_in, n_out, n_tw] = self.params.modes;
+        let [o_in, o_out, _] = self.offsets;
+        let w = self.gauss_w[g];
+        for k in 0..n_in {
+            f[o_in + k] += w * self.shapes_y[(g, 3 + k)] * load[Y];
+        }
+        for k in 0..n_out {
+            f[o_out + k] += w * self.shapes_x[(g, 2 + k)] * load[X];
+        }
+        for k in 0..n_tw {
+            f_tw[k] += w * self.shapes_t[(g, k)] * load[THETA];
+        }
     }
 
     /// Twist amplitudes of a state: its twist coordinates, or, for a quasi-static twist, the
@@ -1085,7 +1099,7 @@ impl SpanSystem {
         d_twist: &DVector<f64>,
         d_twist_rates: &DVector<f64>,
     ) -> (DVector<f64>, DVector<f64>) {
-        let [n_in, n_out, n_tw] = self.params.modes;
+        let [n_in, n_out, _] = self.params.modes;
         let [o_in, o_out, _] = self.offsets;
         let (cy, cx) = self.coefficients(&at.qs, at.q);
         let (dcy, dcx) = self.coefficients(dqs, dq);
@@ -1132,16 +1146,7 @@ impl SpanSystem {
                     .sum::<f64>()
                     + d.d_theta[i] * d_theta
             });
-            let w = self.gauss_w[g];
-            for k in 0..n_in {
-                df[o_in + k] += w * self.shapes_y[(g, 3 + k)] * d_load[Y];
-            }
-            for k in 0..n_out {
-                df[o_out + k] += w * self.shapes_x[(g, 2 + k)] * d_load[X];
-            }
-            for k in 0..n_tw {
-                df_tw[k] += w * self.shapes_t[(g, k)] * d_load[THETA];
-            }
+            self.add_station_load(g, d_load, &mut df, &mut df_tw);
         }
         (df, df_tw)
     }
