@@ -956,6 +956,30 @@ impl SpanSystem {
         [x, y, theta]
     }
 
+    /// At end A (0) and end B (1): the sign of the cable force on the support, the static
+    /// tension there (varied by the chord-wise weight m g sin θ_c, Irvine §3.6) and the static
+    /// profile's slope Y0' = ∓ qL/(2T).
+    fn end_statics(&self) -> [(f64, f64, f64); 2] {
+        let (l, t) = (self.params.length, self.tension);
+        let y0_slope = self.normal_load * l / (2.0 * t);
+        let dt = 0.5
+            * self.params.section.mass
+            * self.params.gravity
+            * l
+            * self.params.chord_angle.sin();
+        [(1.0, t - dt, -y0_slope), (-1.0, t + dt, y0_slope)]
+    }
+
+    /// Slopes (dy/ds, dx/ds) at end `end` (0: ξ = 0, 1: ξ = 1) of the fields with quasi-static and
+    /// modal coefficients (cy, cx), without the static profile.
+    fn end_slopes(&self, cy: &DVector<f64>, cx: &DVector<f64>, end: usize) -> [f64; 2] {
+        let (l, xi) = (self.params.length, end as f64);
+        let slope = |c: &DVector<f64>, n_qs: usize| -> f64 {
+            (0..c.len()).map(|i| c[i] * basis(n_qs, i, xi).1 / l).sum()
+        };
+        [slope(cy, 3), slope(cx, 2)]
+    }
+
     /// Tension increment, end forces, energy and twist at a state (`aero` is needed only by a
     /// quasi-static twist; `None` there when its balance fails).
     pub fn evaluate(&self, aero: Loads, ends: &EndMotion, state: &[f64]) -> Option<SpanState> {
@@ -964,27 +988,12 @@ impl SpanSystem {
         let qs = self.quasi_static(ends);
         let (cy, cx) = self.coefficients(&qs, q);
         let h = self.tension_increment(&qs, &cy, &cx);
-        let (l, t) = (self.params.length, self.tension);
-        // Slopes dy/ds, dx/ds at the ends (the static profile's Y0' = ∓ qL/(2T) added below).
-        let slope = |c: &DVector<f64>, n_qs: usize, xi: f64| -> f64 {
-            (0..c.len()).map(|i| c[i] * basis(n_qs, i, xi).1 / l).sum()
-        };
-        let y0_slope = self.normal_load * l / (2.0 * t);
-        // Chord-wise tension varies by the chord-wise weight m g sin θ_c (Irvine §3.6).
-        let dt = 0.5
-            * self.params.section.mass
-            * self.params.gravity
-            * l
-            * self.params.chord_angle.sin();
+        let t = self.tension;
         let frame = self.chord_frame();
         let mut end_force = [[0.0; 3]; 2];
-        for (end, (xi, sign, t_end)) in [(0.0, 1.0, t - dt), (1.0, -1.0, t + dt)]
-            .into_iter()
-            .enumerate()
-        {
-            let y_slope = slope(&cy, 3, xi) + if end == 0 { -y0_slope } else { y0_slope };
-            let x_slope = slope(&cx, 2, xi);
-            let tangent = [1.0, y_slope, x_slope];
+        for (end, (sign, t_end, y0_slope)) in self.end_statics().into_iter().enumerate() {
+            let [y_slope, x_slope] = self.end_slopes(&cy, &cx, end);
+            let tangent = [1.0, y_slope + y0_slope, x_slope];
             for (i, f) in end_force[end].iter_mut().enumerate() {
                 *f = sign * (t_end + h) * (0..3).map(|j| tangent[j] * frame[j][i]).sum::<f64>();
             }
@@ -1222,25 +1231,14 @@ impl SpanSystem {
         let (gy, gx) = (&self.g1_y * &cy, &self.g1_x * &cx);
         let dh = self.stretch_stiffness
             * (self.g_y.dot(&dcy) + gy.dot(&dcy) + gx.dot(&dcx) + dqs.chord_stretch);
-        let (l, t) = (self.params.length, self.tension);
-        let slope = |c: &DVector<f64>, n_qs: usize, xi: f64| -> f64 {
-            (0..c.len()).map(|i| c[i] * basis(n_qs, i, xi).1 / l).sum()
-        };
-        let y0_slope = self.normal_load * l / (2.0 * t);
-        let dt = 0.5
-            * self.params.section.mass
-            * self.params.gravity
-            * l
-            * self.params.chord_angle.sin();
+        let t = self.tension;
         let frame = self.chord_frame();
         let mut end_force = [[0.0; 3]; 2];
-        for (end, (xi, sign, t_end)) in [(0.0, 1.0, t - dt), (1.0, -1.0, t + dt)]
-            .into_iter()
-            .enumerate()
-        {
-            let y_slope = slope(&cy, 3, xi) + if end == 0 { -y0_slope } else { y0_slope };
-            let tangent = [1.0, y_slope, slope(&cx, 2, xi)];
-            let d_tangent = [0.0, slope(&dcy, 3, xi), slope(&dcx, 2, xi)];
+        for (end, (sign, t_end, y0_slope)) in self.end_statics().into_iter().enumerate() {
+            let [y_slope, x_slope] = self.end_slopes(&cy, &cx, end);
+            let tangent = [1.0, y_slope + y0_slope, x_slope];
+            let [dy_slope, dx_slope] = self.end_slopes(&dcy, &dcx, end);
+            let d_tangent = [0.0, dy_slope, dx_slope];
             for (i, f) in end_force[end].iter_mut().enumerate() {
                 let along = |v: &[f64; 3]| (0..3).map(|j| v[j] * frame[j][i]).sum::<f64>();
                 *f = sign * (dh * along(&tangent) + (t_end + h) * along(&d_tangent));
