@@ -3,12 +3,14 @@
 //! the same run. Run: `cargo bench --bench doStep`.
 //! Uses `std::time::Instant` with repeated runs and reports the median.
 
+mod common;
+
 use std::hint::black_box;
 use std::path::PathBuf;
 use std::time::Instant;
 
 use icedsection::fmi2::Model;
-use icedsection::physics::{state_derivative, AeroTable, SectionParams, Wind};
+use icedsection::physics::state_derivative;
 use icedsection::section::variables::vr;
 use icedsection::section::SectionModel;
 use icedsection::span::variables::vr as span_vr;
@@ -22,8 +24,7 @@ fn median(mut v: Vec<f64>) -> f64 {
 }
 
 fn galloping_model(rel_tol: f64) -> SectionModel {
-    let res = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources");
-    let mut m = SectionModel::new(Some(res));
+    let mut m = SectionModel::new(Some(common::resources()));
     m.set_real(vr::U, 15.0).unwrap();
     m.set_real(vr::PSI, 42f64.to_radians()).unwrap();
     m.set_real(vr::Y0, 0.01).unwrap();
@@ -53,8 +54,7 @@ fn time_steps<M: Model>(make: impl Fn() -> M, h: f64, sim_time: f64) -> f64 {
 
 /// The span galloping in its first in-plane mode (illustrative table at alpha = 38 deg).
 fn galloping_span(modes: [i32; 3]) -> SpanModel {
-    let res = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources");
-    let mut m = SpanModel::new(Some(res));
+    let mut m = SpanModel::new(Some(common::resources()));
     m.set_real(span_vr::U, 15.0).unwrap();
     m.set_real(span_vr::THETA_REF, -38f64.to_radians()).unwrap();
     m.set_real(span_vr::L_E, 0.004).unwrap();
@@ -70,32 +70,12 @@ fn galloping_span(modes: [i32; 3]) -> SpanModel {
 }
 
 fn main() {
-    let res = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources");
-    let table = AeroTable::from_file(&res.join("iced_conductor_illustrative.csv")).unwrap();
-    let p = SectionParams {
-        eccentricity: 0.004,
-        ..Default::default()
-    };
-    let wind = Wind {
-        speed: 15.0,
-        psi: 0.7,
-        phi: std::f64::consts::FRAC_PI_2,
-    };
+    let (table, p, wind) = common::galloping_physics();
     let s = [0.01, 0.02, 0.05, 0.1, -0.05, 0.3];
-    let n = 1_000_000;
-    let rhs: Vec<f64> = (0..7)
-        .map(|_| {
-            let t0 = Instant::now();
-            for _ in 0..n {
-                black_box(state_derivative(&p, &table, &wind, black_box(&s)));
-            }
-            t0.elapsed().as_secs_f64() / n as f64
-        })
-        .collect();
-    println!(
-        "right-hand side (loads + 3x3 mass-matrix solve): {:.1} ns/evaluation",
-        median(rhs) * 1e9
-    );
+    let rhs = common::median_ns(1_000_000, || {
+        black_box(state_derivative(&p, &table, &wind, black_box(&s)));
+    });
+    println!("right-hand side (loads + 3x3 mass-matrix solve): {rhs:.1} ns/evaluation");
 
     let sim_time = 60.0;
     let mut section_cost = 0.0;

@@ -3,14 +3,13 @@
 //! one known), against the bare right-hand side of the same model in the same run.
 //! Run: `cargo bench --bench model_exchange`. Median of 7 runs of 10⁶ calls each.
 
+mod common;
+
 use std::hint::black_box;
-use std::time::Instant;
 
 use icedsection::fmi2::continuous::Continuous;
 use icedsection::fmi2::Model;
-use icedsection::physics::{
-    state_derivative_with_support, AeroTable, SectionParams, Support, Wind,
-};
+use icedsection::physics::{state_derivative_with_support, Support};
 use icedsection::rotorcraft::variables::vr as rc;
 use icedsection::rotorcraft::RotorcraftModel;
 use icedsection::section::variables::vr as sec;
@@ -18,19 +17,9 @@ use icedsection::section::SectionModel;
 use icedsection::tower::variables::vr as tw;
 use icedsection::tower::TowerModel;
 
-fn median_ns(mut f: impl FnMut()) -> f64 {
-    let n = 1_000_000;
-    let mut runs: Vec<f64> = (0..7)
-        .map(|_| {
-            let t0 = Instant::now();
-            for _ in 0..n {
-                f();
-            }
-            t0.elapsed().as_secs_f64() / n as f64 * 1e9
-        })
-        .collect();
-    runs.sort_by(f64::total_cmp);
-    runs[runs.len() / 2]
+/// Median time of one call over 10⁶ calls.
+fn median_ns(f: impl FnMut()) -> f64 {
+    common::median_ns(1_000_000, f)
 }
 
 /// Prints the three costs of `m` and the ratios to its right-hand side.
@@ -73,8 +62,7 @@ fn main() {
 
     // The galloping section (nonlinear loads, 3x3 mass matrix): also against the bare physics
     // right-hand side on arrays, without the view's vectors.
-    let res = std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("fmu/resources");
-    let mut section = SectionModel::new(Some(res.clone()));
+    let mut section = SectionModel::new(Some(common::resources()));
     for (r, v) in [
         (sec::U, 15.0),
         (sec::PSI, 0.7),
@@ -85,16 +73,7 @@ fn main() {
         section.set_real(r, v).unwrap();
     }
     section.exit_initialization().unwrap();
-    let table = AeroTable::from_file(&res.join("iced_conductor_illustrative.csv")).unwrap();
-    let p = SectionParams {
-        eccentricity: 0.004,
-        ..Default::default()
-    };
-    let wind = Wind {
-        speed: 15.0,
-        psi: 0.7,
-        phi: std::f64::consts::FRAC_PI_2,
-    };
+    let (table, p, wind) = common::galloping_physics();
     let x = [0.0, 0.01, 0.0, 0.0, 0.0, 0.3];
     let bare = median_ns(|| {
         black_box(state_derivative_with_support(

@@ -5,9 +5,10 @@
 //! span (1 mode per family) and a larger one (3 + 3 + 3 modes), dynamic and quasi-static twist.
 //! Run: `cargo bench --bench span_model_exchange`. Median of 7 runs of 2000 calls each.
 
+mod common;
+
 use std::hint::black_box;
 use std::path::PathBuf;
-use std::time::Instant;
 
 use icedsection::fmi2::continuous::Continuous;
 use icedsection::fmi2::Model;
@@ -16,19 +17,9 @@ use icedsection::physics::{AeroTable, Wind};
 use icedsection::span::variables::vr;
 use icedsection::span::SpanModel;
 
-fn median_ns(mut f: impl FnMut()) -> f64 {
-    let n = 2000;
-    let mut runs: Vec<f64> = (0..7)
-        .map(|_| {
-            let t0 = Instant::now();
-            for _ in 0..n {
-                f();
-            }
-            t0.elapsed().as_secs_f64() / n as f64 * 1e9
-        })
-        .collect();
-    runs.sort_by(f64::total_cmp);
-    runs[runs.len() / 2]
+/// Median time of one call over 2000 calls.
+fn median_ns(f: impl FnMut()) -> f64 {
+    common::median_ns(2000, f)
 }
 
 fn report(name: &str, modes: i32, quasi_static_twist: bool) {
