@@ -179,15 +179,21 @@ pub fn state_derivative_with_support(
 }
 
 impl Evaluation {
-    /// ṡ = (q̇, q̈) at `state`, the evaluated state; velocities of locked DOFs are zero.
+    /// ṡ = (q̇, q̈) at `state`, the evaluated state.
     pub fn state_derivative(&self, p: &SectionParams, state: &State) -> State {
-        let mut ds = [0.0; STATE_LEN];
-        for i in 0..3 {
-            ds[i] = if p.locked[i] { 0.0 } else { state[3 + i] };
-            ds[3 + i] = self.acceleration[i];
-        }
-        ds
+        first_order(p, state, self.acceleration)
     }
+}
+
+/// (q̇, q̈) from the velocities in `state` and the accelerations; locked DOFs do not move (linear,
+/// so it maps a state's tangent and the accelerations' to the derivative's tangent too).
+fn first_order(p: &SectionParams, state: &State, acceleration: [f64; 3]) -> State {
+    let mut ds = [0.0; STATE_LEN];
+    for i in 0..3 {
+        ds[i] = if p.locked[i] { 0.0 } else { state[3 + i] };
+        ds[3 + i] = acceleration[i];
+    }
+    ds
 }
 
 /// Mechanical energy T + V (Eqs. 6–7), conserved when U = 0 and ζ = 0.
@@ -275,11 +281,7 @@ pub fn evaluate_with_tangent(
     let d_mass_times_a = mass_matrix_rate(p, theta) * Vector3::from(acceleration) * ds[2];
     let d_rhs = Vector3::from(load) + d_centripetal - d_reaction - d_mass_times_a;
     let d_acc = solve_locked(p, theta, d_rhs).ok_or(NOT_DEFINITE)?;
-    let mut state_derivative = [0.0; STATE_LEN];
-    for i in 0..3 {
-        state_derivative[i] = if p.locked[i] { 0.0 } else { ds[3 + i] };
-        state_derivative[3 + i] = d_acc[i];
-    }
+    let state_derivative = first_order(p, ds, d_acc);
     // R_δ(ψ − θ), δ(ψ − θ) from d(R_δ cos δ), d(R_δ sin δ) per unit ψ − θ.
     let rp = ad.loads.reference;
     let d_alpha_geo = d.wind[1] - ds[2];
