@@ -73,6 +73,18 @@ pub trait Continuous: Clone + Send + 'static {
     /// ẋ at time `t ≥ time()` and states `x`, with the inputs as the model holds them over a
     /// communication step (at `t = time()`: the inputs as set). `None`: not evaluable there.
     fn derivatives_at(&self, t: f64, x: &[f64]) -> Option<Vec<f64>>;
+    /// ẋ of the active states only, for active states `xa` (the inactive ones at their current
+    /// values): what the co-simulation integrates when not all states are active. A model whose
+    /// equations live on its active states overrides it to skip the spreading.
+    fn active_derivatives_at(&self, t: f64, xa: &[f64]) -> Option<Vec<f64>> {
+        let active = self.active_states();
+        let mut x = self.states();
+        for (&i, v) in active.iter().zip(xa) {
+            x[i] = *v;
+        }
+        let d = self.derivatives_at(t, &x)?;
+        Some(active.iter().map(|&i| d[i]).collect())
+    }
     /// Moves the model to time `t` and states `x`. `advance_inputs`: an accepted co-simulation
     /// step, input holds move along with it; otherwise (Model Exchange) inputs keep their values.
     fn set_point(&mut self, t: f64, x: &[f64], advance_inputs: bool);
@@ -201,22 +213,18 @@ impl<M: Continuous> Model for CoSim<M> {
                 .integrate(rhs, model.time(), x, t_end)
                 .map(|(y, _stats)| y)
         } else {
-            // The active sub-vector, gathered, and scattered back for the model.
-            let full = |xa: &[f64]| {
-                let mut y = x.clone();
-                for (&i, v) in active.iter().zip(xa) {
-                    y[i] = *v;
-                }
-                y
-            };
-            let rhs = |tau: f64, xa: &Vec<f64>| {
-                let d = model.derivatives_at(tau, &full(xa))?;
-                Some(active.iter().map(|&i| d[i]).collect())
-            };
+            // The active sub-vector, integrated on its own and scattered back for the model.
+            let rhs = |tau: f64, xa: &Vec<f64>| model.active_derivatives_at(tau, xa);
             let xa = active.iter().map(|&i| x[i]).collect();
             trial_solver
                 .integrate(rhs, model.time(), xa, t_end)
-                .map(|(xa, _stats)| full(&xa))
+                .map(|(xa, _stats)| {
+                    let mut x = x.clone();
+                    for (&i, v) in active.iter().zip(&xa) {
+                        x[i] = *v;
+                    }
+                    x
+                })
         };
         let x = integrated.map_err(|e| {
             StepError::Discard(format!(

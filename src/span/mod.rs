@@ -32,7 +32,7 @@ const LAST_STATE: u32 = vr::A_IN + DECLARED_STATES as u32 - 1;
 const LAST_DERIVATIVE: u32 = vr::DER_A_IN + DECLARED_STATES as u32 - 1;
 
 /// Outputs computed from the current state and inputs.
-#[derive(Debug, Clone, Copy, Default, PartialEq)]
+#[derive(Debug, Clone, Default, PartialEq)]
 struct Outputs {
     stations: [[f64; 3]; 3],
     tension_increment: f64,
@@ -40,6 +40,8 @@ struct Outputs {
     end_force: [[f64; 3]; 2],
     /// Twist amplitudes (states, or the quasi-static balance).
     twist: [f64; MAX_MODES],
+    /// The `der(·)` values, evaluated when first read (co-simulation does not need them).
+    derivative: std::cell::OnceCell<Option<Vec<f64>>>,
 }
 
 #[derive(Debug, Clone)]
@@ -227,6 +229,7 @@ impl Span {
             energy: st.energy,
             end_force: st.end_force,
             twist,
+            derivative: Default::default(),
         };
         Ok(())
     }
@@ -346,7 +349,9 @@ impl Continuous for Span {
             vr::A_IN..=LAST_STATE => self.states()[(r - vr::A_IN) as usize],
             vr::DER_A_IN..=LAST_DERIVATIVE => {
                 let t = self.clock.time;
-                self.derivatives_at(t, &self.states())
+                o.derivative
+                    .get_or_init(|| self.derivatives_at(t, &self.states()))
+                    .as_ref()
                     .ok_or_else(|| format!("the derivatives cannot be evaluated at t = {t}"))?
                     [(r - vr::DER_A_IN) as usize]
             }
@@ -607,12 +612,21 @@ impl Continuous for Span {
         Some(self.scatter(&d))
     }
 
+    /// The span's equations are those of its active states: no spreading to the declared ones.
+    fn active_derivatives_at(&self, t: f64, xa: &[f64]) -> Option<Vec<f64>> {
+        let system = self.system.as_ref()?;
+        let table = self.table.data().ok()?;
+        let ends = self.end_motion(t - self.clock.time);
+        system.derivative(table, &self.wind, &ends, xa)
+    }
+
     fn set_point(&mut self, t: f64, x: &[f64], advance_inputs: bool) {
         if advance_inputs {
             self.ends.advance(t - self.clock.time);
         }
         self.clock.time = t;
         self.state = self.gather(x);
+        self.outputs.derivative = Default::default();
     }
 
     fn directional_derivative(&self, seeds: &[(u32, f64)]) -> Result<Vec<(u32, f64)>, ModelError> {
