@@ -9,6 +9,7 @@ use std::f64::consts::TAU;
 
 use common::glue::{Glue, ERROR, OK};
 use icedsection::fmi2::api::StateVector;
+use icedsection::fmi2::continuous::Continuous;
 use icedsection::fmi2::model::{Causality, Start};
 use icedsection::fmi2::Model;
 use icedsection::physics::span::{SpanParams, SpanSystem};
@@ -409,13 +410,23 @@ fn span_eps(k: u32) -> f64 {
 fn span_directional_derivatives_equal_central_differences_in_both_twist_modes() {
     for quasi_static_twist in [false, true] {
         let (g, x) = span_in_continuous_time_mode(quasi_static_twist, 12.0);
-        let active: Vec<u32> = SPAN_STATES
+        // The model's active states: those the fixture moved, 2 x (2 + 2 + 2) or, with a
+        // quasi-static twist, 2 x (2 + 2).
+        let active: Vec<u32> = g
+            .instance_model()
+            .inner()
+            .active_states()
+            .iter()
+            .map(|&i| SPAN_STATES[i])
+            .collect();
+        assert_eq!(active.len(), if quasi_static_twist { 8 } else { 12 });
+        let moved: Vec<u32> = SPAN_STATES
             .iter()
             .zip(&x)
             .filter(|(_, v)| **v != 0.0)
             .map(|(r, _)| *r)
             .collect();
-        assert_eq!(active.len(), if quasi_static_twist { 8 } else { 12 });
+        assert_eq!(moved, active);
         let unknowns = span_unknowns();
         let knowns = [&active[..], &SPAN_INPUTS[..]].concat();
         let columns = checked_columns(&g, (&SPAN_STATES, &knowns, &unknowns), &x, span_eps);
@@ -459,18 +470,16 @@ fn span_directional_derivatives_equal_central_differences_in_both_twist_modes() 
                 "{u}: {v} vs {expected}"
             );
         }
-        // Inactive states: zero columns, zero rows of their der(·).
+        // Inactive states: zero columns, and zero rows of their der(·) in the active columns.
         for (i, r) in SPAN_STATES.iter().enumerate() {
+            if active.contains(r) {
+                continue;
+            }
             let (s, col) = g.directional(&unknowns, &[*r], &[1.0]);
             assert_eq!(s, OK);
-            if !active.contains(r) {
-                assert!(col.iter().all(|v| *v == 0.0), "inactive state {r}");
-            }
+            assert!(col.iter().all(|v| *v == 0.0), "inactive state {r}");
             for k in &active {
-                let (_, d) = g.directional(&[span_vr::DER_A_IN + i as u32], &[*k], &[1.0]);
-                if !active.contains(r) {
-                    assert_eq!(d[0], 0.0);
-                }
+                assert_eq!(column(*k)[at(span_vr::DER_A_IN + i as u32)], 0.0);
             }
         }
     }
