@@ -265,6 +265,13 @@ pub struct QuasiStatic {
     pub chord_stretch: f64,
 }
 
+impl QuasiStatic {
+    /// The quasi-static velocities v_qs = (ẏ coefficients, ẋ coefficients).
+    pub fn rates_vector(&self) -> DVector<f64> {
+        DVector::from_iterator(5, self.y_rate.iter().chain(&self.x_rate).copied())
+    }
+}
+
 /// Irvine's symmetric in-plane frequencies ω̄ = ω L / √(T/m), ascending: the roots of
 /// tan(ω̄/2) = ω̄/2 − (4/λ²)(ω̄/2)³ (Irvine & Caughey 1974, eq. 21; Irvine 1981 eq. 4.17), one
 /// per branch of the tangent, by bisection. The closed form the Galerkin model is checked against.
@@ -713,7 +720,7 @@ impl SpanSystem {
 
     /// Rates q̇ = M⁻¹ (p − B v_qs).
     fn rates(&self, qs: &QuasiStatic, p: &[f64]) -> DVector<f64> {
-        let v_qs = DVector::from_iterator(5, qs.y_rate.iter().chain(&qs.x_rate).copied());
+        let v_qs = qs.rates_vector();
         let rhs = DVector::from_column_slice(p) - &self.qs_coupling * v_qs;
         self.mass_chol.solve(&rhs)
     }
@@ -722,11 +729,13 @@ impl SpanSystem {
     /// −∂/∂θ of m g cos θ_c L_e (sin(γ0+θ) − θ cos γ0).
     fn gravity_torque(&self, theta: f64) -> f64 {
         let s = &self.params.section;
-        -s.mass
-            * self.params.gravity
-            * self.params.chord_angle.cos()
-            * s.eccentricity
-            * ((s.gamma0 + theta).cos() - s.gamma0.cos())
+        -self.gravity_coefficient() * ((s.gamma0 + theta).cos() - s.gamma0.cos())
+    }
+
+    /// m g cos θ_c L_e: the offset mass's weight normal to the chord times its lever arm.
+    fn gravity_coefficient(&self) -> f64 {
+        let s = &self.params.section;
+        s.mass * self.params.gravity * self.params.chord_angle.cos() * s.eccentricity
     }
 
     /// Generalised forces −∂V/∂(amplitude) + loads (without damping) on the in-plane and
@@ -926,15 +935,9 @@ impl SpanSystem {
     /// The first-order state (q, p) for amplitudes q and rates q̇ at the given end motion.
     pub fn state_from(&self, ends: &EndMotion, q: &[f64], q_rate: &[f64]) -> Vec<f64> {
         let qs = self.quasi_static(ends);
-        let v_qs = DVector::from_iterator(5, qs.y_rate.iter().chain(&qs.x_rate).copied());
+        let v_qs = qs.rates_vector();
         let p = &self.mass * DVector::from_column_slice(q_rate) + &self.qs_coupling * v_qs;
         q.iter().chain(p.iter()).copied().collect()
-    }
-
-    /// Amplitude rates q̇ of a state.
-    pub fn amplitude_rates(&self, ends: &EndMotion, state: &[f64]) -> Vec<f64> {
-        let qs = self.quasi_static(ends);
-        self.rates(&qs, &state[self.n..]).iter().copied().collect()
     }
 
     /// (x, y, θ) at a fraction ξ of the span, from the static profile, for twist amplitudes
@@ -1000,12 +1003,12 @@ impl SpanSystem {
         }
         // Energy: kinetic with the quasi-static rates, potential V of the module doc.
         let rates = self.rates(&qs, p);
-        let v_qs = DVector::from_iterator(5, qs.y_rate.iter().chain(&qs.x_rate).copied());
+        let v_qs = qs.rates_vector();
         let kinetic = 0.5 * rates.dot(&(&self.mass * &rates))
             + rates.dot(&(&self.qs_coupling * &v_qs))
             + 0.5 * v_qs.dot(&(&self.qs_mass * &v_qs));
         let s = &self.params.section;
-        let g_coef = s.mass * self.params.gravity * self.params.chord_angle.cos() * s.eccentricity;
+        let g_coef = self.gravity_coefficient();
         let gravity: f64 = (0..self.gauss_s.len())
             .map(|g| {
                 let th: f64 = (0..twist.len())
@@ -1056,7 +1059,7 @@ impl SpanSystem {
             (0..c.len()).map(|i| m[(g, i)] * c[i]).sum::<f64>()
         };
         let s = &self.params.section;
-        let gravity = s.mass * self.params.gravity * self.params.chord_angle.cos() * s.eccentricity;
+        let gravity = self.gravity_coefficient();
         (0..self.gauss_s.len())
             .map(|g| {
                 let theta = row(&self.shapes_t, twist.as_slice(), g);
@@ -1244,14 +1247,14 @@ impl SpanSystem {
                 *f = sign * (dh * along(&tangent) + (t_end + h) * along(&d_tangent));
             }
         }
-        let v_qs = DVector::from_iterator(5, at.qs.y_rate.iter().chain(&at.qs.x_rate).copied());
-        let dv_qs = DVector::from_iterator(5, dqs.y_rate.iter().chain(&dqs.x_rate).copied());
+        let v_qs = at.qs.rates_vector();
+        let dv_qs = dqs.rates_vector();
         let kinetic = rates.dot(&(&self.mass * &d_rates))
             + d_rates.dot(&(&self.qs_coupling * &v_qs))
             + rates.dot(&(&self.qs_coupling * &dv_qs))
             + v_qs.dot(&(&self.qs_mass * &dv_qs));
         let s = &self.params.section;
-        let g_coef = s.mass * self.params.gravity * self.params.chord_angle.cos() * s.eccentricity;
+        let g_coef = self.gravity_coefficient();
         let gravity: f64 = (0..self.gauss_s.len())
             .map(|g| {
                 let th: f64 = (0..n_tw).map(|i| self.shapes_t[(g, i)] * twist[i]).sum();
