@@ -415,9 +415,14 @@ struct PointLoadDerivatives {
 }
 
 /// The point the generalised forces are linearised at: quasi-static part and amplitudes.
-struct ForcePoint<'a> {
+struct ForcePoint {
     qs: QuasiStatic,
-    q: &'a [f64],
+    /// The fields' coefficients (quasi-static and modal), the tension increment h and G₁ c.
+    cy: DVector<f64>,
+    cx: DVector<f64>,
+    h: f64,
+    gy: DVector<f64>,
+    gx: DVector<f64>,
 }
 
 impl SpanSystem {
@@ -1096,6 +1101,19 @@ impl SpanSystem {
             .collect()
     }
 
+    /// The tension increment's derivative at `at` along (dqs, dcy, dcx); G symmetric, so
+    /// d(½ cᵀ G c) = cᵀ G dc.
+    fn tension_increment_tangent(
+        &self,
+        at: &ForcePoint,
+        dqs: &QuasiStatic,
+        dcy: &DVector<f64>,
+        dcx: &DVector<f64>,
+    ) -> f64 {
+        self.stretch_stiffness
+            * (self.g_y.dot(dcy) + at.gy.dot(dcy) + at.gx.dot(dcx) + dqs.chord_stretch)
+    }
+
     /// The change of the generalised forces ([`SpanSystem::generalised_forces`]: translations,
     /// twist) at `at` for changes of the quasi-static part `dqs`, amplitudes `dq`, rates
     /// `d_rates`, twist `d_twist` and twist rates `d_twist_rates` and wind `d_wind`.
@@ -1113,14 +1131,10 @@ impl SpanSystem {
     ) -> (DVector<f64>, DVector<f64>) {
         let [n_in, n_out, _] = self.params.modes;
         let [o_in, o_out, _] = self.offsets;
-        let (cy, cx) = self.coefficients(&at.qs, at.q);
         let (dcy, dcx) = self.coefficients(dqs, dq);
-        let h = self.tension_increment(&at.qs, &cy, &cx);
-        let (gy, gx) = (&self.g1_y * &cy, &self.g1_x * &cx);
+        let (h, gy, gx) = (at.h, &at.gy, &at.gx);
         let (dgy, dgx) = (&self.g1_y * &dcy, &self.g1_x * &dcx);
-        // G symmetric: d(½ cᵀ G c) = cᵀ G dc.
-        let dh = self.stretch_stiffness
-            * (self.g_y.dot(&dcy) + gy.dot(&dcy) + gx.dot(&dcx) + dqs.chord_stretch);
+        let dh = self.tension_increment_tangent(at, dqs, &dcy, &dcx);
         let t = self.tension;
         let mut df = DVector::zeros(n_in + n_out);
         for k in 0..n_in {
@@ -1199,7 +1213,17 @@ impl SpanSystem {
         };
         let loads =
             self.load_derivatives((table, wind), &qs, rates.as_slice(), &twist, &twist_rates)?;
-        let at = ForcePoint { qs, q };
+        let (cy, cx) = self.coefficients(&qs, q);
+        let h = self.tension_increment(&qs, &cy, &cx);
+        let (gy, gx) = (&self.g1_y * &cy, &self.g1_x * &cx);
+        let at = ForcePoint {
+            qs,
+            cy,
+            cx,
+            h,
+            gy,
+            gx,
+        };
         let tangent =
             |dqs: &QuasiStatic, dq: &[f64], dr: &[f64], dw: [f64; 3], dc: &DVector<f64>| {
                 self.force_tangent(&at, &loads, dw, dqs, dq, dr, dc, &d_twist_rates)
@@ -1228,17 +1252,14 @@ impl SpanSystem {
         let derivative = d_rates.iter().chain(d_momenta.iter()).copied().collect();
 
         // The outputs of `evaluate`.
-        let (cy, cx) = self.coefficients(&at.qs, q);
+        let (cy, cx, h) = (&at.cy, &at.cx, at.h);
         let (dcy, dcx) = self.coefficients(&dqs, dq);
-        let h = self.tension_increment(&at.qs, &cy, &cx);
-        let (gy, gx) = (&self.g1_y * &cy, &self.g1_x * &cx);
-        let dh = self.stretch_stiffness
-            * (self.g_y.dot(&dcy) + gy.dot(&dcy) + gx.dot(&dcx) + dqs.chord_stretch);
+        let dh = self.tension_increment_tangent(&at, &dqs, &dcy, &dcx);
         let t = self.tension;
         let frame = self.chord_frame();
         let mut end_force = [[0.0; 3]; 2];
         for (end, (sign, t_end, y0_slope)) in self.end_statics().into_iter().enumerate() {
-            let [y_slope, x_slope] = self.end_slopes(&cy, &cx, end);
+            let [y_slope, x_slope] = self.end_slopes(cy, cx, end);
             let tangent = [1.0, y_slope + y0_slope, x_slope];
             let [dy_slope, dx_slope] = self.end_slopes(&dcy, &dcx, end);
             let d_tangent = [0.0, dy_slope, dx_slope];
