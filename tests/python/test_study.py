@@ -559,3 +559,26 @@ def test_limits_of_declared_types_and_enumeration_items_are_checked(fmu_path, tm
     plain = [runner.run_one(execute.config(as_integer), r.params) for r in as_integer.runs]
     assert [r["amplitude_y"].hex() for r in rows] == [r["amplitude_y"].hex() for r in plain]
     assert plain[0]["amplitude_y"] != plain[1]["amplitude_y"]
+
+
+def test_a_name_pattern_sets_every_matching_parameter_to_the_same_value(fmu_path, tmp_path):
+    """`zeta_*` stands for zeta_x, zeta_y and zeta_theta (how a line study varies the ice of
+    every span, `span*.L_e`): its runs are bit for bit those that set each one."""
+    case = "stop_time = 3.0\n[fixed]\ny0 = 0.01\nU = 12.0\n"
+    pattern = load(write_study(tmp_path, fmu_path, case + "[vary]\n'zeta_*' = "
+                               "{ values = [0.002, 0.05] }\n", "pattern"))
+    assert len(pattern.variables["zeta_*"].vr) == 3   # every match
+    each = [load(write_study(tmp_path, fmu_path, case + "".join(
+        f"zeta_{a} = {z}\n" for a in ("x", "y", "theta")), f"each{i}"))
+        for i, z in enumerate((0.002, 0.05))]
+    cfg = execute.config(pattern)
+    by_pattern = [runner.run_one(cfg, r.params)["amplitude_y"] for r in pattern.runs]
+    one_by_one = [runner.run_one(execute.config(s), s.runs[0].params)["amplitude_y"] for s in each]
+    assert [a.hex() for a in by_pattern] == [a.hex() for a in one_by_one]
+    assert by_pattern[0] != by_pattern[1]
+    for body, message in (
+            ("'zz*' = 1.0", "fixed.zz\\*: the pattern 'zz\\*' matches no variable"),
+            ("'*0' = 0.0", "fixed.\\*0: the pattern '\\*0' matches .* which differ in type, unit"),
+            ("'zeta_*' = -0.5", "fixed.zeta_\\*: value -0.5 is below the minimum 0 of zeta_\\*")):
+        with pytest.raises(StudyError, match=message):
+            load(write_study(tmp_path, fmu_path, f"[fixed]\n{body}\n"))

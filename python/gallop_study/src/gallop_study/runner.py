@@ -185,10 +185,12 @@ def _drop(ref: FileRef):
             pass
 
 
-def _set(inst: _Instance, vr: int, kind: str, value):
+def _set(inst: _Instance, vr, kind: str, value):
+    """Sets one value reference, or every one of a tuple (a name pattern's matches)."""
     s = inst.slave
+    vrs = list(vr) if isinstance(vr, tuple) else [vr]
     {"Real": s.setReal, "Integer": s.setInteger, "Boolean": s.setBoolean,
-     "String": s.setString}[kind]([vr], [value])
+     "String": s.setString}[kind](vrs, [value] * len(vrs))
 
 
 def _fmu_value(cfg: RunConfig, kind: str, items: tuple, value):

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import dataclasses
 import difflib
+import fnmatch
 import hashlib
 import itertools
 import json
@@ -53,7 +54,7 @@ class Variable:
     """What the study needs to know about one FMU variable."""
     name: str
     fmu: str          # "section" or "wind"
-    vr: int
+    vr: int | tuple   # a tuple: a pattern's every match, set to the same value
     type: str         # Real, Integer, Boolean, String
     causality: str
     min: float | None
@@ -65,7 +66,8 @@ class Variable:
 
     @property
     def is_data_file(self) -> bool:
-        return self.type == "String" and self.name in DATA_FILES
+        # by its own name: a composed model's `span1.coefficient_table` names a file too
+        return self.type == "String" and self.name.rsplit(".", 1)[-1] in DATA_FILES
 
 
 @dataclasses.dataclass(frozen=True)
@@ -228,19 +230,44 @@ def _to_fmu_units(path, where, var: Variable, unit, values):
     return [(float(v) - offset) / factor for v in values]
 
 
+def _matches(path, where, pattern, section_vars, fmu_name):
+    """The one Variable a name pattern (``span*.L_e``) stands for: every matching variable of the
+    main FMU, of one type and unit, set to the same value; its range is the intersection."""
+    names = fnmatch.filter(list(section_vars), pattern)
+    if not names:
+        _fail(path, where, f"the pattern '{pattern}' matches no variable of {fmu_name}")
+    found = [section_vars[n] for n in names]
+    for v in found[1:]:
+        if (v.type, v.unit, v.causality, v.items) != (found[0].type, found[0].unit,
+                                                      found[0].causality, found[0].items):
+            _fail(path, where, f"the pattern '{pattern}' matches {found[0].name} and {v.name}, "
+                               "which differ in type, unit, causality or items")
+    lows = [v.min for v in found if v.min is not None]
+    highs = [v.max for v in found if v.max is not None]
+    return dataclasses.replace(found[0], name=pattern, vr=tuple(v.vr for v in found),
+                               min=max(lows) if lows else None, max=min(highs) if highs else None,
+                               description=f"every one of {', '.join(names)}")
+
+
 def _lookup(path, where, name, section_vars, wind_vars, wind_source):
-    if name.startswith(WIND_PREFIX):
+    # a name of the main FMU itself comes first: a model with an inner wind field has its own
+    # `wind.*` parameters (LineSection's wind.U_mean)
+    if name.startswith(WIND_PREFIX) and name not in section_vars \
+            and not any(c in name for c in "*?["):
         if wind_vars is None:
             _fail(path, where, f"'{name}' names a wind-source parameter but [wind] source is "
                                "not \"fmu\"")
         table, short, fmu_name = wind_vars, name[len(WIND_PREFIX):], "WindSource"
     else:
         table, short, fmu_name = section_vars, name, "the section FMU"
-    if short not in table:
+    if any(c in short for c in "*?[") and table is section_vars:
+        var = _matches(path, where, short, table, fmu_name)
+    elif short not in table:
         close = difflib.get_close_matches(short, list(table), n=1)
         hint = f" (did you mean '{close[0]}'?)" if close else ""
         _fail(path, where, f"no variable '{short}' in {fmu_name}{hint}")
-    var = table[short]
+    else:
+        var = table[short]
     allowed = {"parameter"} | ({"input"} if var.fmu == "section" else set())
     if var.causality not in allowed:
         _fail(path, where, f"{short} is an {var.causality} of {fmu_name}: only parameters"
