@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="SupportTower" guid="{9a7c2e51-4b3d-4f6a-8e20-70e5a0b00001}" description="Three-direction spring-mass-damper support (tower top) carrying an IcedSection&apos;s reaction or a CableSpan&apos;s end force" version="0.1.0" author="icedsection contributors" copyright="Copyright (c) icedsection contributors, MIT license" license="MIT" generationTool="icedsection 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="SupportTower" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
-  <CoSimulation modelIdentifier="SupportTower" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="SupportTower" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
@@ -29,6 +29,9 @@
     </Unit>
     <Unit name="m/s2">
       <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
     </Unit>
   </UnitDefinitions>
   <LogCategories>
@@ -72,6 +75,9 @@
     </ScalarVariable>
     <ScalarVariable name="vz" valueReference="15" description="Velocity of the support point along z (to CableSpan.vZ_A or vZ_B)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="E_mech" valueReference="16" description="Mechanical energy of the support&apos;s oscillators: sum over x, y, z of M (v^2 + (2 pi f)^2 u^2) / 2" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
     </ScalarVariable>
     <ScalarVariable name="der(x)" valueReference="20" description="Rate of the state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="6"/>
@@ -148,14 +154,15 @@
       <Unknown index="9" dependencies="9"/>
       <Unknown index="10" dependencies="10"/>
       <Unknown index="11" dependencies="11"/>
+      <Unknown index="12" dependencies="6 7 8 9 10 11"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="12" dependencies="8"/>
-      <Unknown index="13" dependencies="9"/>
-      <Unknown index="14" dependencies="1 3 6 8"/>
-      <Unknown index="15" dependencies="2 4 7 9"/>
-      <Unknown index="16" dependencies="11"/>
-      <Unknown index="17" dependencies="5 10 11"/>
+      <Unknown index="13" dependencies="8"/>
+      <Unknown index="14" dependencies="9"/>
+      <Unknown index="15" dependencies="1 3 6 8"/>
+      <Unknown index="16" dependencies="2 4 7 9"/>
+      <Unknown index="17" dependencies="11"/>
+      <Unknown index="18" dependencies="5 10 11"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="6"/>
@@ -170,6 +177,7 @@
       <Unknown index="15"/>
       <Unknown index="16"/>
       <Unknown index="17"/>
+      <Unknown index="18"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

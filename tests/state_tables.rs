@@ -169,6 +169,29 @@ fn derivative_args<M: Continuous>() -> (Vec<u32>, Vec<u32>) {
     (table.unknowns()[..1].to_vec(), known.into_iter().collect())
 }
 
+/// Arguments of an input-derivative call: the first Real input (none for a model without
+/// inputs), order 1, derivative 0 (so that later calls on the instance see the inputs as set).
+fn input_derivative_args<M: Continuous>() -> (Vec<u32>, Vec<i32>, Vec<f64>) {
+    let table = M::table();
+    let input = variable::<M>(VarType::Real, |vr| {
+        table.find(vr).unwrap().causality == Causality::Input
+    });
+    let n = usize::from(input.is_some());
+    (input.into_iter().collect(), vec![1; n], vec![0.0; n])
+}
+
+/// Arguments of an output-derivative call: the first Real output, order 1 (none for a model
+/// whose outputs are explicit functions of time: it declares maxOutputDerivativeOrder 0).
+fn output_derivative_args<M: Continuous>() -> (Vec<u32>, Vec<i32>) {
+    let table = M::table();
+    let output = variable::<M>(VarType::Real, |vr| {
+        table.find(vr).unwrap().causality == Causality::Output
+    })
+    .filter(|_| !M::EXPLICIT_TIME);
+    let n = usize::from(output.is_some());
+    (output.into_iter().collect(), vec![1; n])
+}
+
 /// The current value of Real variable `vr` as the instance holds it (a state's from the state
 /// vector).
 fn current_real<M: Continuous>(inst: &Instance<M>, vr: u32) -> f64 {
@@ -373,9 +396,28 @@ fn fmi2_call<M: Continuous>(g: &Glue<M>, f: &str, cell: Allowed) -> Option<Vec<(
                 g.directional(&unknowns, &knowns, &vec![1.0; knowns.len()])
                     .0
             }
-            "fmi2SetRealInputDerivatives" | "fmi2GetRealOutputDerivatives" | "fmi2CancelStep" => {
-                st(fmi2::undeclared::<M>(c, f))
+            "fmi2SetRealInputDerivatives" => {
+                let (vrs, orders, values) = input_derivative_args::<M>();
+                let vrs = (vrs.as_ptr(), vrs.len());
+                st(fmi2::set_real_input_derivatives::<M>(
+                    c,
+                    vrs,
+                    orders.as_ptr(),
+                    values.as_ptr(),
+                ))
             }
+            "fmi2GetRealOutputDerivatives" => {
+                let (vrs, orders) = output_derivative_args::<M>();
+                let mut out = vec![0.0; vrs.len()];
+                let vrs = (vrs.as_ptr(), vrs.len());
+                st(fmi2::get_real_output_derivatives::<M>(
+                    c,
+                    vrs,
+                    orders.as_ptr(),
+                    out.as_mut_ptr(),
+                ))
+            }
+            "fmi2CancelStep" => st(fmi2::undeclared::<M>(c, f)),
             "fmi2DoStep" => g.step(inst.model().time(), 0.01),
             "fmi2GetStatus"
             | "fmi2GetRealStatus"
@@ -700,6 +742,16 @@ fn fmi3_call<M: Continuous>(i: &Fmi3<M>, f: &str, cell: Allowed) -> Option<Vec<(
                 ))
             }
             f if table3::TABLE.undeclared(f).is_some() => st(fmi3::undeclared::<M>(c, f)),
+            "fmi3GetOutputDerivatives" => {
+                let (vrs, orders) = output_derivative_args::<M>();
+                let mut out = vec![0.0; vrs.len()];
+                st(fmi3::get_output_derivatives::<M>(
+                    c,
+                    (vrs.as_ptr(), vrs.len()),
+                    orders.as_ptr(),
+                    (out.as_mut_ptr(), out.len()),
+                ))
+            }
             "fmi3UpdateDiscreteStates" => i.update_discrete_states(),
             "fmi3EnterContinuousTimeMode" => i.enter_mode(f, MachineState::ContinuousTimeMode),
             "fmi3EnterStepMode" => st(fmi3::enter_step_mode::<M>(c)),

@@ -272,6 +272,52 @@ pub fn undeclared<M: Continuous>(inst: &mut Instance<M>, f: &str) -> Status {
     }
 }
 
+/// `fmi2SetRealInputDerivatives`: `n` value references, orders and values.
+///
+/// # Safety
+/// `vr`, `orders` and `values` are null or point to `n` elements.
+pub unsafe fn set_input_derivatives<M: Continuous>(
+    inst: &mut Instance<M>,
+    f: &str,
+    (vr, n): (*const u32, usize),
+    orders: *const i32,
+    values: *const f64,
+) -> Status {
+    match unsafe { (slice(vr, n), slice(orders, n), slice(values, n)) } {
+        (Some(vrs), Some(orders), Some(values)) => {
+            inst.set_input_derivatives(f, vrs, orders, values)
+        }
+        _ => inst.fail(&format!(
+            "{f}: the value references, orders or values are NULL"
+        )),
+    }
+}
+
+/// `fmi2GetRealOutputDerivatives` and `fmi3GetOutputDerivatives`: `n` value references and
+/// orders, `n_values` values (FMI 3.0 passes it; every output is a scalar, so it must be `n`).
+///
+/// # Safety
+/// `vr` and `orders` are null or point to `n` elements, `out` to `n_values`.
+pub unsafe fn output_derivatives<M: Continuous>(
+    inst: &mut Instance<M>,
+    f: &str,
+    (vr, n): (*const u32, usize),
+    orders: *const i32,
+    (out, n_values): (*mut f64, usize),
+) -> Status {
+    if n_values != n {
+        return inst.fail(&format!(
+            "{f}: nValues = {n_values} for {n} scalar outputs (must be equal)"
+        ));
+    }
+    match unsafe { (slice(vr, n), slice(orders, n), slice_mut(out, n)) } {
+        (Some(vrs), Some(orders), Some(out)) => inst.output_derivatives(f, vrs, orders, out),
+        _ => inst.fail(&format!(
+            "{f}: the value references, orders or values are NULL"
+        )),
+    }
+}
+
 /// Get FMU state: a snapshot in a new state object, or in the master's previous one.
 ///
 /// # Safety

@@ -2,7 +2,14 @@
 //! view for Model Exchange, and co-simulation by integrating the same right-hand side with the
 //! Dormand–Prince 5(4) solver inside the step (the pattern of [RefFMUs]
 //! `src/cosimulation.c`, with error control; keys of docs/references.md).
+//!
+//! Input and output derivatives (FMI 2.0 §4.2.1 `fmi2SetRealInputDerivatives`,
+//! `fmi2GetRealOutputDerivatives`; FMI 3.0 `fmi3GetOutputDerivatives`) are written here once for
+//! every model: over a step the model sees each input with a derivative as u + u̇ (t − t_step)
+//! at every right-hand-side evaluation, and an output's time derivative is the exact tangent
+//! along (ẋ, u̇).
 
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
 use icedsection_numerics::{Dopri5, SolverError};
@@ -11,7 +18,12 @@ use crate::bytes::{ByteReader, ByteWriter};
 use crate::clock::{read_solver_step, write_solver_step, Clock};
 use crate::error::{check_finite, ModelError, StepError};
 use crate::model::Continuous;
-use crate::variables::Table;
+use crate::variables::{Causality, Table, VarType, Variability};
+
+/// The highest order of input derivative a step interpolates with (FMI 2.0: order 1, linear).
+pub const MAX_INPUT_DERIVATIVE_ORDER: i32 = 1;
+/// The highest order of output derivative given exactly (`maxOutputDerivativeOrder`).
+pub const MAX_OUTPUT_DERIVATIVE_ORDER: i32 = 1;
 
 /// A continuous model with its co-simulation solver.
 #[derive(Debug, Clone)]
@@ -19,7 +31,18 @@ pub struct CoSim<M> {
     model: M,
     solver: Dopri5<Vec<f64>>,
     resources: Option<PathBuf>,
+    /// First time derivatives of Real inputs set by the master, by value reference: over a
+    /// step the model sees u + u̇ (t − t_step_start), and the step ends with u + u̇ h set (so a
+    /// derivative goes on extrapolating step after step). Setting the input's value clears its
+    /// derivative (the master's new value starts a new interpolation). An input the model holds
+    /// to first order (a displacement with its velocity, [`crate::hold`]) is set through its
+    /// setter at every evaluation, which folds the hold in: its input derivative replaces the
+    /// hold's rate for its own extrapolation, never adds to it.
+    input_derivatives: BTreeMap<u32, f64>,
 }
+
+/// (value reference, value at the step's start, derivative) of the inputs with a derivative.
+type Interpolated = Vec<(u32, f64, f64)>;
 
 impl<M: Continuous> CoSim<M> {
     /// A model with every variable at its start value. `resources` is the FMU's resources
@@ -32,6 +55,7 @@ impl<M: Continuous> CoSim<M> {
             model,
             solver,
             resources,
+            input_derivatives: BTreeMap::new(),
         }
     }
 
@@ -52,8 +76,145 @@ impl<M: Continuous> CoSim<M> {
     pub fn get_real(&self, vr: u32) -> Result<f64, ModelError> {
         M::table().get_real(&self.model, vr)
     }
+    /// Sets a value as the master does: a Real input's derivative is cleared with it.
     pub fn set_real(&mut self, vr: u32, v: f64) -> Result<(), ModelError> {
-        M::table().set_real(&mut self.model, vr, v)
+        M::table().set_real(&mut self.model, vr, v)?;
+        self.input_derivatives.remove(&vr);
+        Ok(())
+    }
+
+    /// Sets the `order`-th time derivative of continuous Real input `vr` (only order 1: the
+    /// inputs are interpolated linearly over a step).
+    pub fn set_input_derivative(
+        &mut self,
+        vr: u32,
+        order: i32,
+        value: f64,
+    ) -> Result<(), ModelError> {
+        let table = M::table();
+        let var = table
+            .find(vr)
+            .ok_or_else(|| ModelError(format!("no variable with value reference {vr}")))?;
+        let continuous_input = var.causality == Causality::Input
+            && var.ty == VarType::Real
+            && var.variability == Variability::Continuous;
+        if !continuous_input {
+            return Err(format!(
+                "{} ({:?} {:?}) is not a continuous Real input: it has no input derivative",
+                var.name, var.causality, var.ty
+            )
+            .into());
+        }
+        if order != MAX_INPUT_DERIVATIVE_ORDER {
+            return Err(format!(
+                "derivative order {order} of {} is not supported: inputs are interpolated to \
+                 order {MAX_INPUT_DERIVATIVE_ORDER} only",
+                var.name
+            )
+            .into());
+        }
+        let value = check_finite(&format!("der({}, {order})", var.name), value)?;
+        if value == 0.0 {
+            self.input_derivatives.remove(&vr);
+        } else {
+            self.input_derivatives.insert(vr, value);
+        }
+        Ok(())
+    }
+
+    /// The derivative the master set on input `vr` (0 when none).
+    pub fn input_derivative(&self, vr: u32) -> f64 {
+        self.input_derivatives.get(&vr).copied().unwrap_or(0.0)
+    }
+
+    /// The exact first time derivatives of the Real outputs `vrs` (orders all 1) at the current
+    /// point: the tangent along the direction the knowns move in ([`CoSim::time_direction`]).
+    pub fn output_derivatives(&self, vrs: &[u32], orders: &[i32]) -> Result<Vec<f64>, ModelError> {
+        let table = M::table();
+        for (&vr, &order) in vrs.iter().zip(orders) {
+            let var = table
+                .find(vr)
+                .ok_or_else(|| ModelError(format!("no variable with value reference {vr}")))?;
+            if var.causality != Causality::Output || var.ty != VarType::Real {
+                return Err(format!(
+                    "{} is not a Real output: it has no output derivative",
+                    var.name
+                )
+                .into());
+            }
+            if !(1..=MAX_OUTPUT_DERIVATIVE_ORDER).contains(&order) {
+                return Err(format!(
+                    "derivative order {order} of {} is not provided: output derivatives are \
+                     exact to order {MAX_OUTPUT_DERIVATIVE_ORDER} (maxOutputDerivativeOrder)",
+                    var.name
+                )
+                .into());
+            }
+        }
+        if M::EXPLICIT_TIME && !vrs.is_empty() {
+            return Err(format!(
+                "the outputs of {} are explicit functions of time: no output derivatives \
+                 (maxOutputDerivativeOrder = 0)",
+                table.info.model_identifier
+            )
+            .into());
+        }
+        let t = self.model.tangent(&self.time_direction()?)?;
+        vrs.iter().map(|&vr| table.tangent(&t, vr)).collect()
+    }
+
+    /// The direction the knowns move in along time: each state with its ẋ, each Real input with
+    /// its input derivative or, when it has none and the model holds it to first order, with
+    /// the value of its rate input ([`crate::Variable::held_by`]).
+    fn time_direction(&self) -> Result<M::Direction, ModelError> {
+        let table = M::table();
+        let mut d = self.model.direction();
+        for (&state, v) in table.states().iter().zip(self.derivatives()?) {
+            if v != 0.0 {
+                table.seed(&mut d, state, v)?;
+            }
+        }
+        let inputs = table
+            .variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Input && v.ty == VarType::Real);
+        for var in inputs {
+            let rate = match (self.input_derivatives.get(&var.vr), var.held_by) {
+                (Some(&r), _) => r,
+                (None, Some(by)) => table.get_real(&self.model, by)?,
+                (None, None) => 0.0,
+            };
+            if rate != 0.0 {
+                table.seed(&mut d, var.vr, rate)?;
+            }
+        }
+        Ok(d)
+    }
+
+    /// The inputs with a derivative, with their values now.
+    fn interpolated_inputs(&self) -> Result<Interpolated, ModelError> {
+        let table = M::table();
+        self.input_derivatives
+            .iter()
+            .map(|(&vr, &du)| Ok((vr, table.get_real(&self.model, vr)?, du)))
+            .collect()
+    }
+
+    /// `model` at time `tau` (holds advanced to it), with the interpolated inputs set to their
+    /// values `tau − t0` after the step's start `t0`.
+    fn with_inputs_at(
+        model: &M,
+        inputs: &Interpolated,
+        t0: f64,
+        tau: f64,
+    ) -> Result<M, ModelError> {
+        let table = M::table();
+        let mut m = model.clone();
+        m.set_point(tau, &model.states(), true);
+        for &(vr, u, du) in inputs {
+            table.set_real(&mut m, vr, u + du * (tau - t0))?;
+        }
+        Ok(m)
     }
     pub fn get_integer(&self, vr: u32) -> Result<i32, ModelError> {
         M::table().get_integer(&self.model, vr)
@@ -119,16 +280,42 @@ impl<M: Continuous> CoSim<M> {
         let active = self.model.active_states();
         let model = &self.model;
         let t0 = model.clock().time;
+        let inputs = self
+            .interpolated_inputs()
+            .map_err(|e| StepError::Error(e.0))?;
+        // Linear in time: within its bounds over the step when it is at both ends.
+        let table = M::table();
+        for &(vr, u, du) in &inputs {
+            if let Some(var) = table.find(vr) {
+                var.check(u + du * h).map_err(|e| {
+                    StepError::Discard(format!(
+                        "input {} extrapolated with its derivative {du} over the step to \
+                         t = {t_end}: {e}; state kept at t = {t}",
+                        var.name
+                    ))
+                })?;
+            }
+        }
         let integrated = if active.is_empty() {
             Ok(x)
         } else if active.len() == x.len() {
-            let rhs = |tau: f64, x: &Vec<f64>| model.derivatives_at(tau, x);
+            let rhs = |tau: f64, x: &Vec<f64>| match inputs.is_empty() {
+                true => model.derivatives_at(tau, x),
+                false => Self::with_inputs_at(model, &inputs, t0, tau)
+                    .ok()?
+                    .derivatives_at(tau, x),
+            };
             trial_solver
                 .integrate(rhs, t0, x, t_end)
                 .map(|(y, _stats)| y)
         } else {
             // The active sub-vector, integrated on its own and scattered back for the model.
-            let rhs = |tau: f64, xa: &Vec<f64>| model.active_derivatives_at(tau, xa);
+            let rhs = |tau: f64, xa: &Vec<f64>| match inputs.is_empty() {
+                true => model.active_derivatives_at(tau, xa),
+                false => Self::with_inputs_at(model, &inputs, t0, tau)
+                    .ok()?
+                    .active_derivatives_at(tau, xa),
+            };
             let xa = active.iter().map(|&i| x[i]).collect();
             trial_solver
                 .integrate(rhs, t0, xa, t_end)
@@ -154,6 +341,12 @@ impl<M: Continuous> CoSim<M> {
         })?;
         let mut trial = self.model.clone();
         trial.set_point(t_end, &x, true);
+        // The interpolated inputs as they are at the end of the step.
+        for &(vr, u, du) in &inputs {
+            table.set_real(&mut trial, vr, u + du * h).map_err(|e| {
+                StepError::Discard(format!("{e} at t = {t_end}; state kept at t = {t}"))
+            })?;
+        }
         trial.update_outputs().map_err(|e| {
             StepError::Discard(format!("{e} at t = {t_end}; state kept at t = {t}"))
         })?;
@@ -172,6 +365,10 @@ impl<M: Continuous> CoSim<M> {
         self.model.clock().write(&mut w);
         self.model.save(&mut w);
         write_solver_step(&mut w, self.solver.h_next);
+        w.u32(self.input_derivatives.len() as u32);
+        for (&vr, &du) in &self.input_derivatives {
+            w.u32(vr).f64(du);
+        }
         w.bytes
     }
 
@@ -193,11 +390,23 @@ impl<M: Continuous> CoSim<M> {
         model.clock_mut().read(&mut r)?;
         model.restore(&mut r)?;
         let h_next = read_solver_step(&mut r)?;
+        let mut restored = Self {
+            model,
+            solver: Self::new_solver(&self.model),
+            resources: self.resources.clone(),
+            input_derivatives: BTreeMap::new(),
+        };
+        for _ in 0..r.u32("input derivatives")? {
+            let vr = r.u32("input derivative")?;
+            let du = r.f64("input derivative")?;
+            restored
+                .set_input_derivative(vr, MAX_INPUT_DERIVATIVE_ORDER, du)
+                .map_err(|e| ModelError(format!("serialized state: {e}")))?;
+        }
         r.finish()?;
-        let mut solver = Self::new_solver(&model);
-        solver.h_next = h_next;
-        self.model = model;
-        self.solver = solver;
+        restored.solver = Self::new_solver(&restored.model);
+        restored.solver.h_next = h_next;
+        *self = restored;
         Ok(())
     }
 

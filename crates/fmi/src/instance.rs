@@ -766,6 +766,65 @@ impl<M: Continuous> Instance<M> {
         }
     }
 
+    /// Sets input derivatives (FMI 2.0 `fmi2SetRealInputDerivatives`): all or none, a refused
+    /// call (not a continuous Real input, an order other than 1, a value not finite) logged
+    /// naming the variable and the order, the instance unchanged.
+    pub fn set_input_derivatives(
+        &mut self,
+        f: &str,
+        vrs: &[u32],
+        orders: &[i32],
+        values: &[f64],
+    ) -> Status {
+        self.log_call(&format!("{f}(nvr = {})", vrs.len()));
+        if let Err(s) = self.check(f) {
+            return s;
+        }
+        let mut trial = self.model.clone();
+        for ((&vr, &order), &v) in vrs.iter().zip(orders).zip(values) {
+            if let Err(e) = trial.set_input_derivative(vr, order, v) {
+                return self.refuse(&format!("{f}: {e}"));
+            }
+        }
+        self.model = trial;
+        Status::Ok
+    }
+
+    /// The exact time derivatives of outputs (FMI 2.0 `fmi2GetRealOutputDerivatives`, FMI 3.0
+    /// `fmi3GetOutputDerivatives`) at the current time.
+    pub fn output_derivatives(
+        &mut self,
+        f: &str,
+        vrs: &[u32],
+        orders: &[i32],
+        out: &mut [f64],
+    ) -> Status {
+        self.log_call(&format!("{f}(nvr = {})", vrs.len()));
+        if let Err(s) = self.check(f) {
+            return s;
+        }
+        if self.state != MachineState::Error {
+            if let Err(s) = self.refresh() {
+                return s;
+            }
+        }
+        match self.model.output_derivatives(vrs, orders) {
+            Ok(d) => match vrs.iter().zip(&d).find(|(_, v)| !v.is_finite()) {
+                Some((vr, v)) => {
+                    let name = M::table().name(*vr).to_owned();
+                    self.refuse(&format!(
+                        "{f}: the derivative of {name} = {v} is not finite"
+                    ))
+                }
+                None => {
+                    out.copy_from_slice(&d);
+                    Status::Ok
+                }
+            },
+            Err(e) => self.refuse(&format!("{f}: {e}")),
+        }
+    }
+
     /// The model (for tests and diagnostics).
     pub fn model(&self) -> &CoSim<M> {
         &self.model

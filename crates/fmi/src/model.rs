@@ -85,6 +85,13 @@ pub trait Continuous: Variables + Clone + Send {
     /// The exact derivative of every unknown along `d` at the current point.
     fn tangent(&self, d: &Self::Direction) -> Result<Self::Tangent, ModelError>;
 
+    /// True for a model whose outputs are explicit functions of time beyond its states and
+    /// inputs (a wind record, synthesised turbulence): their time derivatives are not the
+    /// tangent along (ẋ, u̇), so [`crate::CoSim::output_derivatives`] refuses them and the model
+    /// description declares no output derivatives. Default: time enters only through the states
+    /// and the inputs.
+    const EXPLICIT_TIME: bool = false;
+
     /// Layout version of [`Continuous::save`] (bump on any change).
     const STATE_VERSION: u32;
 

@@ -137,6 +137,10 @@ pub struct VariableSpec {
     pub depends_on: Vec<u32>,
     /// For a state derivative `der(x)`: the value reference of the state x.
     pub derivative_of: Option<u32>,
+    /// For an input the model holds to first order ([`crate::hold::FirstOrderHold`]: value +
+    /// rate · age): the Real input whose value is its rate, so its time derivative between sets
+    /// (what output derivatives move it by when the master gives it no input derivative).
+    pub held_by: Option<u32>,
 }
 
 impl VariableSpec {
@@ -287,6 +291,7 @@ impl<M: Variables> Variable<M> {
                 description: String::new(),
                 depends_on: Vec::new(),
                 derivative_of: None,
+                held_by: None,
             },
             access: Access::Undeclared,
             seed: None,
@@ -407,6 +412,13 @@ impl<M: Variables> Variable<M> {
     /// The inputs and states (value references) an output or derivative depends on directly.
     pub fn depends_on(mut self, knowns: &[u32]) -> Self {
         self.spec.depends_on = knowns.to_vec();
+        self
+    }
+
+    /// For an input held to first order with input `rate` (a displacement extrapolated with its
+    /// velocity over a step): the core then knows its time derivative between sets.
+    pub fn held_by(mut self, rate: u32) -> Self {
+        self.spec.held_by = Some(rate);
         self
     }
 
@@ -734,6 +746,17 @@ impl<M: Variables> Table<M> {
                     || names.len() != e.items.len()
                 {
                     return err(format!("'{name}': enumeration {} repeats an item", e.name));
+                }
+            }
+            if let Some(rate) = s.held_by {
+                let is_real_input = |r: &Variable<M>| {
+                    r.spec.causality == Causality::Input && r.spec.ty == VarType::Real
+                };
+                let ok = by_vr.get(&rate).is_some_and(|&k| is_real_input(&rows[k]));
+                if !(ok && is_real_input(r)) {
+                    return err(format!(
+                        "'{name}' is held by {rate}: both must be Real inputs"
+                    ));
                 }
             }
             for d in &s.depends_on {

@@ -315,6 +315,34 @@ pub unsafe fn do_step<M: Continuous>(c: fmi2Component, t: fmi2Real, h: fmi2Real)
     unsafe { call::<M>(c, F, |inst| inst.do_step(F, t, h)) }
 }
 
+pub unsafe fn set_real_input_derivatives<M: Continuous>(
+    c: fmi2Component,
+    vrs: (*const fmi2ValueReference, usize),
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2SetRealInputDerivatives";
+    unsafe {
+        call::<M>(c, F, |inst| {
+            abi::set_input_derivatives(inst, F, vrs, order, value)
+        })
+    }
+}
+
+pub unsafe fn get_real_output_derivatives<M: Continuous>(
+    c: fmi2Component,
+    vrs: (*const fmi2ValueReference, usize),
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    const F: &str = "fmi2GetRealOutputDerivatives";
+    unsafe {
+        call::<M>(c, F, |inst| {
+            abi::output_derivatives(inst, F, vrs, order, (value, vrs.1))
+        })
+    }
+}
+
 /// A function for a capability the FMU does not declare ([`abi::undeclared`]).
 pub unsafe fn undeclared<M: Continuous>(c: fmi2Component, f: &str) -> fmi2Status {
     unsafe { call::<M>(c, f, |inst| abi::undeclared(inst, f)) }

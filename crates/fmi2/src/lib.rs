@@ -218,22 +218,22 @@ macro_rules! export_fmi2 {
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
                 c: fmi2Component,
-                _vr: Vr,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _v: *const fmi2Real,
+                vr: Vr,
+                n: usize,
+                order: *const fmi2Integer,
+                v: *const fmi2Real,
             ) -> fmi2Status {
-                unsafe { api::undeclared::<M>(c, "fmi2SetRealInputDerivatives") }
+                unsafe { api::set_real_input_derivatives::<M>(c, (vr, n), order, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
                 c: fmi2Component,
-                _vr: Vr,
-                _n: usize,
-                _order: *const fmi2Integer,
-                _v: *mut fmi2Real,
+                vr: Vr,
+                n: usize,
+                order: *const fmi2Integer,
+                v: *mut fmi2Real,
             ) -> fmi2Status {
-                unsafe { api::undeclared::<M>(c, "fmi2GetRealOutputDerivatives") }
+                unsafe { api::get_real_output_derivatives::<M>(c, (vr, n), order, v) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DoStep(

@@ -169,22 +169,12 @@ pub static MODEL_EXCHANGE: StateTable = StateTable::new(
     &[],
 );
 
-/// Functions for capabilities the FMUs do not declare (all of co-simulation), with the
+/// Functions for capabilities the FMUs do not declare (of co-simulation), with the
 /// modelDescription.xml attribute that says so (FMI 2.0.5 §4.3.1).
-const UNDECLARED: &[(&str, &str)] = &[
-    (
-        "fmi2SetRealInputDerivatives",
-        "canInterpolateInputs is false",
-    ),
-    (
-        "fmi2GetRealOutputDerivatives",
-        "maxOutputDerivativeOrder is 0",
-    ),
-    (
-        "fmi2CancelStep",
-        "canRunAsynchronuously is false: fmi2DoStep always completes, there is nothing to cancel",
-    ),
-];
+const UNDECLARED: &[(&str, &str)] = &[(
+    "fmi2CancelStep",
+    "canRunAsynchronuously is false: fmi2DoStep always completes, there is nothing to cancel",
+)];
 
 #[cfg(test)]
 mod tests {

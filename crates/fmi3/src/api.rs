@@ -412,6 +412,20 @@ pub unsafe fn no_variables_of_type<M: Continuous>(
     }
 }
 
+pub unsafe fn get_output_derivatives<M: Continuous>(
+    c: fmi3Instance,
+    vrs: (*const fmi3ValueReference, usize),
+    orders: *const fmi3Int32,
+    values: (*mut fmi3Float64, usize),
+) -> fmi3Status {
+    const F: &str = "fmi3GetOutputDerivatives";
+    unsafe {
+        call::<M>(c, F, |inst| {
+            abi::output_derivatives(inst, F, vrs, orders, values)
+        })
+    }
+}
+
 /// A function for a capability the FMU does not declare ([`abi::undeclared`]).
 pub unsafe fn undeclared<M: Continuous>(c: fmi3Instance, f: &str) -> fmi3Status {
     unsafe { call::<M>(c, f, |inst| abi::undeclared(inst, f)) }

@@ -406,10 +406,10 @@ macro_rules! export_fmi3 {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3GetOutputDerivatives(
-                c: fmi3Instance, _vr: Vr, _n: usize, _orders: *const fmi3Int32,
-                _v: *mut fmi3Float64, _nv: usize,
+                c: fmi3Instance, vr: Vr, n: usize, orders: *const fmi3Int32,
+                v: *mut fmi3Float64, nv: usize,
             ) -> fmi3Status {
-                unsafe { api::undeclared::<M>(c, "fmi3GetOutputDerivatives") }
+                unsafe { api::get_output_derivatives::<M>(c, (vr, n), orders, (v, nv)) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3DoStep(

@@ -191,7 +191,6 @@ const UNDECLARED: &[(&str, &str)] = &[
         "fmi3EvaluateDiscreteStates",
         "providesEvaluateDiscreteStates is false",
     ),
-    ("fmi3GetOutputDerivatives", "maxOutputDerivativeOrder is 0"),
     (
         "fmi3ActivateModelPartition",
         "the FMU has no ScheduledExecution interface",

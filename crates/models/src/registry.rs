@@ -26,6 +26,9 @@ pub struct Registered {
     /// The name on the command line and in `FMU_MODEL`.
     pub key: &'static str,
     pub info: &'static ModelInfo,
+    /// `maxOutputDerivativeOrder`: 0 for a model whose outputs are explicit functions of time
+    /// ([`Continuous::EXPLICIT_TIME`]).
+    pub max_output_derivative_order: i32,
     variables_of: fn() -> &'static [VariableSpec],
 }
 
@@ -43,6 +46,13 @@ impl Registered {
     }
 }
 
+fn max_output_derivative_order<M: Continuous>() -> i32 {
+    match M::EXPLICIT_TIME {
+        true => 0,
+        false => icedsection_fmi::cosim::MAX_OUTPUT_DERIVATIVE_ORDER,
+    }
+}
+
 fn variables_of<M: Continuous>() -> &'static [VariableSpec] {
     M::table().variables()
 }
@@ -54,6 +64,7 @@ pub fn models() -> Vec<Registered> {
             vec![$(Registered {
                 key: $key,
                 info: <$model as icedsection_fmi::Variables>::table().info,
+                max_output_derivative_order: max_output_derivative_order::<$model>(),
                 variables_of: variables_of::<$model>,
             }),*]
         };

@@ -169,6 +169,14 @@ pub const COPYRIGHT: &str = "Copyright (c) icedsection contributors, MIT license
 /// UTC date and time of `epoch` seconds as xs:dateTime ("2000-02-29T00:00:00Z"), by the civil
 /// calendar algorithm of H. Hinnant, "chrono-Compatible Low-Level Date Algorithms" (days_from_civil
 /// inverted).
+/// Whether the model has a continuous Real input (what input derivatives apply to).
+fn has_real_inputs(model: &Registered) -> bool {
+    model
+        .variables()
+        .iter()
+        .any(|v| v.causality == Causality::Input && v.ty == VarType::Real)
+}
+
 pub fn utc_date_time(epoch: i64) -> String {
     let (days, secs) = (epoch.div_euclid(86_400), epoch.rem_euclid(86_400));
     let z = days + 719_468;
@@ -350,8 +358,14 @@ pub fn model_description_xml_at(model: &Registered, generated: Option<&str>) -> 
             ("modelIdentifier", model.info.model_identifier.into()),
             ("needsExecutionTool", no()),
             ("canHandleVariableCommunicationStepSize", yes()),
-            ("canInterpolateInputs", no()),
-            ("maxOutputDerivativeOrder", "0".into()),
+            // The core interpolates every continuous Real input to first order over a step
+            // (icedsection_fmi::cosim); output derivatives are exact, but not of outputs that
+            // are explicit functions of time.
+            ("canInterpolateInputs", has_real_inputs(model).to_string()),
+            (
+                "maxOutputDerivativeOrder",
+                model.max_output_derivative_order.to_string(),
+            ),
             ("canRunAsynchronuously", no()),
             ("canBeInstantiatedOnlyOncePerProcess", no()),
             ("canNotUseMemoryManagementFunctions", yes()),

@@ -164,7 +164,10 @@ pub fn model_description3_xml(model: &Registered, generated: Option<&str>) -> St
     let mut cs = common.to_vec();
     cs.extend([
         ("canHandleVariableCommunicationStepSize", flag(true)),
-        ("maxOutputDerivativeOrder", "0".to_string()),
+        (
+            "maxOutputDerivativeOrder",
+            model.max_output_derivative_order.to_string(),
+        ),
         ("hasEventMode", flag(false)),
         ("providesIntermediateUpdate", flag(false)),
         ("canReturnEarlyAfterIntermediateUpdate", flag(false)),

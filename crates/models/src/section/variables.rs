@@ -144,6 +144,7 @@ fn support_displacement(i: usize, name: &str, unit: &'static str, description: &
             move |m| m.support.value[i],
             move |m, v| m.support.set_value(i, v),
         )
+        .held_by([vr::VX_S, vr::VY_S, vr::OMEGA_S][i])
         .seed(move |d, s| d.support.displacement[i] += s)
 }
 

@@ -184,6 +184,7 @@ fn end_displacement(i: usize, name: &str, description: &str) -> V {
         .start(0.0)
         .unbounded()
         .real(move |m| m.ends.value[i], move |m, v| m.ends.set_value(i, v))
+        .held_by(VELOCITIES[i])
         .seed(move |d, s| d.ends.displacement[i / 3][i % 3] += s)
 }
 

@@ -38,17 +38,45 @@ pub struct Direction {
     force: [f64; 3],
 }
 
-/// The derivative of the states and their rates along a direction.
+/// The derivative of the states, their rates and the energy along a direction.
 #[derive(Debug, Clone, Copy)]
 pub struct Tangent {
     state: States,
     derivative: States,
+    energy: f64,
 }
+
+/// (displacement, velocity) state indices and the frequency index of x, y, z.
+const AXES: [(usize, usize, usize); 3] = [(0, 2, 0), (1, 3, 1), (4, 5, 2)];
 
 impl Tower {
     /// ṡ for the states `s` under the reactions `r` and direct forces `f`.
     fn rhs(&self, s: &[f64], r: [f64; 2], f: [f64; 3]) -> States {
         self.params.rhs(s, r, f)
+    }
+
+    /// The oscillators' mechanical energy Σ ½ M (u̇² + ω² u²) over x, y, z (kinetic plus the
+    /// spring's, of M ü + 2ζMωu̇ + Mω²u = F in [`icedsection_physics::tower`]): its rate is
+    /// Σ F u̇ − 2ζMω u̇², the loads' power less the damping's.
+    fn energy(&self, s: &States) -> f64 {
+        let m = self.params.mass;
+        AXES.iter()
+            .map(|&(u, v, f)| {
+                let w = TAU * self.params.frequency[f];
+                0.5 * m * (s[v] * s[v] + w * w * s[u] * s[u])
+            })
+            .sum()
+    }
+
+    /// The energy's derivative along the state direction `d`.
+    fn energy_tangent(&self, d: &States) -> f64 {
+        let (m, s) = (self.params.mass, &self.state);
+        AXES.iter()
+            .map(|&(u, v, f)| {
+                let w = TAU * self.params.frequency[f];
+                m * (s[v] * d[v] + w * w * s[u] * d[u])
+            })
+            .sum()
     }
 }
 
@@ -130,6 +158,7 @@ impl Continuous for Tower {
         Ok(Tangent {
             state: d.state,
             derivative: self.rhs(&d.state, d.reaction, d.force),
+            energy: self.energy_tangent(&d.state),
         })
     }
 

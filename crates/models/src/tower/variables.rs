@@ -30,6 +30,8 @@ variables! {
     VY = 13 => state_output(3, "vy", "m/s", "Velocity of the support point along y (to IcedSection.vy_s, CableSpan.vY_A or vY_B)"),
     Z = 14 => state_output(4, "z", "m", "Displacement of the support point along z, up (to CableSpan.Z_A or Z_B)"),
     VZ = 15 => state_output(5, "vz", "m/s", "Velocity of the support point along z (to CableSpan.vZ_A or vZ_B)"),
+    ENERGY = 16 => V::output("E_mech", "J", "Mechanical energy of the support's oscillators: sum over x, y, z of M (v^2 + (2 pi f)^2 u^2) / 2")
+        .value(|m| m.energy(&m.state)).depends_on(&[vr::X, vr::Y, vr::VX, vr::VY, vr::Z, vr::VZ]).tangent(|t| t.energy),
     DER_X = 20 => derivative(0, X, "m/s", &[VX]),
     DER_Y = 21 => derivative(1, Y, "m/s", &[VY]),
     DER_VX = 22 => derivative(2, VX, "m/s2", DRIVE_X),
@@ -119,6 +121,7 @@ pub static UNITS: &[UnitDef] = &[
     units::N_PER_M,
     units::N,
     units::M_PER_S2,
+    units::JOULE,
 ];
 
 /// The tower's ports: its top as a section's support, and as a span's end.

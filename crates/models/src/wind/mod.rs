@@ -315,6 +315,9 @@ impl Continuous for WindSource {
         Ok(())
     }
 
+    /// The outputs are the wind at time t: explicit functions of time.
+    const EXPLICIT_TIME: bool = true;
+
     /// 2: the variables' values written by the table.
     const STATE_VERSION: u32 = 2;
 

@@ -247,6 +247,9 @@ impl Continuous for WindField {
         Ok(())
     }
 
+    /// The outputs are the wind at time t: explicit functions of time.
+    const EXPLICIT_TIME: bool = true;
+
     const STATE_VERSION: u32 = 1;
 
     /// Whether a field was prepared for the current parameters (the field itself is
