@@ -171,25 +171,37 @@ class Example:
                 for k, row in enumerate(result[:n])]
         return to_record(rows, self.record)
 
-    def run_reference(self, fmu_dir, stop=None, init="libcosim", without=(), overrides=None):
+    def run_reference(self, fmu_dir, stop=None, init="libcosim", without=(), overrides=None,
+                      step=None, extrapolate=False, record=None):
         """A plain Jacobi master on fmpy's FMU2Slave with the SSD's wiring and the SSV parameters:
         every component steps, then every connected output is read and then written to its input
         (outputs are recorded right after the steps, as libcosim and fmpy.ssp do). `without`
         leaves out the connections from component a to component b for each (a, b) in it;
-        `overrides` = {component: {name: value}} replaces or adds parameter values."""
+        `overrides` = {component: {name: value}} replaces or adds parameter values; `step` and
+        `record` ([(component, variable)]) replace the example's.
+
+        `extrapolate`: after each exchange (and after initialisation) the master also reads the
+        first time derivative of every connected output whose FMU declares
+        maxOutputDerivativeOrder >= 1 (fmi2GetRealOutputDerivatives) and sets it on the input
+        (fmi2SetRealInputDerivatives, where canInterpolateInputs), so that each input moves
+        linearly over the next step instead of being held: u(t) = u + du/dt (t - t_k)."""
         from fmpy import extract, read_model_description
         from fmpy.fmi2 import FMU2Slave
 
         stop = self.stop if stop is None else stop
+        step = self.step if step is None else step
+        signals = self.record if record is None else list(record)
         overrides = overrides or {}
         connections = [c for c in self.connections if (c[0], c[2]) not in set(without)]
         tmp = tempfile.mkdtemp()
-        fmus, vrs = {}, {}
+        fmus, vrs, derivative_order, interpolates = {}, {}, {}, {}
         try:
             for comp, (fmu_name, _) in self.components.items():
                 path = str(pathlib.Path(fmu_dir) / fmu_name)
                 md = read_model_description(path)
                 vrs[comp] = {v.name: (v.valueReference, v.type) for v in md.modelVariables}
+                derivative_order[comp] = md.coSimulation.maxOutputDerivativeOrder or 0
+                interpolates[comp] = bool(md.coSimulation.canInterpolateInputs)
                 fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path, f"{tmp}/{comp}"),
                                 modelIdentifier=md.coSimulation.modelIdentifier,
                                 instanceName=comp)
@@ -204,14 +216,38 @@ class Example:
                 fmu.enterInitializationMode()
                 fmus[comp] = fmu
 
-            def get(comp, var):
-                return fmus[comp].getReal([vrs[comp][var][0]])[0]
+            def vr_of(comp, var):
+                return vrs[comp][var][0]
+
+            # Per source component its connected outputs, per target its inputs (one call each).
+            sources, targets = {}, {}
+            for j, (a, av, b, bv) in enumerate(connections):
+                sources.setdefault(a, []).append((j, vr_of(a, av)))
+                targets.setdefault(b, []).append((j, vr_of(b, bv)))
+            extrapolated = [j for j, (a, _, b, _) in enumerate(connections)
+                            if derivative_order[a] >= 1 and interpolates[b]]
+
+            def exchange(read, write, zero=False, only=None):
+                values = [0.0] * len(connections)
+                for comp, outs in sources.items():
+                    outs = [(j, vr) for j, vr in outs if only is None or j in only]
+                    if outs and not zero:
+                        got = read(fmus[comp], [vr for _, vr in outs])
+                        for (j, _), v in zip(outs, got):
+                            values[j] = v
+                for comp, ins in targets.items():
+                    ins = [(j, vr) for j, vr in ins if only is None or j in only]
+                    if ins:
+                        write(fmus[comp], [vr for _, vr in ins], [values[j] for j, _ in ins])
 
             def transfer(zero=False):
-                values = [0.0 if zero else get(a, av) for a, av, _, _ in connections]
-                for (_, _, b, bv), value in zip(connections, values):
-                    fmus[b].setReal([vrs[b][bv][0]], [value])
+                exchange(lambda f, v: f.getReal(v), lambda f, v, x: f.setReal(v, x), zero)
+                if extrapolate and fmus_stepping[0]:
+                    exchange(lambda f, v: f.getRealOutputDerivatives(v, [1] * len(v)),
+                             lambda f, v, x: f.setRealInputDerivatives(v, [1] * len(v), x),
+                             only=set(extrapolated))
 
+            fmus_stepping = [False]
             if init == "libcosim":
                 for _ in range(len(self.components)):  # propagate through the connections
                     transfer()
@@ -219,18 +255,22 @@ class Example:
                 transfer(zero=True)
             for fmu in fmus.values():
                 fmu.exitInitializationMode()
+            fmus_stepping[0] = True
+            if extrapolate:  # the derivatives at the start (output derivatives need Step Mode)
+                transfer()
             rows = []
-            for k in range(int(round(stop / self.step))):
+            record_vrs = [(c, vr_of(c, v)) for c, v in signals]
+            for k in range(int(round(stop / step))):
                 for fmu in fmus.values():
-                    fmu.doStep(k * self.step, self.step)
-                rows.append([(k + 1) * self.step] + [get(c, v) for c, v in self.record])
+                    fmu.doStep(k * step, step)
+                rows.append([(k + 1) * step] + [fmus[c].getReal([vr])[0] for c, vr in record_vrs])
                 transfer()
             for fmu in fmus.values():
                 fmu.terminate()
                 fmu.freeInstance()
         finally:
             shutil.rmtree(tmp, ignore_errors=True)
-        return to_record(rows, self.record)
+        return to_record(rows, signals)
 
     def plot(self, runs, path):
         import matplotlib
