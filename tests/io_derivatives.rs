@@ -5,7 +5,11 @@
 //! derivative on a displacement the span holds with its velocity (replaces the hold's rate,
 //! never adds to it).
 
+mod common;
+
 use std::f64::consts::TAU;
+
+use common::resources;
 
 use icedsection::fmi::testing::assert_round_trip_continues_identically;
 use icedsection::fmi::{CoSim, Continuous, Variables};
@@ -49,7 +53,10 @@ fn a_force_ramp_by_input_derivative_gives_the_closed_form_response() {
         run(&mut m, &mut t, 1, h);
         worst = worst.max((m.get_real(vr::Z).unwrap() - exact(t)).abs());
         let force = m.get_real(vr::FORCE_Z).unwrap();
-        assert!((force - (f0 + rate * t)).abs() < 1e-9 * rate, "t = {t}: {force}");
+        assert!(
+            (force - (f0 + rate * t)).abs() < 1e-9 * rate,
+            "t = {t}: {force}"
+        );
     }
     let scale = exact(t).abs().max(f0.abs() / k);
     assert!(worst < 1e-7 * scale, "{worst} of {scale}");
@@ -70,8 +77,14 @@ fn bad_derivative_calls_are_refused_naming_variable_and_order() {
     let e = m.set_input_derivative(vr::FORCE_X, 2, 1.0).unwrap_err().0;
     assert!(e.contains("order 2") && e.contains("F_x"), "{e}");
     let e = m.set_input_derivative(vr::X, 1, 1.0).unwrap_err().0;
-    assert!(e.contains("x (Output") && e.contains("not a continuous Real input"), "{e}");
-    let e = m.set_input_derivative(vr::FORCE_X, 1, f64::NAN).unwrap_err().0;
+    assert!(
+        e.contains("x (Output") && e.contains("not a continuous Real input"),
+        "{e}"
+    );
+    let e = m
+        .set_input_derivative(vr::FORCE_X, 1, f64::NAN)
+        .unwrap_err()
+        .0;
     assert!(e.contains("F_x") && e.contains("finite"), "{e}");
     let e = m.output_derivatives(&[vr::Z], &[2]).unwrap_err().0;
     assert!(e.contains("order 2") && e.contains("z"), "{e}");
@@ -98,8 +111,14 @@ fn tower_output_derivatives_are_its_equations_of_motion() {
     let mut m = CoSim::<Tower>::new(None);
     let (mass, span) = (1500.0, 100.0);
     set(&mut m, &[(vr::MASS, mass), (vr::F_X, 2.0), (vr::F_Z, 3.0)]);
-    set(&mut m, &[(vr::ZETA_X, 0.05), (vr::ZETA_Z, 0.1), (vr::X0, 0.01)]);
-    set(&mut m, &[(vr::R_X, 3.0), (vr::FORCE_X, -200.0), (vr::FORCE_Z, 900.0)]);
+    set(
+        &mut m,
+        &[(vr::ZETA_X, 0.05), (vr::ZETA_Z, 0.1), (vr::X0, 0.01)],
+    );
+    set(
+        &mut m,
+        &[(vr::R_X, 3.0), (vr::FORCE_X, -200.0), (vr::FORCE_Z, 900.0)],
+    );
     m.exit_initialization().unwrap();
     let mut t = 0.0;
     run(&mut m, &mut t, 17, 0.01);
@@ -117,7 +136,10 @@ fn tower_output_derivatives_are_its_equations_of_motion() {
         - 2.0 * mass * (0.05 * wx * g(vr::VX).powi(2) + 0.1 * wz * g(vr::VZ).powi(2));
     let expected = [g(vr::VX), ax, g(vr::VZ), az, power];
     for (i, (a, b)) in d.iter().zip(expected).enumerate() {
-        assert!((a - b).abs() <= 1e-12 * b.abs().max(1e-9), "{i}: {a} vs {b}");
+        assert!(
+            (a - b).abs() <= 1e-12 * b.abs().max(1e-9),
+            "{i}: {a} vs {b}"
+        );
     }
     assert!(power.abs() > 1.0 && ax.abs() > 1e-3);
 }
@@ -125,8 +147,9 @@ fn tower_output_derivatives_are_its_equations_of_motion() {
 /// A span with its ends moving: wind and Z_A by input derivatives, Z_B held with vZ_B (no
 /// input derivative: its rate comes from the declaration `held_by`).
 fn moving_span() -> CoSim<Span> {
-    let mut m = CoSim::<Span>::new(None);
-    set(&mut m, &[(span_vr::N_IN, 3.0), (span_vr::Q_IN1_0, 0.2)]);
+    let mut m = CoSim::<Span>::new(Some(resources()));
+    m.set_integer(span_vr::N_IN, 3).unwrap();
+    set(&mut m, &[(span_vr::Q_IN1_0, 0.2)]);
     set(&mut m, &[(span_vr::REL_TOL, 1e-12), (span_vr::U, 12.0)]);
     set(&mut m, &[(span_vr::Z_B, 0.01), (span_vr::VZ_B, -0.03)]);
     m.exit_initialization().unwrap();
@@ -144,7 +167,9 @@ fn moving_span() -> CoSim<Span> {
 #[test]
 fn span_output_derivatives_match_finite_differences_in_time() {
     let mut m = moving_span();
-    let names = ["x_2", "y_2", "theta_2", "h", "E_mech", "F_A_Z", "F_B_Z", "F_A_X"];
+    let names = [
+        "x_2", "y_2", "theta_2", "h", "E_mech", "F_A_Z", "F_B_Z", "F_A_X",
+    ];
     let vrs: Vec<u32> = names
         .iter()
         .map(|n| Span::table().by_name(n).unwrap().vr)
@@ -157,7 +182,11 @@ fn span_output_derivatives_match_finite_differences_in_time() {
         if k > 0 {
             m.do_step(t0 + (k - 1) as f64 * delta, delta).unwrap();
         }
-        y.push(vrs.iter().map(|&r| m.get_real(r).unwrap()).collect::<Vec<_>>());
+        y.push(
+            vrs.iter()
+                .map(|&r| m.get_real(r).unwrap())
+                .collect::<Vec<_>>(),
+        );
     }
     for (i, name) in names.iter().enumerate() {
         let fd = (-3.0 * y[0][i] + 4.0 * y[1][i] - y[2][i]) / (2.0 * delta);
@@ -178,8 +207,9 @@ fn span_output_derivatives_match_finite_differences_in_time() {
 #[test]
 fn an_input_derivative_on_a_held_displacement_replaces_the_hold_rate() {
     let build = |derivative: Option<f64>| {
-        let mut m = CoSim::<Span>::new(None);
-        set(&mut m, &[(span_vr::N_IN, 3.0), (span_vr::U, 0.0)]);
+        let mut m = CoSim::<Span>::new(Some(resources()));
+        m.set_integer(span_vr::N_IN, 3).unwrap();
+        set(&mut m, &[(span_vr::U, 0.0), (span_vr::Q_IN1_0, 0.1)]);
         set(&mut m, &[(span_vr::REL_TOL, 1e-10), (span_vr::VZ_A, 0.05)]);
         m.exit_initialization().unwrap();
         if let Some(d) = derivative {
