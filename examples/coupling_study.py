@@ -169,15 +169,18 @@ def write(result, out):
     for method in METHODS:
         sel = [r for r in rows if r["method"] == method]
         h = np.array([r["step"] for r in sel]) * 1e3
-        axes[0].loglog(h, [abs(r["energy_drift"]) for r in sel], "o-", label=method)
+        axes[0].loglog(h, [abs(r["drift_vs_reference"]) for r in sel], "o-", label=method)
         for ax, name in zip(axes[1:], names):
             order = result["orders"][method][name[len("error_"):]]
             ax.loglog(h, [r[name] for r in sel], "o-", label=f"{method} (order {order:.2f})")
-    axes[0].set_ylabel(f"|energy drift| over {result['stop']:g} s [J]")
+    axes[0].set_ylabel(f"|energy drift - reference's| over {result['stop']:g} s [J]")
+    ticks = sorted({r["step"] * 1e3 for r in rows})
     for ax, name in zip(axes[1:], names):
         ax.set_ylabel(f"max |{name[len('error_'):]} - reference|")
     for ax in axes:
         ax.set_xlabel("communication step [ms]")
+        ax.set_xticks(ticks, [f"{t:g}" for t in ticks])
+        ax.minorticks_off()
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=8)
     fig.suptitle("Tower-line coupling at tower f_x = 3 Hz, still air, no damping: "
