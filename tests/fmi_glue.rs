@@ -409,3 +409,47 @@ fn declared_start_values_are_the_initial_values_of_every_model() {
         assert!(n >= 5, "{model}: only {n} start values");
     }
 }
+
+/// Issue 20: fmi2SetRealInputDerivatives and fmi2GetRealOutputDerivatives through the C entry
+/// points: a refused order is logged naming the variable and the order and leaves the instance
+/// usable; an accepted derivative moves the input over the step; output derivatives of the
+/// tower's states are their rates; order 2 and NULL arrays are refused.
+#[test]
+fn input_and_output_derivatives_through_the_c_api() {
+    use icedsection::models::tower::variables::vr as tower;
+    use icedsection_fmi2::api;
+    let g = Glue::<Tower>::new();
+    assert_eq!(g.initialise(0.0), OK);
+    g.take_log();
+    let set = |vr: u32, order: i32, v: f64| unsafe {
+        api::set_real_input_derivatives::<Tower>(g.c, (&vr, 1), &order, &v) as i32
+    };
+    let get = |vr: u32, order: i32| {
+        let mut v = f64::NAN;
+        let s = unsafe { api::get_real_output_derivatives::<Tower>(g.c, (&vr, 1), &order, &mut v) };
+        (s as i32, v)
+    };
+    assert_eq!(set(tower::FORCE_Z, 2, 1.0), ERROR);
+    let log = g.take_log();
+    assert!(log.contains("F_z") && log.contains("order 2"), "{log}");
+    assert_eq!(
+        set(tower::FORCE_Z, 1, 300.0),
+        OK,
+        "usable after the refusal"
+    );
+    assert_eq!(g.step(0.0, 0.1), OK);
+    let (s, force) = g.get_real(tower::FORCE_Z);
+    assert!(
+        s == OK && (force - 30.0).abs() < 1e-12,
+        "F_z = 0 + 300 N/s * 0.1 s: {force}"
+    );
+    let (s, dz) = get(tower::Z, 1);
+    assert_eq!((s, dz), (OK, g.get_real(tower::VZ).1));
+    assert!(dz > 0.0);
+    assert_eq!(get(tower::Z, 2).0, ERROR);
+    assert!(g.take_log().contains("order 2 of z"));
+    let null = unsafe {
+        api::get_real_output_derivatives::<Tower>(g.c, (&tower::Z, 1), &1, std::ptr::null_mut())
+    };
+    assert_eq!(null as i32, ERROR);
+}
