@@ -135,6 +135,15 @@ fn tower_output_derivatives_are_its_equations_of_motion() {
     let power = fx * g(vr::VX) + 900.0 * g(vr::VZ)
         - 2.0 * mass * (0.05 * wx * g(vr::VX).powi(2) + 0.1 * wz * g(vr::VZ).powi(2));
     let expected = [g(vr::VX), ax, g(vr::VZ), az, power];
+    let energy = 0.5
+        * mass
+        * (g(vr::VX).powi(2)
+            + g(vr::VY).powi(2)
+            + g(vr::VZ).powi(2)
+            + (wx * g(vr::X)).powi(2)
+            + (TAU * 2.0 * g(vr::Y)).powi(2)
+            + (wz * g(vr::Z)).powi(2));
+    assert!((g(vr::ENERGY) - energy).abs() <= 1e-12 * energy, "{energy}");
     for (i, (a, b)) in d.iter().zip(expected).enumerate() {
         assert!(
             (a - b).abs() <= 1e-12 * b.abs().max(1e-9),

@@ -8,24 +8,24 @@ import pathlib
 import sys
 
 import pytest
+from conftest import fmu_from_env
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "examples"))
 import coupling_study  # noqa: E402
 
-FMUS = ["WindSource.fmu", "SupportTower.fmu", "CableSpan.fmu"]
+FMUS = [("WINDSOURCE_FMU", "WindSource.fmu"), ("TOWER_FMU", "SupportTower.fmu"),
+        ("CABLESPAN_FMU", "CableSpan.fmu")]
 # A shorter run than the documented one (4 s): the orders and the drift's sign show in 1.5 s.
 STOP = 1.5
 STEPS = [0.01, 0.005, 0.0025, 0.00125]
 
 
 @pytest.fixture(scope="module")
-def result(fmu_path):
-    d = pathlib.Path(fmu_path).parent
-    for name in FMUS:
-        if not (d / name).exists():
-            pytest.fail(f"{d / name} not found: build the FMUs with `make fmu`")
-    return coupling_study.study(d, stop=STOP, steps=STEPS)
+def result():
+    folders = {pathlib.Path(fmu_from_env(env, name)).parent for env, name in FMUS}
+    assert len(folders) == 1, f"the example's FMUs in one folder, not {folders}"
+    return coupling_study.study(folders.pop(), stop=STOP, steps=STEPS)
 
 
 def rows(result, method):

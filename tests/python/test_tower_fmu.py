@@ -22,8 +22,10 @@ def test_validate_fmu_and_outputs_are_states(tower_fmu):
     assert validate_fmu(tower_fmu) == []
     md = read_model_description(tower_fmu)
     deps = {u.variable.name: [v.name for v in u.dependencies] for u in md.outputs}
-    # Each output is a continuous state (providesDirectionalDerivative: the state is listed).
-    assert deps == {name: [name] for name in ["x", "y", "vx", "vy", "z", "vz"]}
+    # Each output is a continuous state (providesDirectionalDerivative: the state is listed),
+    # and the energy a function of the states alone: no direct feedthrough from the inputs.
+    states = ["x", "y", "vx", "vy", "z", "vz"]
+    assert deps == {**{name: [name] for name in states}, "E_mech": states}
     inputs = [v.name for v in md.modelVariables if v.causality == "input"]
     assert inputs == ["R_x", "R_y", "F_x", "F_y", "F_z"]
 
