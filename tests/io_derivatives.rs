@@ -170,11 +170,11 @@ fn moving_span() -> CoSim<Span> {
     m
 }
 
-/// The exact output derivatives agree with a second-order one-sided difference in time over
-/// tiny steps, (−3 y(t) + 4 y(t + δ) − y(t + 2δ)) / 2δ, for every output kind (stations, the
-/// tension increment, the energy, end forces).
+/// The exact output derivatives at t agree with central differences in time over tiny steps,
+/// (y(t + δ) − y(t − δ)) / 2δ, for every output kind (stations, the tension increment, the
+/// energy, end forces), the inputs moving along their derivatives and Z_B with its hold.
 #[test]
-fn span_output_derivatives_match_finite_differences_in_time() {
+fn span_output_derivatives_match_central_differences_in_time() {
     let mut m = moving_span();
     let names = [
         "x_2", "y_2", "theta_2", "h", "E_mech", "F_A_Z", "F_B_Z", "F_A_X",
@@ -183,23 +183,18 @@ fn span_output_derivatives_match_finite_differences_in_time() {
         .iter()
         .map(|n| Span::table().by_name(n).unwrap().vr)
         .collect();
-    let exact = m.output_derivatives(&vrs, &vec![1; vrs.len()]).unwrap();
-    let t0 = m.time();
+    let outputs =
+        |m: &CoSim<Span>| -> Vec<f64> { vrs.iter().map(|&r| m.get_real(r).unwrap()).collect() };
     let delta = 2e-4;
-    let mut y = Vec::new();
-    for k in 0..3 {
-        if k > 0 {
-            m.do_step(t0 + (k - 1) as f64 * delta, delta).unwrap();
-        }
-        y.push(
-            vrs.iter()
-                .map(|&r| m.get_real(r).unwrap())
-                .collect::<Vec<_>>(),
-        );
-    }
+    let before = outputs(&m);
+    let t = m.time();
+    m.do_step(t, delta).unwrap();
+    let exact = m.output_derivatives(&vrs, &vec![1; vrs.len()]).unwrap();
+    m.do_step(t + delta, delta).unwrap();
+    let after = outputs(&m);
     for (i, name) in names.iter().enumerate() {
-        let fd = (-3.0 * y[0][i] + 4.0 * y[1][i] - y[2][i]) / (2.0 * delta);
-        let tol = 2e-4 * exact[i].abs() + 1e-9 * y[0][i].abs() / delta;
+        let fd = (after[i] - before[i]) / (2.0 * delta);
+        let tol = 1e-5 * exact[i].abs() + 1e-10 * before[i].abs() / delta;
         assert!(
             (fd - exact[i]).abs() <= tol,
             "{name}: exact {} vs difference {fd}",
