@@ -12,7 +12,7 @@ use std::f64::consts::TAU;
 use common::resources;
 
 use icedsection::fmi::testing::assert_round_trip_continues_identically;
-use icedsection::fmi::{CoSim, Continuous, Variables};
+use icedsection::fmi::{CoSim, Continuous, StepError, Variables};
 use icedsection::models::span::variables::vr as span_vr;
 use icedsection::models::span::Span;
 use icedsection::models::tower::variables::vr;
@@ -244,4 +244,21 @@ fn an_input_derivative_on_a_held_displacement_replaces_the_hold_rate() {
     let d_fast = faster.output_derivatives(&[fz], &[1]).unwrap()[0];
     let d_hold = hold.output_derivatives(&[fz], &[1]).unwrap()[0];
     assert!((d_fast - d_hold).abs() > 1e-6 * d_hold.abs().max(1.0));
+}
+
+/// A bounded input extrapolated out of its range within the step (U ≥ 0 falling at 100 m/s² from
+/// 12 m/s over 0.2 s) discards the step, naming the input, the state kept; a shorter step that
+/// stays in range goes through.
+#[test]
+fn an_input_extrapolated_out_of_its_bounds_discards_the_step() {
+    let mut m = moving_span();
+    m.set_input_derivative(span_vr::U, 1, -100.0).unwrap();
+    let (t, before) = (m.time(), m.serialize());
+    match m.do_step(t, 0.2) {
+        Err(StepError::Discard(e)) => assert!(e.contains("input U") && e.contains(">= 0"), "{e}"),
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(m.serialize(), before);
+    m.do_step(t, 0.1).unwrap();
+    assert!((m.get_real(span_vr::U).unwrap() - 2.0).abs() < 1e-12);
 }
