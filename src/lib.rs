@@ -15,6 +15,7 @@
 //! docs/design/layers.md draws the layers and follows one call from the C ABI to the physics.
 
 pub mod cli;
+pub mod line_section;
 
 pub use icedsection_analysis as analysis;
 pub use icedsection_fmi as fmi;
