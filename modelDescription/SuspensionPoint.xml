@@ -1,10 +1,16 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SuspensionPoint" guid="{9a7c2e51-4b3d-4f6a-8e20-70e5a0b00007}" description="Suspension insulator string of an intermediate tower: a rigid pendulum swinging along and across the line from a moving crossarm, carrying the end B of span k and the end A of span k+1" version="0.1.0" author="icedsection contributors" copyright="Copyright (c) icedsection contributors, MIT license" license="MIT" generationTool="icedsection 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="SuspensionPoint" guid="{9a7c2e51-4b3d-4f6a-8e20-70e5a0b00007}" description="Suspension insulator string of an intermediate tower: a rigid pendulum swinging along and across the line from a moving crossarm (prescribed, or an elastic tower top), carrying the end B of span k and the end A of span k+1" version="0.1.0" author="icedsection contributors" copyright="Copyright (c) icedsection contributors, MIT license" license="MIT" generationTool="icedsection 0.1.0" variableNamingConvention="flat" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="SuspensionPoint" needsExecutionTool="false" completedIntegratorStepNotNeeded="true" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="SuspensionPoint" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>
+    </Unit>
+    <Unit name="J">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
     </Unit>
     <Unit name="m">
       <BaseUnit m="1"/>
@@ -149,6 +155,9 @@
     <ScalarVariable name="F_z" valueReference="47" description="Force the string puts on the crossarm along Z, up (to SupportTower.F_z; negative: the weight it carries)" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <ScalarVariable name="E_mech" valueReference="48" description="Mechanical energy: prescribed crossarm, the string&apos;s relative to the hinge (1/2 I |de/dt|^2 + g S e_z - l F.e); elastic, string and tower top together (conserved without damping under constant span forces)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="J"/>
+    </ScalarVariable>
     <ScalarVariable name="der(phi_x)" valueReference="50" description="Rate of the state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="28"/>
     </ScalarVariable>
@@ -160,6 +169,42 @@
     </ScalarVariable>
     <ScalarVariable name="der(omega_y)" valueReference="53" description="Rate of the state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s2" derivative="31"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(x_top)" valueReference="54" description="Rate of the state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="47"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(y_top)" valueReference="55" description="Rate of the state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="48"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(z_top)" valueReference="56" description="Rate of the state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="49"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vx_top)" valueReference="57" description="Rate of the state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="50"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vy_top)" valueReference="58" description="Rate of the state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="51"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(vz_top)" valueReference="59" description="Rate of the state (Model Exchange)" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s2" derivative="52"/>
+    </ScalarVariable>
+    <ScalarVariable name="x_top" valueReference="60" description="Elastic crossarm: displacement of the tower top (the hinge) along X (at its start value x0 when the crossarm is prescribed)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="y_top" valueReference="61" description="Elastic crossarm: displacement of the tower top along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="z_top" valueReference="62" description="Elastic crossarm: displacement of the tower top along Z, up" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vx_top" valueReference="63" description="Elastic crossarm: velocity of the tower top along X" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="vy_top" valueReference="64" description="Elastic crossarm: velocity of the tower top along Y" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="vz_top" valueReference="65" description="Elastic crossarm: velocity of the tower top along Z" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
     <ScalarVariable name="l" valueReference="100" description="Length of the insulator string from the crossarm hinge to the clamp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="3.0" min="0.0" max="100.0"/>
@@ -176,6 +221,9 @@
     <ScalarVariable name="g" valueReference="104" description="Gravitational acceleration" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m/s2" start="9.81" min="0.0" max="100.0"/>
     </ScalarVariable>
+    <ScalarVariable name="crossarm" valueReference="105" description="What the string hangs from: 0 = prescribed (the inputs x ... az), 1 = elastic (SupportTower&apos;s tower top M, f_x ... zeta_z; the inputs x ... az unused)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="1"/>
+    </ScalarVariable>
     <ScalarVariable name="phi_x0" valueReference="110" description="Initial phi_x" causality="parameter" variability="fixed" initial="exact">
       <Real unit="rad" displayUnit="deg" start="0.0" min="-1.4" max="1.4"/>
     </ScalarVariable>
@@ -191,35 +239,87 @@
     <ScalarVariable name="rel_tol" valueReference="120" description="Relative tolerance of the Dormand-Prince 5(4) integrator, used unless the master gives one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-8" min="1e-14" max="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="M" valueReference="130" description="Modal mass of the support (tower top)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" start="500.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_x" valueReference="131" description="Natural frequency of the support along x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="2.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_y" valueReference="132" description="Natural frequency of the support along y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="2.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="f_z" valueReference="133" description="Natural frequency of the support along z (vertical)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="Hz" start="2.0" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta_x" valueReference="134" description="Damping ratio of the support along x" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.02" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta_y" valueReference="135" description="Damping ratio of the support along y" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.02" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="zeta_z" valueReference="136" description="Damping ratio of the support along z" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" start="0.02" min="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="x0" valueReference="140" description="Initial x" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="y0" valueReference="141" description="Initial y" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vx0" valueReference="142" description="Initial dx/dt" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vy0" valueReference="143" description="Initial dy/dt" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="z0" valueReference="144" description="Initial z" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vz0" valueReference="145" description="Initial dz/dt" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="16" dependencies="7 28 29"/>
-      <Unknown index="17" dependencies="8 28 29"/>
-      <Unknown index="18" dependencies="9 28 29"/>
-      <Unknown index="19" dependencies="10 28 29 30 31"/>
-      <Unknown index="20" dependencies="11 28 29 30 31"/>
-      <Unknown index="21" dependencies="12 28 29 30 31"/>
-      <Unknown index="22" dependencies="7 28 29"/>
-      <Unknown index="23" dependencies="8 28 29"/>
-      <Unknown index="24" dependencies="9 28 29"/>
-      <Unknown index="25" dependencies="10 28 29 30 31"/>
-      <Unknown index="26" dependencies="11 28 29 30 31"/>
-      <Unknown index="27" dependencies="12 28 29 30 31"/>
+      <Unknown index="16" dependencies="7 28 29 47"/>
+      <Unknown index="17" dependencies="8 28 29 48"/>
+      <Unknown index="18" dependencies="9 28 29 49"/>
+      <Unknown index="19" dependencies="10 28 29 30 31 50"/>
+      <Unknown index="20" dependencies="11 28 29 30 31 51"/>
+      <Unknown index="21" dependencies="12 28 29 30 31 52"/>
+      <Unknown index="22" dependencies="7 28 29 47"/>
+      <Unknown index="23" dependencies="8 28 29 48"/>
+      <Unknown index="24" dependencies="9 28 29 49"/>
+      <Unknown index="25" dependencies="10 28 29 30 31 50"/>
+      <Unknown index="26" dependencies="11 28 29 30 31 51"/>
+      <Unknown index="27" dependencies="12 28 29 30 31 52"/>
       <Unknown index="28" dependencies="28"/>
       <Unknown index="29" dependencies="29"/>
       <Unknown index="30" dependencies="30"/>
       <Unknown index="31" dependencies="31"/>
-      <Unknown index="32" dependencies="1 2 3 4 5 6 13 14 15 28 29 30 31"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 13 14 15 28 29 30 31"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 13 14 15 28 29 30 31"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 13 14 15 28 29 30 31"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 13 14 15 28 29 30 31 47 48 49 50 51 52"/>
+      <Unknown index="33" dependencies="1 2 3 4 5 6 13 14 15 28 29 30 31 47 48 49 50 51 52"/>
+      <Unknown index="34" dependencies="1 2 3 4 5 6 13 14 15 28 29 30 31 47 48 49 50 51 52"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 13 14 15 28 29 30 31 47 48 49 50 51 52"/>
+      <Unknown index="36" dependencies="1 2 3 4 5 6 28 29 30 31 47 48 49 50 51 52"/>
+      <Unknown index="47" dependencies="47"/>
+      <Unknown index="48" dependencies="48"/>
+      <Unknown index="49" dependencies="49"/>
+      <Unknown index="50" dependencies="50"/>
+      <Unknown index="51" dependencies="51"/>
+      <Unknown index="52" dependencies="52"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="36" dependencies="30"/>
-      <Unknown index="37" dependencies="31"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 13 14 15 28 29 30 31"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 13 14 15 28 29 30 31"/>
+      <Unknown index="37" dependencies="30"/>
+      <Unknown index="38" dependencies="31"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 13 14 15 28 29 30 31 47 48 49 50 51 52"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 13 14 15 28 29 30 31 47 48 49 50 51 52"/>
+      <Unknown index="41" dependencies="50"/>
+      <Unknown index="42" dependencies="51"/>
+      <Unknown index="43" dependencies="52"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 13 14 15 28 29 30 31 47 48 49 50 51 52"/>
+      <Unknown index="45" dependencies="1 2 3 4 5 6 13 14 15 28 29 30 31 47 48 49 50 51 52"/>
+      <Unknown index="46" dependencies="1 2 3 4 5 6 13 14 15 28 29 30 31 47 48 49 50 51 52"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="16"/>
@@ -246,6 +346,19 @@
       <Unknown index="37"/>
       <Unknown index="38"/>
       <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -258,55 +258,59 @@ fn co_simulation_instances_give_directional_derivatives_at_communication_points(
         .contains("not a function of the CoSimulation interface"));
 }
 
-/// A Model Exchange suspension point swinging in both directions under unequal span forces
-/// and an accelerating crossarm: its exact directional derivatives (dual numbers) against central
-/// differences of the instance, every state and Real input, and the declared dependencies.
+/// A Model Exchange suspension point swinging in both directions under unequal span forces,
+/// on an accelerating crossarm and on the elastic tower top: its exact directional derivatives
+/// (dual numbers) against central differences of the instance, every state and Real input, and
+/// the declared dependencies.
 #[test]
 fn suspension_directional_derivatives_equal_central_differences() {
-    let g = Glue::<Suspension>::model_exchange();
-    for (r, v) in [
-        (sus::F_B_X, -20_000.0),
-        (sus::F_B_Y, 300.0),
-        (sus::F_B_Z, -2_000.0),
-        (sus::F_A_X, 21_000.0),
-        (sus::F_A_Y, 500.0),
-        (sus::F_A_Z, -2_200.0),
-        (sus::X, 0.01),
-        (sus::VY, -0.02),
-        (sus::AX, 0.4),
-        (sus::AY, -0.3),
-        (sus::AZ, 0.2),
-    ] {
-        assert_eq!(g.set_real(r, v), OK);
-    }
-    assert_eq!(g.initialise(0.0), OK);
-    assert_eq!(g.new_discrete_states(), (OK, [0, 0, 0]));
-    assert_eq!(g.continuous_time_mode(), OK);
-    let states = Suspension::table().states().to_vec();
-    let x = [0.3, -0.25, 0.8, -1.1];
-    assert_eq!(g.set_states(&x), OK);
-    let inputs: Vec<u32> = Suspension::table()
-        .variables()
-        .iter()
-        .filter(|v| v.causality == Causality::Input)
-        .map(|v| v.vr)
-        .collect();
-    let unknowns: Vec<u32> = Suspension::table()
-        .variables()
-        .iter()
-        .filter(|v| v.causality == Causality::Output || v.derivative_of.is_some())
-        .map(|v| v.vr)
-        .collect();
-    assert_eq!((inputs.len(), unknowns.len()), (15, 24));
-    let knowns = [&states[..], &inputs[..]].concat();
-    let columns = checked_columns(&g, (&states, &knowns, &unknowns), &x, |k| {
-        if k <= sus::F_A_Z {
-            1.0
-        } else {
-            1e-5
+    for crossarm in [0, 1] {
+        let g = Glue::<Suspension>::model_exchange();
+        assert_eq!(g.set_integer(sus::CROSSARM, crossarm), OK);
+        for (r, v) in [
+            (sus::F_B_X, -20_000.0),
+            (sus::F_B_Y, 300.0),
+            (sus::F_B_Z, -2_000.0),
+            (sus::F_A_X, 21_000.0),
+            (sus::F_A_Y, 500.0),
+            (sus::F_A_Z, -2_200.0),
+            (sus::X, 0.01),
+            (sus::VY, -0.02),
+            (sus::AX, 0.4),
+            (sus::AY, -0.3),
+            (sus::AZ, 0.2),
+        ] {
+            assert_eq!(g.set_real(r, v), OK);
         }
-    });
-    assert_dependencies_cover::<Suspension>(&columns, &unknowns);
+        assert_eq!(g.initialise(0.0), OK);
+        assert_eq!(g.new_discrete_states(), (OK, [0, 0, 0]));
+        assert_eq!(g.continuous_time_mode(), OK);
+        let states = Suspension::table().states().to_vec();
+        let x = [0.3, -0.25, 0.8, -1.1, 0.01, -0.02, 0.005, 0.1, -0.05, 0.03];
+        assert_eq!(g.set_states(&x), OK);
+        let inputs: Vec<u32> = Suspension::table()
+            .variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Input)
+            .map(|v| v.vr)
+            .collect();
+        let unknowns: Vec<u32> = Suspension::table()
+            .variables()
+            .iter()
+            .filter(|v| v.causality == Causality::Output || v.derivative_of.is_some())
+            .map(|v| v.vr)
+            .collect();
+        assert_eq!((inputs.len(), unknowns.len()), (15, 37));
+        let knowns = [&states[..], &inputs[..]].concat();
+        let columns = checked_columns(&g, (&states, &knowns, &unknowns), &x, |k| {
+            if k <= sus::F_A_Z {
+                1.0
+            } else {
+                1e-5
+            }
+        });
+        assert_dependencies_cover::<Suspension>(&columns, &unknowns);
+    }
 }
 
 #[test]

@@ -227,8 +227,7 @@ impl Case {
                 return Err(derived_span_error(&section, key));
             }
             let mut params = defaults.clone();
-            for (name, value) in params_of(&span_model, &section, table, &[HEIGHT_DIFFERENCE])?.0
-            {
+            for (name, value) in params_of(&span_model, &section, table, &[HEIGHT_DIFFERENCE])?.0 {
                 params.set(&name, value);
             }
             let length = match params.get("L") {
@@ -244,7 +243,7 @@ impl Case {
                 if table.contains_key("chord_angle") && table.contains_key(HEIGHT_DIFFERENCE) {
                     return Err(format!("{section}: give chord_angle or dz, not both"));
                 }
-                if !(dz.abs() < length) {
+                if !(dz.is_finite() && dz.abs() < length) {
                     return Err(format!(
                         "{section}: dz = {dz} is invalid: |dz| must be < L = {length}"
                     ));
@@ -263,7 +262,7 @@ impl Case {
             // own power-law profile about that height carries it along the span.
             let (dx, dz) = (length * angle.cos(), length * angle.sin());
             let station = [x_a + dx / 2.0, z_a + dz / 2.0];
-            if !(station[1] > 0.0) {
+            if !(station[1].is_finite() && station[1] > 0.0) {
                 return Err(format!(
                     "{section}: its chord midpoint is {} m above ground, must be > 0 (raise \
                      [line] z_A)",
@@ -276,7 +275,8 @@ impl Case {
             for (name, value) in &params.0 {
                 if let Value::Real(v) = value {
                     let spec = parameter(&span_model, name).expect("checked above");
-                    spec.check(*v).map_err(|e| format!("{section}: derived {e}"))?;
+                    spec.check(*v)
+                        .map_err(|e| format!("{section}: derived {e}"))?;
                 }
             }
             spans.push(Component {
@@ -288,8 +288,13 @@ impl Case {
             x_a += dx;
             z_a += dz;
         }
-        let text_list =
-            |values: Vec<f64>| values.iter().map(f64::to_string).collect::<Vec<_>>().join(", ");
+        let text_list = |values: Vec<f64>| {
+            values
+                .iter()
+                .map(f64::to_string)
+                .collect::<Vec<_>>()
+                .join(", ")
+        };
         wind.params.set(
             "positions",
             Value::String(text_list(stations.iter().map(|s| s[0]).collect())),
@@ -377,7 +382,12 @@ fn start_real(model: &Registered, name: &str) -> f64 {
     }
 }
 
-fn real_value(model: &Registered, section: &str, key: &str, v: &toml::Value) -> Result<f64, String> {
+fn real_value(
+    model: &Registered,
+    section: &str,
+    key: &str,
+    v: &toml::Value,
+) -> Result<f64, String> {
     match typed(model, section, key, v)? {
         Value::Real(x) => Ok(x),
         _ => unreachable!("{key} is Real"),
@@ -397,7 +407,11 @@ fn params_of(
             match v {
                 toml::Value::Float(x) => Value::Real(*x),
                 toml::Value::Integer(i) => Value::Real(*i as f64),
-                _ => return Err(format!("{section}: {key} = {v} is invalid: must be a number")),
+                _ => {
+                    return Err(format!(
+                        "{section}: {key} = {v} is invalid: must be a number"
+                    ))
+                }
             }
         } else {
             typed(model, section, key, v)?
@@ -418,9 +432,7 @@ fn typed(model: &Registered, section: &str, key: &str, v: &toml::Value) -> Resul
     };
     match (spec.ty, v) {
         (VarType::Real, toml::Value::Float(x)) => checked(spec.check(*x).map(Value::Real)),
-        (VarType::Real, toml::Value::Integer(i)) => {
-            checked(spec.check(*i as f64).map(Value::Real))
-        }
+        (VarType::Real, toml::Value::Integer(i)) => checked(spec.check(*i as f64).map(Value::Real)),
         (VarType::Real, _) => Err(wrong("a number")),
         (VarType::Integer, toml::Value::Integer(i)) => {
             let i = i32::try_from(*i).map_err(|_| wrong("a 32-bit integer"))?;

@@ -143,13 +143,16 @@ pub struct SpanResult {
     pub tension: (f64, f64),
 }
 
+/// (min, max) of φ_x, of φ_y, and the largest swing from vertical [rad].
+pub type Swing = ((f64, f64), (f64, f64), f64);
+
 /// One support's results: the swing (suspension points) and the loads along X and Y.
 #[derive(Debug, Clone)]
 pub struct SupportResult {
     pub name: String,
     /// (min, max) of φ_x and φ_y and the largest swing from vertical, acos(cos φ_x cos φ_y)
     /// [rad]; None for a dead end.
-    pub swing: Option<((f64, f64), (f64, f64), f64)>,
+    pub swing: Option<Swing>,
     /// (min, max) of the longitudinal (X) and transverse (Y) load on the support [N].
     pub longitudinal: (f64, f64),
     pub transverse: (f64, f64),
@@ -334,7 +337,13 @@ fn write_csvs(dir: &Path, spans: &[SpanResult], supports: &[SupportResult]) -> R
 
 /// Analyses `results`, writes spans.csv, supports.csv, summary.txt and (with `plot`) the
 /// layout and load figures into `dir`; returns the summary.
-pub fn run(case: &Case, results: &Path, dir: &Path, last: f64, plot: bool) -> Result<String, String> {
+pub fn run(
+    case: &Case,
+    results: &Path,
+    dir: &Path,
+    last: f64,
+    plot: bool,
+) -> Result<String, String> {
     let recorded = Run::read(results)?;
     let (spans, supports) = analyse(case, &recorded, last)?;
     std::fs::create_dir_all(dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
@@ -423,7 +432,11 @@ impl Figure for ReportFigure<'_> {
             .map_err(err)?
             .label("chords");
         chart
-            .draw_series(points.iter().map(|p| Circle::new((p[0], p[1]), 4, BLACK.filled())))
+            .draw_series(
+                points
+                    .iter()
+                    .map(|p| Circle::new((p[0], p[1]), 4, BLACK.filled())),
+            )
             .map_err(err)?;
         for (j, r) in self.spans.iter().enumerate() {
             let h = station_column(self.run, &r.name, "out_of_plane")?;

@@ -108,7 +108,10 @@ pub fn recorded(case: &Case) -> Vec<(String, String)> {
             .map(|kind| station_output(&span_model, kind, 2))
             .collect();
         names.extend(
-            ["T_total", "F_A_X", "F_A_Y", "F_A_Z", "F_B_X", "F_B_Y", "F_B_Z"].map(String::from),
+            [
+                "T_total", "F_A_X", "F_A_Y", "F_A_Z", "F_B_X", "F_B_Y", "F_B_Z",
+            ]
+            .map(String::from),
         );
         out.extend(names.into_iter().map(|v| (span.name.clone(), v)));
     }
@@ -240,7 +243,11 @@ pub fn system_structure(case: &Case, name: &str) -> String {
             .filter(|(comp, _)| *comp == c.name)
             .map(|(_, v)| v.as_str())
             .collect();
-        for v in model.variables().iter().filter(|v| used.contains(v.name.as_str())) {
+        for v in model
+            .variables()
+            .iter()
+            .filter(|v| used.contains(v.name.as_str()))
+        {
             let kind = if v.causality == Causality::Input {
                 "input"
             } else {

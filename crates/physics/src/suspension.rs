@@ -272,11 +272,14 @@ impl SuspensionParams {
 
     /// Mechanical energy relative to the hinge, ½ I |ė|² + g S e_z − l F·e, conserved when the
     /// crossarm is at rest, F is constant and c = 0 [J].
-    pub fn energy(&self, s: &States<f64>, f: [f64; 3]) -> f64 {
+    /// Written over [`Scalar`]: its dual gives the exact directional derivative.
+    pub fn energy<T: Scalar>(&self, s: &States<T>, f: [T; 3]) -> T {
+        let c = |v: f64| T::constant(v);
         let m = self.moments();
         let [e, ..] = Self::direction(s[0], s[1]);
-        let speed2 = (s[1].cos() * s[2]).powi(2) + s[3] * s[3];
-        0.5 * m.second * speed2 + self.gravity * m.first * e[2] - self.length * dot(f, e)
+        let wx = s[1].cos() * s[2];
+        let speed2 = wx * wx + s[3] * s[3];
+        c(0.5 * m.second) * speed2 + c(self.gravity * m.first) * e[2] - c(self.length) * dot(f, e)
     }
 }
 
@@ -334,24 +337,30 @@ impl SuspensionParams {
 
     /// Mechanical energy of string and tower top, conserved with c = 0, ζ = 0 and constant F:
     /// ½ M_c |u̇|² + ½ M_c Σ ω² u² + ½ M |u̇|² + S u̇·ė + ½ I |ė|² + g (M z + S e_z) − F·(u + l e).
-    pub fn energy_on_tower(&self, tower: &TowerParams, s: &TowerStates<f64>, f: [f64; 3]) -> f64 {
+    /// Written over [`Scalar`]: its dual gives the exact directional derivative.
+    pub fn energy_on_tower<T: Scalar>(
+        &self,
+        tower: &TowerParams,
+        s: &TowerStates<T>,
+        f: [T; 3],
+    ) -> T {
+        let c = |v: f64| T::constant(v);
         let m = self.moments();
         let [e, ex, ey, ..] = Self::direction(s[0], s[1]);
         let u = [s[4], s[5], s[6]];
         let v = [s[7], s[8], s[9]];
-        let e_dot: [f64; 3] = std::array::from_fn(|i| ex[i] * s[2] + ey[i] * s[3]);
-        let spring: f64 = (0..3)
-            .map(|i| {
-                let w = std::f64::consts::TAU * tower.frequency[i];
-                0.5 * tower.mass * w * w * u[i] * u[i]
-            })
-            .sum();
-        0.5 * (tower.mass + m.mass) * dot(v, v)
-            + m.first * dot(v, e_dot)
-            + 0.5 * m.second * dot(e_dot, e_dot)
+        let e_dot: [T; 3] = std::array::from_fn(|i| ex[i] * s[2] + ey[i] * s[3]);
+        let mut spring = c(0.0);
+        for (i, &ui) in u.iter().enumerate() {
+            let w = std::f64::consts::TAU * tower.frequency[i];
+            spring = spring + c(0.5 * tower.mass * w * w) * ui * ui;
+        }
+        c(0.5 * (tower.mass + m.mass)) * dot(v, v)
+            + c(m.first) * dot(v, e_dot)
+            + c(0.5 * m.second) * dot(e_dot, e_dot)
             + spring
-            + self.gravity * (m.mass * u[2] + m.first * e[2])
-            - dot(f, std::array::from_fn(|i| u[i] + self.length * e[i]))
+            + c(self.gravity) * (c(m.mass) * u[2] + c(m.first) * e[2])
+            - dot(f, std::array::from_fn(|i| u[i] + c(self.length) * e[i]))
     }
 }
 

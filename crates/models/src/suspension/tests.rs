@@ -228,3 +228,139 @@ fn a_step_that_would_swing_past_the_coordinate_limit_is_discarded_and_the_state_
     m.do_step(0.0, 0.05).unwrap();
     assert!(get(&m, vr::PHI_Y) > 0.2);
 }
+
+/// A model on the elastic crossarm (tower top M_c = 500 kg, f = 2, 2.5, 3 Hz) with the given
+/// (value reference, value) pairs, initialised.
+fn on_tower(values: &[(u32, f64)]) -> SuspensionModel {
+    let mut m = SuspensionModel::new(None);
+    m.set_integer(vr::CROSSARM, Crossarm::Elastic as i32)
+        .unwrap();
+    for (r, v) in [
+        (vr::TOWER_F_X, 2.0),
+        (vr::TOWER_F_Y, 2.5),
+        (vr::TOWER_F_Z, 3.0),
+    ] {
+        m.set_real(r, v).unwrap();
+    }
+    for &(r, v) in values {
+        m.set_real(r, v).unwrap();
+    }
+    m.exit_initialization().unwrap();
+    m
+}
+
+const TOWER_MASS: f64 = 500.0;
+
+/// The tower top's spring constant M_c (2π f)² along a direction of frequency f [N/m].
+fn stiffness(f: f64) -> f64 {
+    TOWER_MASS * (std::f64::consts::TAU * f).powi(2)
+}
+
+#[test]
+fn on_the_elastic_crossarm_the_tower_top_deflects_by_its_spring_under_the_string_reaction() {
+    // At rest the string's reaction R = (ΔH, 0, −(V + W)) loads the tower-top springs:
+    // u = R / k per direction (the static deflection of a single-DOF oscillator, [Thomsen2003] ch. 1), and the
+    // string hangs at the rigid-rod swing tan φ = ΔH / (W_s/2 + W_t + V).
+    let (h, dh, v) = (25_000.0, 1_500.0, 4_000.0);
+    let mut m = on_tower(&[
+        (vr::F_B_X, -h),
+        (vr::F_B_Z, -v / 2.0),
+        (vr::F_A_X, h + dh),
+        (vr::F_A_Z, -v / 2.0),
+        (vr::DAMPING, 4_000.0),
+        (vr::TOWER_ZETA_X, 0.3),
+        (vr::TOWER_ZETA_Y, 0.3),
+        (vr::TOWER_ZETA_Z, 0.3),
+    ]);
+    let mut t = 0.0;
+    for _ in 0..600 {
+        m.do_step(t, 0.1).unwrap();
+        t += 0.1;
+    }
+    let x = dh / stiffness(2.0);
+    let z = -(v + WEIGHT) / stiffness(3.0);
+    assert!(
+        (get(&m, vr::TOP_X) - x).abs() < 1e-9 * x,
+        "{} vs {x}",
+        get(&m, vr::TOP_X)
+    );
+    assert!(
+        (get(&m, vr::TOP_Z) - z).abs() < 1e-9 * z.abs(),
+        "{} vs {z}",
+        get(&m, vr::TOP_Z)
+    );
+    assert!(get(&m, vr::TOP_Y).abs() < 1e-15);
+    assert!(x > 1e-3 && z < -1e-3, "deflections worth testing: {x} {z}");
+    let phi = (dh / (G * (60.0 / 2.0 + 10.0) + v)).atan();
+    assert!((get(&m, vr::PHI_X) - phi).abs() < 1e-9 * phi);
+    // The clamp is the tower top plus the string's tip offset; the crossarm carries R.
+    let clamp_x = x + L * phi.sin();
+    let clamp_z = z + L * (1.0 - phi.cos());
+    assert!((get(&m, vr::X_A) - clamp_x).abs() < 1e-8 && (get(&m, vr::Z_B) - clamp_z).abs() < 1e-8);
+    assert!((get(&m, vr::F_X) - dh).abs() < 1e-5);
+    assert!((get(&m, vr::F_Z) + v + WEIGHT).abs() < 1e-5);
+    // The crossarm inputs are not used on the elastic crossarm.
+    m.set_real(vr::X, 0.5).unwrap();
+    m.set_real(vr::AZ, 3.0).unwrap();
+    assert!((get(&m, vr::X_A) - clamp_x).abs() < 1e-8);
+}
+
+#[test]
+fn without_damping_string_and_tower_top_conserve_their_energy() {
+    let f_b = [-20_000.0, 300.0, -2_000.0];
+    let f_a = [20_500.0, 500.0, -2_200.0];
+    let mut values = vec![
+        (vr::PHI_X0, 0.1),
+        (vr::OMEGA_Y0, 0.4),
+        (vr::DAMPING, 0.0),
+        (vr::TOWER_X0, 0.01),
+        (vr::TOWER_VZ0, -0.02),
+        (vr::REL_TOL, 1e-11),
+    ];
+    for r in [vr::TOWER_ZETA_X, vr::TOWER_ZETA_Y, vr::TOWER_ZETA_Z] {
+        values.push((r, 0.0));
+    }
+    for i in 0..3u32 {
+        values.push((vr::F_B_X + i, f_b[i as usize]));
+        values.push((vr::F_A_X + i, f_a[i as usize]));
+    }
+    let mut m = on_tower(&values);
+    let e0 = get(&m, vr::ENERGY);
+    // The energy that sloshes between string and tower: the string's and the top's kinetic
+    // energy at the start and the top's spring energy.
+    let inertia = 60.0 * L * L / 3.0 + 10.0 * L * L;
+    let scale = 0.5 * inertia * 0.4f64.powi(2)
+        + 0.5 * stiffness(2.0) * 0.01f64.powi(2)
+        + 0.5 * (TOWER_MASS + 70.0) * 0.02f64.powi(2);
+    let (mut t, mut drift, mut moved) = (0.0, 0.0f64, 0.0f64);
+    for _ in 0..200 {
+        m.do_step(t, 0.1).unwrap();
+        t += 0.1;
+        drift = drift.max((get(&m, vr::ENERGY) - e0).abs());
+        moved = moved.max((get(&m, vr::TOP_X) - 0.01).abs());
+    }
+    eprintln!(
+        "energy drift on the elastic crossarm over 20 s: {:e} of the energy exchanged",
+        drift / scale
+    );
+    assert!(drift < 1e-6 * scale, "{drift} J of {scale} J");
+    assert!(moved > 1e-3, "the tower top moved: {moved}");
+}
+
+#[test]
+fn on_a_prescribed_crossarm_the_tower_top_rests_and_the_energy_is_the_strings() {
+    let mut m = model(&[(vr::PHI_X0, 0.2), (vr::DAMPING, 0.0), (vr::TOWER_X0, 0.3)]);
+    let e0 = get(&m, vr::ENERGY);
+    // ½ I ω² + g S e_z − l F·e at rest at φ_x = 0.2 with no span force: −g S cos 0.2.
+    let first = 60.0 * L / 2.0 + 10.0 * L;
+    assert!((e0 + G * first * 0.2f64.cos()).abs() < 1e-9 * e0.abs());
+    let mut t = 0.0;
+    for _ in 0..50 {
+        m.do_step(t, 0.1).unwrap();
+        t += 0.1;
+    }
+    assert_eq!(get(&m, vr::TOP_X), 0.3);
+    assert_eq!(get(&m, vr::TOP_VX), 0.0);
+    assert!(get(&m, vr::PHI_X) != 0.2);
+    assert!((get(&m, vr::ENERGY) - e0).abs() < 1e-6 * e0.abs());
+}

@@ -1,6 +1,7 @@
 //! The support tower's variable table.
 
-use icedsection_fmi::{units, variables, ModelInfo, Terminal, UnitDef};
+use icedsection_fmi::{units, variables, ModelInfo, Terminal, UnitDef, Variable};
+use icedsection_physics::tower::TowerParams;
 
 use super::Tower;
 use crate::initial_state::initial_state;
@@ -36,22 +37,21 @@ variables! {
     DER_VY = 23 => derivative(3, VY, "m/s2", DRIVE_Y),
     DER_Z = 24 => derivative(4, Z, "m/s", &[VZ]),
     DER_VZ = 25 => derivative(5, VZ, "m/s2", DRIVE_Z),
-    MASS = 100 => V::parameter("M", "kg", "Modal mass of the support (tower top)").start(500.0).above(0.0)
-        .real(|m| m.params.mass, |m, v| m.params.mass = v),
-    F_X = 101 => frequency(0, "f_x", "Natural frequency of the support along x"),
-    F_Y = 102 => frequency(1, "f_y", "Natural frequency of the support along y"),
-    ZETA_X = 103 => damping(0, "zeta_x", "Damping ratio of the support along x"),
-    ZETA_Y = 104 => damping(1, "zeta_y", "Damping ratio of the support along y"),
+    MASS = 100 => tower_parameter(0),
+    F_X = 101 => tower_parameter(1),
+    F_Y = 102 => tower_parameter(2),
+    ZETA_X = 103 => tower_parameter(4),
+    ZETA_Y = 104 => tower_parameter(5),
     SPAN = 105 => V::parameter("span_length", "m", "Cable length whose reaction the support carries: force = span_length * R + F")
         .start(100.0).above(0.0).real(|m| m.params.span_length, |m, v| m.params.span_length = v),
-    F_Z = 106 => frequency(2, "f_z", "Natural frequency of the support along z (vertical)"),
-    ZETA_Z = 107 => damping(2, "zeta_z", "Damping ratio of the support along z"),
-    X0 = 110 => initial(0, "x0", "m", "Initial x"),
-    Y0 = 111 => initial(1, "y0", "m", "Initial y"),
-    VX0 = 112 => initial(2, "vx0", "m/s", "Initial dx/dt"),
-    VY0 = 113 => initial(3, "vy0", "m/s", "Initial dy/dt"),
-    Z0 = 114 => initial(4, "z0", "m", "Initial z"),
-    VZ0 = 115 => initial(5, "vz0", "m/s", "Initial dz/dt"),
+    F_Z = 106 => tower_parameter(3),
+    ZETA_Z = 107 => tower_parameter(6),
+    X0 = 110 => initial(0),
+    Y0 = 111 => initial(1),
+    VX0 = 112 => initial(2),
+    VY0 = 113 => initial(3),
+    Z0 = 114 => initial(4),
+    VZ0 = 115 => initial(5),
     REL_TOL = 120 => V::rel_tol(1e-8),
     MAX_STEP_TIME = 121 => V::max_step_time(),
 }
@@ -75,38 +75,100 @@ fn derivative(i: usize, state: u32, unit: &'static str, knowns: &[u32]) -> V {
         .tangent(move |t| t.derivative[i])
 }
 
-fn frequency(i: usize, name: &str, description: &str) -> V {
-    V::parameter(name, "Hz", description)
-        .start(2.0)
-        .above(0.0)
-        .real(
-            move |m| m.params.frequency[i],
-            move |m, v| m.params.frequency[i] = v,
-        )
+/// A model with a tower top's parameters: SupportTower, and SuspensionPoint's elastic crossarm.
+/// The rows of those parameters are written once, here.
+pub trait TowerTop: icedsection_fmi::Variables {
+    fn tower(&self) -> &TowerParams;
+    fn tower_mut(&mut self) -> &mut TowerParams;
 }
 
-fn damping(i: usize, name: &str, description: &str) -> V {
-    V::parameter(name, "1", description)
-        .start(0.02)
-        .min(0.0)
-        .tunable()
-        .real(
-            move |m| m.params.damping_ratio[i],
-            move |m, v| m.params.damping_ratio[i] = v,
-        )
+impl TowerTop for Tower {
+    fn tower(&self) -> &TowerParams {
+        &self.params
+    }
+    fn tower_mut(&mut self) -> &mut TowerParams {
+        &mut self.params
+    }
 }
 
-/// The start value of state `i`; before initialisation it is the state too.
-fn initial(i: usize, name: &str, unit: &'static str, description: &str) -> V {
-    initial_state::<Tower>(
+/// The number of [`tower_parameter`] rows.
+pub const TOWER_PARAMETERS: usize = 7;
+
+/// Tower-top parameter `k` of (M, f_x, f_y, f_z, zeta_x, zeta_y, zeta_z).
+pub fn tower_parameter<M: TowerTop>(k: usize) -> Variable<M> {
+    const AXES: [&str; 3] = ["x", "y", "z"];
+    match k {
+        0 => Variable::parameter("M", "kg", "Modal mass of the support (tower top)")
+            .start(500.0)
+            .above(0.0)
+            .real(
+                |m: &M| m.tower().mass,
+                |m: &mut M, v| m.tower_mut().mass = v,
+            ),
+        1..=3 => {
+            let i = k - 1;
+            let along = if i == 2 { "z (vertical)" } else { AXES[i] };
+            Variable::parameter(
+                format!("f_{}", AXES[i]),
+                "Hz",
+                format!("Natural frequency of the support along {along}"),
+            )
+            .start(2.0)
+            .above(0.0)
+            .real(
+                move |m: &M| m.tower().frequency[i],
+                move |m: &mut M, v| m.tower_mut().frequency[i] = v,
+            )
+        }
+        _ => {
+            let i = k - 4;
+            Variable::parameter(
+                format!("zeta_{}", AXES[i]),
+                "1",
+                format!("Damping ratio of the support along {}", AXES[i]),
+            )
+            .start(0.02)
+            .min(0.0)
+            .tunable()
+            .real(
+                move |m: &M| m.tower().damping_ratio[i],
+                move |m: &mut M, v| m.tower_mut().damping_ratio[i] = v,
+            )
+        }
+    }
+}
+
+/// The start-value parameters of the tower top's states in SupportTower's order
+/// (x, y, ẋ, ẏ, z, ż): name, unit, description.
+pub const INITIAL: [(&str, &str, &str); 6] = [
+    ("x0", "m", "Initial x"),
+    ("y0", "m", "Initial y"),
+    ("vx0", "m/s", "Initial dx/dt"),
+    ("vy0", "m/s", "Initial dy/dt"),
+    ("z0", "m", "Initial z"),
+    ("vz0", "m/s", "Initial dz/dt"),
+];
+
+/// The start value of tower-top state `i` (SupportTower's order, [`INITIAL`]) held at `slot` of
+/// the model's start values and state vector; before initialisation it is the state too.
+pub fn tower_initial<M: icedsection_fmi::Variables>(
+    i: usize,
+    slot: usize,
+    start_values: fn(&M) -> &[f64],
+    parts: crate::initial_state::StartParts<M>,
+) -> Variable<M> {
+    let (name, unit, description) = INITIAL[i];
+    initial_state::<M>(slot, name, unit, description, start_values, parts).unbounded()
+}
+
+/// SupportTower's start value of state `i`.
+fn initial(i: usize) -> V {
+    tower_initial::<Tower>(
         i,
-        name,
-        unit,
-        description,
+        i,
         |m| &m.initial,
         |m| (&mut m.initial, &mut m.state, m.clock.initialized),
     )
-    .unbounded()
 }
 
 pub static UNITS: &[UnitDef] = &[
