@@ -23,6 +23,16 @@ fn span() -> Command {
     Command::new(env!("CARGO_BIN_EXE_cable-span"))
 }
 
+fn line_section() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_line-section"))
+}
+
+fn example_case(file: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("examples/line_section")
+        .join(file)
+}
+
 fn bundled(file: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("fmu/resources")
@@ -210,6 +220,56 @@ fn a_subcommand_runs_from_its_record() {
             .arg(out.join("cable-span-wind.record.toml")),
     );
     assert_eq!(std::fs::read(out.join("span_wind.csv")).unwrap(), first);
+}
+
+#[test]
+fn line_section_records_its_case_and_reruns_from_the_record() {
+    let dir = tmp_dir("records", "line");
+    let case = example_case("five_span.toml");
+    let ssp = dir.join("ssp");
+    run_ok(line_section().arg("ssp").arg(&case).arg("--out").arg(&ssp));
+    let record_path = ssp.join("line-section-ssp.record.toml");
+    let record = read_toml(&record_path);
+    assert_eq!(record["command"].as_str(), Some("ssp"));
+    let provenance = record["provenance"].as_table().unwrap();
+    assert_eq!(provenance["tool"].as_str(), Some("line-section"));
+    let hashes = provenance["input_sha256"].as_table().unwrap();
+    let case_abs = std::path::absolute(&case).unwrap();
+    assert_eq!(
+        hashes[&case_abs.display().to_string()].as_str(),
+        Some(sha256sum(&case).as_str())
+    );
+    let ssd = std::fs::read(ssp.join("SystemStructure.ssd")).unwrap();
+    std::fs::remove_file(ssp.join("SystemStructure.ssd")).unwrap();
+    run_ok(line_section().arg("--config").arg(&record_path));
+    assert_eq!(std::fs::read(ssp.join("SystemStructure.ssd")).unwrap(), ssd);
+    for k in 0..=5 {
+        assert!(ssp.join(format!("support{k}.ssv")).is_file());
+    }
+    // The LineSection parameter set, its record named after it.
+    let ssv = dir.join("p/five.ssv");
+    run_ok(
+        line_section()
+            .arg("parameters")
+            .arg(&case)
+            .arg("--out")
+            .arg(&ssv),
+    );
+    let text = std::fs::read_to_string(&ssv).unwrap();
+    assert!(text.contains(r#"<ssv:Parameter name="n_spans"><ssv:Integer value="5"/>"#));
+    assert!(text.contains(r#"name="span4.L"><ssv:Real value="360.0"/>"#));
+    assert!(dir.join("p/five.record.toml").is_file());
+    // A bad case is one line naming the file and the key.
+    let bad = dir.join("bad.toml");
+    std::fs::write(&bad, "[line]\nn_spans = 2\nwibble = 1\n").unwrap();
+    let e = one_error_line(
+        line_section(),
+        &["ssp", bad.to_str().unwrap(), "--out", dir.to_str().unwrap()],
+    );
+    assert!(
+        e.contains("bad.toml") && e.contains("unknown key 'wibble'"),
+        "{e}"
+    );
 }
 
 #[test]
