@@ -1,0 +1,162 @@
+"""The SSP that `line-section ssp` writes, run in libcosim with examples/cosim.py's runner:
+one span between dead ends (examples/line_section/one_span.toml) carries its weight into the
+supports; three spans in still air hang their insulators vertical when the spans are equal and
+swing them towards the longer span (the higher tension) by the rigid-string balance when they
+are not; `line-section report` reads the run's CSV."""
+import math
+import pathlib
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(ROOT / "examples"))
+import cosim  # noqa: E402
+
+TOOL = ROOT / "target" / "release" / "line-section"
+FMUS = ["WindField.fmu", "CableSpan.fmu", "SupportTower.fmu", "SuspensionPoint.fmu"]
+G = 9.81
+
+
+@pytest.fixture(scope="module")
+def fmu_dir(fmu_path):
+    d = pathlib.Path(fmu_path).parent
+    for name in FMUS:
+        if not (d / name).exists():
+            pytest.fail(f"{d / name} not found: build the FMUs with `make fmu-host`")
+    if not TOOL.exists():
+        pytest.fail(f"{TOOL} not found: cargo build --release --bin line-section")
+    return d
+
+
+def generate(case_text, tmp, name):
+    """Writes the case, runs `line-section ssp` on it; returns (case path, Example)."""
+    case = tmp / f"{name}.toml"
+    case.write_text(case_text)
+    out = tmp / name
+    subprocess.run([str(TOOL), "ssp", str(case), "--out", str(out)], check=True,
+                   capture_output=True)
+    return case, cosim.Example(out)
+
+
+def run(example, fmu_dir, tmp, stop):
+    ssp = example.build_ssp(fmu_dir, tmp / f"{example.name}.ssp")
+    return example.run_libcosim(ssp, stop=stop)
+
+
+def still_air(text):
+    """A case in still air: no mean wind, no turbulence, no initial mode amplitude."""
+    return (text.replace("U_mean = 15.0", "U_mean = 0.0")
+            .replace("turbulence_intensity = 0.1", "turbulence_intensity = 0.0")
+            .replace("q_in1_0 = 0.05", ""))
+
+
+def test_one_span_carries_its_weight_into_the_dead_ends_and_reports(fmu_dir, tmp_path):
+    text = still_air((ROOT / "examples" / "line_section" / "one_span.toml").read_text())
+    case, ex = generate(text, tmp_path, "one_span")
+    rec = run(ex, fmu_dir, tmp_path, stop=2.0)
+    # The span's end forces are what the dead ends take (F_z up on the support, negative):
+    # together the conductor's weight m g L (m = 1.8 kg/m, L = 200 m, level chord).
+    carried = -(rec["span1.F_A_Z"] + rec["span1.F_B_Z"])
+    weight = 1.8 * G * 200.0
+    assert abs(np.mean(carried) / weight - 1.0) < 1e-3, np.mean(carried)
+    # The towers' tops sit at their start values' static deflection, down by W/2 over k_z.
+    k_z = 2000.0 * (2 * math.pi * 3.0) ** 2
+    assert abs(np.mean(rec["support0.z"]) + weight / 2 / k_z) < 0.02 * weight / 2 / k_z
+    csv = tmp_path / "one_span.csv"
+    cosim.write_csv(rec, csv)
+    report = tmp_path / "report"
+    out = subprocess.run([str(TOOL), "report", str(csv), "--case", str(case), "--out",
+                          str(report)], check=True, capture_output=True, text=True).stdout
+    assert "span1" in out and "support1" in out
+    for f in ["spans.csv", "supports.csv", "summary.txt", "line_section.png",
+              "line-section-report.record.toml"]:
+        assert (report / f).is_file(), f
+
+
+THREE = """
+[line]
+n_spans = 3
+z_A = 25.0
+n_in = 3
+n_out = 1
+n_twist = 1
+zeta_in = 0.3
+zeta_out = 0.3
+{span_tension}
+
+[run]
+step = 0.002
+stop = 4.0
+
+[wind]
+U_mean = 0.0
+turbulence_intensity = 0.0
+
+[[span]]
+L = {l1}
+[[span]]
+L = 200.0
+[[span]]
+L = {l1}
+
+[[support]]
+M = 1e7
+f_x = 20.0
+f_y = 20.0
+f_z = 20.0
+[[support]]
+c_swing = 3e4
+M = 1e6
+f_x = 10.0
+f_y = 10.0
+f_z = 10.0
+[[support]]
+c_swing = 3e4
+M = 1e6
+f_x = 10.0
+f_y = 10.0
+f_z = 10.0
+[[support]]
+M = 1e7
+f_x = 20.0
+f_y = 20.0
+f_z = 20.0
+"""
+
+
+def test_three_equal_spans_in_still_air_hang_their_insulators_vertical(fmu_dir, tmp_path):
+    _, ex = generate(THREE.format(span_tension="T = 25000.0", l1=200.0), tmp_path, "equal")
+    rec = run(ex, fmu_dir, tmp_path, stop=1.0)
+    for k in (1, 2):
+        for angle in ("phi_x", "phi_y"):
+            worst = np.max(np.abs(rec[f"support{k}.{angle}"]))
+            assert worst < 1e-6, (k, angle, worst)
+
+
+def test_unequal_spans_swing_the_insulators_towards_the_longer_span(fmu_dir, tmp_path):
+    # The same sag in every span: the longer the span the higher its tension, T = q L²/(8 sag).
+    _, ex = generate(THREE.format(span_tension="sag = 4.0", l1=300.0), tmp_path, "unequal")
+    rec = run(ex, fmu_dir, tmp_path, stop=10.0)
+    last = rec["time"] > 8.0  # settled (the string and span modes are damped): the last 2 s
+
+    def mean(name):
+        return float(np.mean(rec[name][last]))
+
+    # support1 has the long span 1 on its -X side: it swings towards -X; support2 towards +X.
+    phi1, phi2 = mean("support1.phi_x"), mean("support2.phi_x")
+    assert phi1 < -1e-2 and phi2 > 1e-2, (phi1, phi2)
+    # The rigid-string balance: tan φ_x = ΔH / (W_s/2 + W_t + V) with ΔH and V the two spans'
+    # end forces on the clamp (the defaults' string: 60 kg, 10 kg tip) [Zhou2017].
+    dh = mean("span1.F_B_X") + mean("span2.F_A_X")
+    v = -(mean("span1.F_B_Z") + mean("span2.F_A_Z"))
+    expected = math.atan2(dh, G * (60.0 / 2 + 10.0) + v)
+    assert abs(phi1 - expected) < 0.02 * abs(expected), (phi1, expected)
+    # Symmetric section, mirrored swings.
+    assert abs(phi1 + phi2) < 1e-3 * abs(phi1)
+    # The swing relieves most of the initial difference of the horizontal tensions.
+    h1 = 1.8 * G * 300.0**2 / (8 * 4.0)
+    h2 = 1.8 * G * 200.0**2 / (8 * 4.0)
+    assert abs(dh) < 0.05 * (h1 - h2), (dh, h1 - h2)
