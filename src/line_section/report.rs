@@ -430,7 +430,8 @@ impl Figure for ReportFigure<'_> {
         chart
             .draw_series(LineSeries::new(points.iter().map(|p| (p[0], p[1])), &BLACK))
             .map_err(err)?
-            .label("chords");
+            .label("chords")
+            .legend(|(x, y)| PathElement::new([(x, y), (x + 20, y)], BLACK));
         chart
             .draw_series(
                 points

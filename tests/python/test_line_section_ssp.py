@@ -61,7 +61,7 @@ def test_one_span_carries_its_weight_into_the_dead_ends_and_reports(fmu_dir, tmp
     # together the conductor's weight m g L (m = 1.8 kg/m, L = 200 m, level chord).
     carried = -(rec["span1.F_A_Z"] + rec["span1.F_B_Z"])
     weight = 1.8 * G * 200.0
-    assert abs(np.mean(carried) / weight - 1.0) < 1e-3, np.mean(carried)
+    assert abs(np.mean(carried) / weight - 1.0) < 1e-5, np.mean(carried)
     # The towers' tops sit at their start values' static deflection, down by W/2 over k_z.
     k_z = 2000.0 * (2 * math.pi * 3.0) ** 2
     assert abs(np.mean(rec["support0.z"]) + weight / 2 / k_z) < 0.02 * weight / 2 / k_z
