@@ -143,6 +143,23 @@ pub struct SpanResult {
     pub tension: (f64, f64),
 }
 
+impl SpanResult {
+    /// p-p horizontal and vertical [m], semi-axes [m], tilt [deg], T min, max, range [N].
+    pub fn row(&self) -> [f64; 8] {
+        let (e, t) = (&self.ellipse, self.tension);
+        [
+            e.horizontal_pp,
+            e.vertical_pp,
+            e.major,
+            e.minor,
+            e.tilt.to_degrees(),
+            t.0,
+            t.1,
+            t.1 - t.0,
+        ]
+    }
+}
+
 /// (min, max) of φ_x, of φ_y, and the largest swing from vertical [rad].
 pub type Swing = ((f64, f64), (f64, f64), f64);
 
@@ -240,19 +257,19 @@ pub fn summary(spans: &[SpanResult], supports: &[SupportResult], last: f64) -> S
         100.0 * last
     );
     for r in spans {
-        let e = &r.ellipse;
+        let v = r.row();
         let _ = writeln!(
             s,
             "{:8} {:9.4}  {:9.4}  {:9.4}  {:9.4}  {:10.2}  {:10.3}  {:10.3}  {:7.3}",
             r.name,
-            e.horizontal_pp,
-            e.vertical_pp,
-            e.major,
-            e.minor,
-            e.tilt.to_degrees(),
-            r.tension.0 / 1e3,
-            r.tension.1 / 1e3,
-            (r.tension.1 - r.tension.0) / 1e3
+            v[0],
+            v[1],
+            v[2],
+            v[3],
+            v[4],
+            v[5] / 1e3,
+            v[6] / 1e3,
+            v[7] / 1e3
         );
     }
     s.push_str(
@@ -289,20 +306,8 @@ fn write_csvs(dir: &Path, spans: &[SpanResult], supports: &[SupportResult]) -> R
          T_min_N,T_max_N,T_range_N\n",
     );
     for r in spans {
-        let e = &r.ellipse;
-        let _ = writeln!(
-            a,
-            "{},{},{},{},{},{},{},{},{}",
-            r.name,
-            e.horizontal_pp,
-            e.vertical_pp,
-            e.major,
-            e.minor,
-            e.tilt.to_degrees(),
-            r.tension.0,
-            r.tension.1,
-            r.tension.1 - r.tension.0
-        );
+        let row: Vec<String> = r.row().iter().map(f64::to_string).collect();
+        let _ = writeln!(a, "{},{}", r.name, row.join(","));
     }
     let mut b = String::from(
         "support,phi_x_min_deg,phi_x_max_deg,phi_y_min_deg,phi_y_max_deg,phi_max_deg,\

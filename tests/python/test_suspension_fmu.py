@@ -41,7 +41,8 @@ def test_ports_carry_the_span_and_tower_names(suspension_fmu):
                       "x", "y", "z", "vx", "vy", "vz", "ax", "ay", "az"]
     outputs = [v.name for v in md.modelVariables if v.causality == "output"]
     assert outputs == [f"{q}_{e}" for e in "BA" for q in PORT] + \
-        ["phi_x", "phi_y", "omega_x", "omega_y", "T_string", "F_x", "F_y", "F_z"]
+        ["phi_x", "phi_y", "omega_x", "omega_y", "T_string", "F_x", "F_y", "F_z", "E_mech",
+         "x_top", "y_top", "z_top", "vx_top", "vy_top", "vz_top"]
     # The span's inputs and outputs of the same names, the other way round.
     span = read_model_description(fmu_from_env("CABLESPAN_FMU", "CableSpan.fmu"))
     span_io = {v.name: v.causality for v in span.modelVariables}
@@ -57,7 +58,7 @@ def test_ports_carry_the_span_and_tower_names(suspension_fmu):
     for name in ["F_x", "F_y", "F_z"]:
         assert tower_io[name] == "input"
     deps = {u.variable.name: sorted(v.name for v in u.dependencies) for u in md.outputs}
-    assert deps["X_B"] == sorted(["x", "phi_x", "phi_y"])
+    assert deps["X_B"] == sorted(["x", "x_top", "phi_x", "phi_y"])
     # Every Real parameter has both bounds.
     for v in md.modelVariables:
         if v.causality == "parameter" and v.type == "Real":

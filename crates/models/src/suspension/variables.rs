@@ -60,25 +60,16 @@ const DRIVE: &[u32] = &[
     vr::TOP_VZ,
 ];
 
-/// The states and span forces (what the energy depends on).
-const ENERGY_KNOWNS: &[u32] = &[
-    vr::F_B_X,
-    vr::F_B_Y,
-    vr::F_B_Z,
-    vr::F_A_X,
-    vr::F_A_Y,
-    vr::F_A_Z,
-    vr::PHI_X,
-    vr::PHI_Y,
-    vr::OMEGA_X,
-    vr::OMEGA_Y,
-    vr::TOP_X,
-    vr::TOP_Y,
-    vr::TOP_Z,
-    vr::TOP_VX,
-    vr::TOP_VY,
-    vr::TOP_VZ,
-];
+/// The states and span forces (what the energy depends on): [`DRIVE`] without the crossarm's
+/// accelerations.
+fn energy_knowns() -> Vec<u32> {
+    let accelerations = [vr::AX, vr::AY, vr::AZ];
+    DRIVE
+        .iter()
+        .copied()
+        .filter(|k| !accelerations.contains(k))
+        .collect()
+}
 
 #[rustfmt::skip]
 variables! {
@@ -122,7 +113,7 @@ variables! {
     F_Y = 46 => reaction(1, "F_y", "Force the string puts on the crossarm along Y (to SupportTower.F_y)"),
     F_Z = 47 => reaction(2, "F_z", "Force the string puts on the crossarm along Z, up (to SupportTower.F_z; negative: the weight it carries)"),
     ENERGY = 48 => V::output("E_mech", "J", "Mechanical energy: prescribed crossarm, the string's relative to the hinge (1/2 I |de/dt|^2 + g S e_z - l F.e); elastic, string and tower top together (conserved without damping under constant span forces)")
-        .value(|m| m.energy()).depends_on(ENERGY_KNOWNS).tangent(|t| t.energy),
+        .value(|m| m.energy()).depends_on(&energy_knowns()).tangent(|t| t.energy),
     DER_PHI_X = 50 => derivative(0, PHI_X, "rad/s", &[OMEGA_X]),
     DER_PHI_Y = 51 => derivative(1, PHI_Y, "rad/s", &[OMEGA_Y]),
     DER_OMEGA_X = 52 => derivative(2, OMEGA_X, "rad/s2", DRIVE),
