@@ -92,46 +92,46 @@
       <Real unit="m/s2" derivative="11"/>
     </ScalarVariable>
     <ScalarVariable name="M" valueReference="100" description="Modal mass of the support (tower top)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="500.0" min="0.0"/>
+      <Real unit="kg" start="500.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="f_x" valueReference="101" description="Natural frequency of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="f_y" valueReference="102" description="Natural frequency of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="zeta_x" valueReference="103" description="Damping ratio of the support along x" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="zeta_y" valueReference="104" description="Damping ratio of the support along y" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="span_length" valueReference="105" description="Cable length whose reaction the support carries: force = span_length * R + F" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="100.0" min="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="f_z" valueReference="106" description="Natural frequency of the support along z (vertical)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="zeta_z" valueReference="107" description="Damping ratio of the support along z" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="x0" valueReference="110" description="Initial x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="y0" valueReference="111" description="Initial y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="vx0" valueReference="112" description="Initial dx/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="vy0" valueReference="113" description="Initial dy/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="z0" valueReference="114" description="Initial z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="vz0" valueReference="115" description="Initial dz/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="rel_tol" valueReference="120" description="Relative tolerance of the Dormand-Prince 5(4) integrator, used unless the master gives one" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="1e-8" min="1e-14" max="0.1"/>

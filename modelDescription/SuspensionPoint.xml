@@ -240,43 +240,43 @@
       <Real unit="1" start="1e-8" min="1e-14" max="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="M" valueReference="130" description="Modal mass of the support (tower top)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="500.0" min="0.0"/>
+      <Real unit="kg" start="500.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="f_x" valueReference="131" description="Natural frequency of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="f_y" valueReference="132" description="Natural frequency of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="f_z" valueReference="133" description="Natural frequency of the support along z (vertical)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="zeta_x" valueReference="134" description="Damping ratio of the support along x" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="zeta_y" valueReference="135" description="Damping ratio of the support along y" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="zeta_z" valueReference="136" description="Damping ratio of the support along z" causality="parameter" variability="tunable" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="x0" valueReference="140" description="Initial x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="y0" valueReference="141" description="Initial y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="vx0" valueReference="142" description="Initial dx/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="vy0" valueReference="143" description="Initial dy/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="z0" valueReference="144" description="Initial z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="vz0" valueReference="145" description="Initial dz/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -101,6 +101,7 @@ pub fn tower_parameter<M: TowerTop>(k: usize) -> Variable<M> {
         0 => Variable::parameter("M", "kg", "Modal mass of the support (tower top)")
             .start(500.0)
             .above(0.0)
+            .max(1e9)
             .real(
                 |m: &M| m.tower().mass,
                 |m: &mut M, v| m.tower_mut().mass = v,
@@ -115,6 +116,7 @@ pub fn tower_parameter<M: TowerTop>(k: usize) -> Variable<M> {
             )
             .start(2.0)
             .above(0.0)
+            .max(1000.0)
             .real(
                 move |m: &M| m.tower().frequency[i],
                 move |m: &mut M, v| m.tower_mut().frequency[i] = v,
@@ -129,6 +131,7 @@ pub fn tower_parameter<M: TowerTop>(k: usize) -> Variable<M> {
             )
             .start(0.02)
             .min(0.0)
+            .max(10.0)
             .tunable()
             .real(
                 move |m: &M| m.tower().damping_ratio[i],
@@ -158,7 +161,10 @@ pub fn tower_initial<M: icedsection_fmi::Variables>(
     parts: crate::initial_state::StartParts<M>,
 ) -> Variable<M> {
     let (name, unit, description) = INITIAL[i];
-    initial_state::<M>(slot, name, unit, description, start_values, parts).unbounded()
+    // A tower top's displacement of 100 m or speed of 100 m/s is no start value.
+    initial_state::<M>(slot, name, unit, description, start_values, parts)
+        .min(-100.0)
+        .max(100.0)
 }
 
 /// SupportTower's start value of state `i`.
