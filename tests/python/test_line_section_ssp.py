@@ -160,3 +160,16 @@ def test_unequal_spans_swing_the_insulators_towards_the_longer_span(fmu_dir, tmp
     h1 = 1.8 * G * 300.0**2 / (8 * 4.0)
     h2 = 1.8 * G * 200.0**2 / (8 * 4.0)
     assert abs(dh) < 0.05 * (h1 - h2), (dh, h1 - h2)
+
+
+def test_fmpy_ssp_runs_the_generated_ssp_as_the_reference_master_does(fmu_dir, tmp_path):
+    # fmpy.ssp starts every connector at 0 (examples/cosim.py): so does the reference master
+    # with init="zero"; on the same wiring they agree to rounding (turbulent one-span case).
+    _, ex = generate((ROOT / "examples" / "line_section" / "one_span.toml").read_text(),
+                     tmp_path, "one_span")
+    ssp = ex.build_ssp(fmu_dir, tmp_path / "one_span.ssp")
+    fmpy_run = ex.run_fmpy_ssp(ssp, stop=2.0)
+    reference = ex.run_reference(fmu_dir, stop=2.0, init="zero")
+    for signal in ["span1.in_plane_2" if "span1.in_plane_2" in reference else "span1.y_2",
+                   "span1.F_A_Z", "span1.T_total", "support0.z", "support1.x", "wind.U_1"]:
+        assert cosim.max_difference(reference, fmpy_run, signal) < 1e-9, signal
