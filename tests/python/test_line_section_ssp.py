@@ -31,19 +31,19 @@ def fmu_dir(fmu_path):
     return d
 
 
-def generate(case_text, tmp, name):
-    """Writes the case, runs `line-section ssp` on it; returns (case path, Example)."""
+def generate(case_text, tmp, name, fmu_dir):
+    """Writes the case, runs `line-section ssp --fmus` on it; returns (case path, Example)."""
     case = tmp / f"{name}.toml"
     case.write_text(case_text)
     out = tmp / name
-    subprocess.run([str(TOOL), "ssp", str(case), "--out", str(out)], check=True,
-                   capture_output=True)
+    subprocess.run([str(TOOL), "ssp", str(case), "--out", str(out), "--fmus", str(fmu_dir)],
+                   check=True, capture_output=True)
     return case, cosim.Example(out)
 
 
-def run(example, fmu_dir, tmp, stop):
-    ssp = example.build_ssp(fmu_dir, tmp / f"{example.name}.ssp")
-    return example.run_libcosim(ssp, stop=stop)
+def run(example, stop):
+    """The run in libcosim of the .ssp that `line-section ssp --fmus` zipped."""
+    return example.run_libcosim(example.folder / f"{example.name}.ssp", stop=stop)
 
 
 def still_air(text):
@@ -55,8 +55,8 @@ def still_air(text):
 
 def test_one_span_carries_its_weight_into_the_dead_ends_and_reports(fmu_dir, tmp_path):
     text = still_air((ROOT / "examples" / "line_section" / "one_span.toml").read_text())
-    case, ex = generate(text, tmp_path, "one_span")
-    rec = run(ex, fmu_dir, tmp_path, stop=2.0)
+    case, ex = generate(text, tmp_path, "one_span", fmu_dir)
+    rec = run(ex, stop=2.0)
     # The span's end forces are what the dead ends take (F_z up on the support, negative):
     # together the conductor's weight m g L (m = 1.8 kg/m, L = 200 m, level chord).
     carried = -(rec["span1.F_A_Z"] + rec["span1.F_B_Z"])
@@ -128,8 +128,9 @@ f_z = 20.0
 
 
 def test_three_equal_spans_in_still_air_hang_their_insulators_vertical(fmu_dir, tmp_path):
-    _, ex = generate(THREE.format(span_tension="T = 25000.0", l1=200.0), tmp_path, "equal")
-    rec = run(ex, fmu_dir, tmp_path, stop=1.0)
+    _, ex = generate(THREE.format(span_tension="T = 25000.0", l1=200.0), tmp_path, "equal",
+                     fmu_dir)
+    rec = run(ex, stop=1.0)
     for k in (1, 2):
         for angle in ("phi_x", "phi_y"):
             worst = np.max(np.abs(rec[f"support{k}.{angle}"]))
@@ -138,8 +139,9 @@ def test_three_equal_spans_in_still_air_hang_their_insulators_vertical(fmu_dir, 
 
 def test_unequal_spans_swing_the_insulators_towards_the_longer_span(fmu_dir, tmp_path):
     # The same sag in every span: the longer the span the higher its tension, T = q L²/(8 sag).
-    _, ex = generate(THREE.format(span_tension="sag = 4.0", l1=300.0), tmp_path, "unequal")
-    rec = run(ex, fmu_dir, tmp_path, stop=10.0)
+    _, ex = generate(THREE.format(span_tension="sag = 4.0", l1=300.0), tmp_path, "unequal",
+                     fmu_dir)
+    rec = run(ex, stop=10.0)
     last = rec["time"] > 8.0  # settled (the string and span modes are damped): the last 2 s
 
     def mean(name):
@@ -166,9 +168,8 @@ def test_fmpy_ssp_runs_the_generated_ssp_as_the_reference_master_does(fmu_dir, t
     # fmpy.ssp starts every connector at 0 (examples/cosim.py): so does the reference master
     # with init="zero"; on the same wiring they agree to rounding (turbulent one-span case).
     _, ex = generate((ROOT / "examples" / "line_section" / "one_span.toml").read_text(),
-                     tmp_path, "one_span")
-    ssp = ex.build_ssp(fmu_dir, tmp_path / "one_span.ssp")
-    fmpy_run = ex.run_fmpy_ssp(ssp, stop=2.0)
+                     tmp_path, "one_span", fmu_dir)
+    fmpy_run = ex.run_fmpy_ssp(ex.folder / "one_span.ssp", stop=2.0)
     reference = ex.run_reference(fmu_dir, stop=2.0, init="zero")
     for signal in ["span1.in_plane_2" if "span1.in_plane_2" in reference else "span1.y_2",
                    "span1.F_A_Z", "span1.T_total", "support0.z", "support1.x", "wind.U_1"]:
