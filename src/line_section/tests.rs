@@ -304,3 +304,93 @@ fn the_report_takes_ranges_over_the_last_part_of_the_run() {
     assert_eq!(supports[2].load_columns[1], "span2.F_B_Y");
     assert!(analyse(&case, &run, 1.5).is_err());
 }
+
+/// The values of `attribute="…"` in order of appearance.
+fn attributes<'a>(xml: &'a str, attribute: &str) -> Vec<&'a str> {
+    let key = format!("{attribute}=\"");
+    xml.match_indices(&key)
+        .map(|(i, _)| {
+            let rest = &xml[i + key.len()..];
+            &rest[..rest.find('"').unwrap()]
+        })
+        .collect()
+}
+
+/// The connections of an SSD as (from, to) `component.variable` pairs, sorted.
+fn ssd_connections(xml: &str) -> Vec<(String, String)> {
+    let ends = |a: &str, b: &str| {
+        attributes(xml, a)
+            .into_iter()
+            .zip(attributes(xml, b))
+            .map(|(c, v)| format!("{c}.{v}"))
+            .collect::<Vec<_>>()
+    };
+    let mut out: Vec<_> = ends("startElement", "startConnector")
+        .into_iter()
+        .zip(ends("endElement", "endConnector"))
+        .collect();
+    out.sort();
+    out
+}
+
+/// The (name, value) pairs of an SSV.
+fn ssv_values(xml: &str) -> Vec<(String, f64)> {
+    attributes(xml, "name")
+        .into_iter()
+        .skip(1) // the parameter set's own name
+        .zip(attributes(xml, "value"))
+        .map(|(n, v)| (n.to_string(), v.parse().unwrap()))
+        .collect()
+}
+
+#[test]
+fn one_span_is_the_tower_line_example_wired_and_valued_the_same() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let read = |p: &str| std::fs::read_to_string(root.join(p)).unwrap();
+    let case = Case::read(&root.join("examples/line_section/one_span.toml")).unwrap();
+    // tower_line's names → the generator's: one wind station, towers A and B as the dead ends.
+    let rename = |s: String| {
+        s.replace("tower_A.", "support0.")
+            .replace("tower_B.", "support1.")
+            .replace("span.", "span1.")
+            .replace("wind.U", "wind.U_1")
+            .replace("wind.psi", "wind.psi_1")
+    };
+    let expected: Vec<(String, String)> = {
+        let mut v: Vec<_> = ssd_connections(&read("examples/tower_line/SystemStructure.ssd"))
+            .into_iter()
+            .map(|(a, b)| (rename(a), rename(b)))
+            .collect();
+        v.sort();
+        v
+    };
+    assert_eq!(
+        ssd_connections(&system_structure(&case, "one_span")),
+        expected
+    );
+    // Every value tower_line gives its span and towers, the case gives them too.
+    for (file, component) in [
+        ("span.ssv", "span1"),
+        ("tower_A.ssv", "support0"),
+        ("tower_B.ssv", "support1"),
+    ] {
+        let c = case.components().find(|c| c.name == component).unwrap();
+        for (name, value) in ssv_values(&read(&format!("examples/tower_line/{file}"))) {
+            let given = match c.params.get(&name) {
+                Some(Value::Real(x)) => *x,
+                Some(Value::Integer(i, _)) => f64::from(*i),
+                other => panic!("{component}.{name}: {other:?}"),
+            };
+            assert_eq!(given, value, "{component}.{name}");
+        }
+    }
+    // And the wind parameters that WindField shares with WindSource.
+    let wind = read("examples/tower_line/wind.ssv");
+    for (name, value) in ssv_values(&wind).into_iter().filter(|(n, _)| n != "mode") {
+        match case.wind.params.get(&name) {
+            Some(Value::Real(x)) => assert_eq!(*x, value, "wind.{name}"),
+            Some(Value::Integer(i, _)) => assert_eq!(f64::from(*i), value, "wind.{name}"),
+            other => panic!("wind.{name}: {other:?}"),
+        }
+    }
+}
