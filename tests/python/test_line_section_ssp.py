@@ -135,6 +135,12 @@ def test_three_equal_spans_in_still_air_hang_their_insulators_vertical(fmu_dir, 
         for angle in ("phi_x", "phi_y"):
             worst = np.max(np.abs(rec[f"support{k}.{angle}"]))
             assert worst < 1e-6, (k, angle, worst)
+    # The supports carry the conductor (1.8 kg/m over 600 m) and the two strings (70 kg each):
+    # the dead ends' span end forces and the suspension points' crossarm forces, up.
+    carried = -(rec["span1.F_A_Z"] + rec["span3.F_B_Z"] + rec["support1.F_z"]
+                + rec["support2.F_z"])
+    weight = G * (1.8 * 600.0 + 2 * 70.0)
+    assert abs(np.mean(carried) / weight - 1.0) < 1e-4, np.mean(carried) / weight - 1.0
 
 
 def test_unequal_spans_swing_the_insulators_towards_the_longer_span(fmu_dir, tmp_path):
