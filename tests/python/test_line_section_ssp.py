@@ -102,29 +102,16 @@ L = 200.0
 [[span]]
 L = {l1}
 
-[[support]]
-M = 1e7
-f_x = 20.0
-f_y = 20.0
-f_z = 20.0
-[[support]]
-c_swing = 3e4
-M = 1e6
-f_x = 10.0
-f_y = 10.0
-f_z = 10.0
-[[support]]
-c_swing = 3e4
-M = 1e6
-f_x = 10.0
-f_y = 10.0
-f_z = 10.0
-[[support]]
-M = 1e7
-f_x = 20.0
-f_y = 20.0
-f_z = 20.0
 """
+
+
+def support(mass, f, extra=""):
+    return f"[[support]]\n{extra}M = {mass}\nf_x = {f}\nf_y = {f}\nf_z = {f}\n"
+
+
+# Stiff dead ends, two suspension points on elastic tower tops.
+THREE += (support(1e7, 20.0) + 2 * support(1e6, 10.0, "c_swing = 3e4\n")
+          + support(1e7, 20.0))
 
 
 def test_three_equal_spans_in_still_air_hang_their_insulators_vertical(fmu_dir, tmp_path):
