@@ -5,16 +5,18 @@
 //! * [`span`]: the inclined iced cable span built on the section's loads (seed 002).
 //! * [`tower`]: the support (tower top) as three single-DOF oscillators.
 //! * [`suspension`]: a suspension insulator string, a rigid pendulum under two span ends.
+//! * [`line`]: a line section of spans, suspension strings and towers as one system.
 //! * [`wind`]: wind records, steps and synthesised turbulence (Kaimal, von Kármán).
 //! * [`rotorcraft`]: the tethered rotorcraft (seed 001, Eqs. 1–25) and its stability quartic.
 //! * [`atmosphere`]: the standard atmosphere.
 //!
-//! Import order, bottom up with no cycle: atmosphere, section → span; tower → suspension; wind;
+//! Import order, bottom up with no cycle: atmosphere, section → span; tower → suspension; span, suspension → line; wind;
 //! atmosphere → rotorcraft.
 
 use std::fmt;
 
 pub mod atmosphere;
+pub mod line;
 pub mod rotorcraft;
 pub mod section;
 pub mod span;
