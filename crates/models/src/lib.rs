@@ -3,6 +3,7 @@
 //! them for the FMU libraries, the packaging and the build.
 
 pub mod initial_state;
+pub mod line;
 pub mod ports;
 pub mod quasi_steady;
 pub mod registry;

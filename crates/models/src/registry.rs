@@ -10,6 +10,7 @@ use icedsection_fmi::{Continuous, ModelInfo, VariableSpec};
 macro_rules! registered_models {
     ($callback:ident) => {
         $callback! {
+            ("line", $crate::line::Line),
             ("rotorcraft", $crate::rotorcraft::TetheredRotorcraft),
             ("section", $crate::section::Section),
             ("span", $crate::span::Span),
