@@ -24,6 +24,7 @@ use common::glue::Glue;
 use icedsection::fmi::instance::{Instance, Interface, MachineState, Snapshot, StateVector};
 use icedsection::fmi::state_table::{Allowed, Row, Settable, StateTable};
 use icedsection::fmi::{Causality, Continuous, Start, VarType};
+use icedsection::models::line::Line;
 use icedsection::models::rotorcraft::TetheredRotorcraft;
 use icedsection::models::section::Section;
 use icedsection::models::span::Span;
@@ -1028,6 +1029,7 @@ macro_rules! for_every_model {
         $check::<TetheredRotorcraft>();
         $check::<WindField>();
         $check::<Suspension>();
+        $check::<Line>();
     };
 }
 

@@ -33,7 +33,8 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::span::{EndMotion, Loads, SpanError, SpanParams, SpanSystem};
+use crate::section::{AeroTable, Wind};
+use crate::span::{Direction, EndMotion, Loads, SpanError, SpanParams, SpanSystem};
 use crate::suspension::{Dual, Evaluation, Scalar, SuspensionParams, MAX_ACROSS_SWING};
 use crate::tower::TowerParams;
 
@@ -111,6 +112,21 @@ pub struct LineEvaluation {
     pub energy: f64,
 }
 
+/// The exact first-order change of a [`LineEvaluation`] along a direction of the state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LineTangent {
+    pub derivative: Vec<f64>,
+    pub end_forces: Vec<[[f64; 3]; 2]>,
+    pub tension_increments: Vec<f64>,
+    pub span_energies: Vec<f64>,
+    pub twists: Vec<DVector<f64>>,
+    /// Each support point's displacement, velocity and acceleration.
+    pub points: Vec<[[f64; 3]; 3]>,
+    pub tower_forces: Vec<[f64; 3]>,
+    pub string_tensions: Vec<f64>,
+    pub energy: f64,
+}
+
 /// The equations of a section, built once.
 #[derive(Debug, Clone)]
 pub struct LineSystem {
@@ -148,6 +164,44 @@ fn clamp_acceleration<T: Scalar>(
                 + two * exy[i] * wx * wy
                 + eyy[i] * wy * wy)
     })
+}
+
+/// The displacement and velocity of a support's point (tower top, or string clamp) at its
+/// states `s`.
+fn point_of<T: Scalar>(support: &Support, s: &[T]) -> [[T; 3]; 2] {
+    match support {
+        Support::DeadEnd(_) => [[s[0], s[1], s[2]], [s[3], s[4], s[5]]],
+        Support::Suspension(p, _) => {
+            let [e, ex, ey, ..] = SuspensionParams::direction(s[0], s[1]);
+            let l = T::constant(p.length);
+            let one = T::constant(1.0);
+            [
+                [s[4] + l * e[0], s[5] + l * e[1], s[6] + l * (e[2] + one)],
+                std::array::from_fn(|i| s[7 + i] + l * (ex[i] * s[2] + ey[i] * s[3])),
+            ]
+        }
+    }
+}
+
+/// The energy of a string and its tower top, [`SuspensionParams::energy_on_tower`] without the
+/// tip force's potential (the spans carry that), over [`Scalar`] for its exact derivative.
+fn string_energy<T: Scalar>(p: &SuspensionParams, t: &TowerParams, s: &[T]) -> T {
+    let c = T::constant;
+    let m = p.moments();
+    let [e, ex, ey, ..] = SuspensionParams::direction(s[0], s[1]);
+    let dot = |a: [T; 3], b: [T; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+    let v = [s[7], s[8], s[9]];
+    let e_dot: [T; 3] = std::array::from_fn(|i| ex[i] * s[2] + ey[i] * s[3]);
+    let mut spring = c(0.0);
+    for i in 0..3 {
+        let w = std::f64::consts::TAU * t.frequency[i];
+        spring = spring + c(0.5 * t.mass * w * w) * s[4 + i] * s[4 + i];
+    }
+    c(0.5 * (t.mass + m.mass)) * dot(v, v)
+        + c(m.first) * dot(v, e_dot)
+        + c(0.5 * m.second) * dot(e_dot, e_dot)
+        + spring
+        + c(p.gravity) * (c(m.mass) * s[6] + c(m.first) * e[2])
 }
 
 /// Tower-top acceleration without the carried force: −ω² u − 2ζω u̇ per direction.
@@ -301,18 +355,7 @@ impl LineSystem {
 
     /// The displacement and velocity of support k's point (tower top, or string clamp).
     pub fn point(&self, x: &[f64], k: usize) -> [[f64; 3]; 2] {
-        let s = self.support_state(x, k);
-        match &self.supports[k] {
-            Support::DeadEnd(_) => [[s[0], s[1], s[2]], [s[3], s[4], s[5]]],
-            Support::Suspension(p, _) => {
-                let [e, ex, ey, ..] = SuspensionParams::direction(s[0], s[1]);
-                let l = p.length;
-                [
-                    [s[4] + l * e[0], s[5] + l * e[1], s[6] + l * (e[2] + 1.0)],
-                    std::array::from_fn(|i| s[7 + i] + l * (ex[i] * s[2] + ey[i] * s[3])),
-                ]
-            }
-        }
+        point_of(&self.supports[k], self.support_state(x, k))
     }
 
     /// Span j's end motion for support points `points` (displacement, velocity, acceleration).
@@ -352,6 +395,34 @@ impl LineSystem {
         }
     }
 
+    /// The algebraic loop's matrix 1 − D G and right-hand side c + D F for the supports' D at
+    /// `x`, the forces `f` and the supports' free parts `free(k)` (c, or its derivative).
+    fn loop_system(
+        &self,
+        x: &[f64],
+        f: &DVector<f64>,
+        free: impl Fn(usize) -> [f64; 3],
+    ) -> (DMatrix<f64>, DVector<f64>) {
+        let size = 3 * (self.n_spans() + 1);
+        let mut matrix = DMatrix::identity(size, size);
+        let mut rhs = DVector::zeros(size);
+        for k in 0..=self.n_spans() {
+            let (_, d) = self.support_affine(x, k);
+            let c = free(k);
+            for r in 0..3 {
+                let mut v = c[r];
+                for (m, col) in d.iter().enumerate() {
+                    v += col[r] * f[3 * k + m];
+                    for cc in 0..size {
+                        matrix[(3 * k + r, cc)] -= col[r] * self.coupling[(3 * k + m, cc)];
+                    }
+                }
+                rhs[3 * k + r] = v;
+            }
+        }
+        (matrix, rhs)
+    }
+
     /// The whole section at state `x` with span j's loads `loads[j]` (None: still air).
     ///
     /// The wind seam: each span takes one [`Loads`] (one wind, uniform over the span); per-station
@@ -375,8 +446,7 @@ impl LineSystem {
             derivative[self.span_offsets[j]..self.span_offsets[j] + d.len()].copy_from_slice(&d);
             base.push(s.evaluate_with(loads[j], [0.0; 3], &ends, state)?);
         }
-        let size = 3 * (n + 1);
-        let mut f0 = DVector::zeros(size);
+        let mut f0 = DVector::zeros(3 * (n + 1));
         for (j, st) in base.iter().enumerate() {
             for e in 0..2 {
                 for i in 0..3 {
@@ -385,21 +455,7 @@ impl LineSystem {
             }
         }
         // (1 − D G) a = c + D F⁰.
-        let mut matrix = DMatrix::identity(size, size);
-        let mut rhs = DVector::zeros(size);
-        for k in 0..=n {
-            let (c, d) = self.support_affine(x, k);
-            for r in 0..3 {
-                let mut v = c[r];
-                for (m, col) in d.iter().enumerate() {
-                    v += col[r] * f0[3 * k + m];
-                    for cc in 0..size {
-                        matrix[(3 * k + r, cc)] -= col[r] * self.coupling[(3 * k + m, cc)];
-                    }
-                }
-                rhs[3 * k + r] = v;
-            }
-        }
+        let (matrix, rhs) = self.loop_system(x, &f0, |k| self.support_affine(x, k).0);
         let a = matrix.lu().solve(&rhs)?;
         let forces = &f0 + &self.coupling * &a;
         for (k, p) in points.iter_mut().enumerate() {
@@ -450,7 +506,7 @@ impl LineSystem {
                     let (ev, _) = p.evaluate_on_tower(t, &st, f);
                     let d = p.rhs_on_tower(t, &st, f);
                     derivative[o..o + STRING_STATES].copy_from_slice(&d);
-                    energy += p.energy_on_tower(t, &st, [0.0; 3]);
+                    energy += string_energy(p, t, &st);
                     tower_forces.push(ev.reaction);
                     string_tensions.push(ev.tension);
                 }
@@ -466,6 +522,162 @@ impl LineSystem {
             span_energies: base.iter().map(|s| s.energy).collect(),
             twists: base.into_iter().map(|s| s.twist).collect(),
             points,
+            tower_forces,
+            string_tensions,
+            energy,
+        })
+    }
+
+    /// The exact directional derivative of [`LineSystem::evaluate`] at `x` along `dx`, with
+    /// every span's coefficient table and wind `aero[j]` (the spans' exact tangents need the
+    /// aerodynamics: a table and a wind, U = 0 for still air). Composed from the parts' exact
+    /// derivatives: each span's [`SpanSystem::tangent`] at the solved end accelerations, along
+    /// the supports' point motion (dual numbers); the loop's derivative from
+    /// (1 − D G) da = (dc + dD F) + D dF⁰ with the same matrix, dc + dD F from the supports'
+    /// equations on dual numbers at the solved forces; then the supports' equations on dual
+    /// numbers along (dx, dF).
+    pub fn tangent(
+        &self,
+        aero: &[(&AeroTable, &Wind)],
+        x: &[f64],
+        dx: &[f64],
+    ) -> Result<LineTangent, LineError> {
+        let n = self.n_spans();
+        let loads: Vec<Loads> = aero.iter().map(|&(t, w)| Some((t, w))).collect();
+        let ev = self
+            .evaluate(&loads, x)
+            .ok_or_else(|| LineError("the section cannot be evaluated at this state".into()))?;
+        let dual = |k: usize| -> Vec<Dual> {
+            let (s, d) = (self.support_state(x, k), self.support_state(dx, k));
+            s.iter().zip(d).map(|(&v, &dv)| Dual::new(v, dv)).collect()
+        };
+        let mut d_points: Vec<[[f64; 3]; 3]> = (0..=n)
+            .map(|k| {
+                let [u, v] = point_of(&self.supports[k], &dual(k));
+                [u.map(|c| c.d), v.map(|c| c.d), [0.0; 3]]
+            })
+            .collect();
+        let mut derivative = vec![0.0; self.len];
+        let mut span_tangents = Vec::with_capacity(n);
+        let mut df0 = DVector::zeros(3 * (n + 1));
+        for j in 0..n {
+            let ends = Self::ends(&ev.points, j);
+            let mut d_ends = Self::ends(&d_points, j);
+            d_ends.acceleration = [[0.0; 3]; 2];
+            let direction = Direction {
+                wind: [0.0; 3],
+                ends: d_ends,
+                state: self.span_state(dx, j),
+            };
+            let t = self.spans[j]
+                .tangent(aero[j], &ends, self.span_state(x, j), &direction)
+                .map_err(|SpanError(e)| LineError(format!("span{}: {e}", j + 1)))?;
+            let o = self.span_offsets[j];
+            derivative[o..o + t.derivative.len()].copy_from_slice(&t.derivative);
+            for e in 0..2 {
+                for i in 0..3 {
+                    df0[3 * (j + e) + i] += t.end_force[e][i];
+                }
+            }
+            span_tangents.push(t);
+        }
+        let mut forces = DVector::zeros(3 * (n + 1));
+        for k in 0..=n {
+            let f = &ev.tower_forces[k];
+            let carried: [f64; 3] = match &self.supports[k] {
+                Support::DeadEnd(_) => *f,
+                // The spans' force on the clamp, not the string's on the crossarm.
+                Support::Suspension(..) => {
+                    std::array::from_fn(|i| ev.end_forces[k - 1][1][i] + ev.end_forces[k][0][i])
+                }
+            };
+            for i in 0..3 {
+                forces[3 * k + i] = carried[i];
+            }
+        }
+        let free_derivative = |k: usize| -> [f64; 3] {
+            let s = self.support_state(x, k);
+            let d = self.support_state(dx, k);
+            match &self.supports[k] {
+                Support::DeadEnd(t) => tower_free_acceleration(t, &d[0..3], &d[3..6]),
+                Support::Suspension(p, t) => {
+                    let sd: [Dual; STRING_STATES] = std::array::from_fn(|i| Dual::new(s[i], d[i]));
+                    let f = std::array::from_fn(|i| Dual::constant(forces[3 * k + i]));
+                    let (e, a) = p.evaluate_on_tower(t, &sd, f);
+                    clamp_acceleration(p, &sd, &e, a).map(|v| v.d)
+                }
+            }
+        };
+        let (matrix, rhs) = self.loop_system(x, &df0, free_derivative);
+        let da = matrix
+            .lu()
+            .solve(&rhs)
+            .ok_or_else(|| LineError("the acceleration loop is singular".into()))?;
+        let dforces = &df0 + &self.coupling * &da;
+        for (k, p) in d_points.iter_mut().enumerate() {
+            p[2] = [da[3 * k], da[3 * k + 1], da[3 * k + 2]];
+        }
+        let mut end_forces = Vec::with_capacity(n);
+        let mut energy = 0.0;
+        for (j, t) in span_tangents.iter().enumerate() {
+            let g = &self.inertia[j];
+            let aj: [f64; 6] = std::array::from_fn(|c| da[3 * j + c]);
+            end_forces.push(std::array::from_fn(|e| {
+                std::array::from_fn(|i| {
+                    t.end_force[e][i] + (0..6).map(|c| g[3 * e + i][c] * aj[c]).sum::<f64>()
+                })
+            }));
+            let fs = &self.static_forces[j];
+            energy += t.energy
+                - (0..2)
+                    .map(|e| {
+                        (0..3)
+                            .map(|i| fs[e][i] * d_points[j + e][0][i])
+                            .sum::<f64>()
+                    })
+                    .sum::<f64>();
+        }
+        let mut tower_forces = Vec::with_capacity(n + 1);
+        let mut string_tensions = Vec::with_capacity(n + 1);
+        for k in 0..=n {
+            let s = self.support_state(x, k);
+            let d = self.support_state(dx, k);
+            let o = self.support_offsets[k];
+            let df = [dforces[3 * k], dforces[3 * k + 1], dforces[3 * k + 2]];
+            match &self.supports[k] {
+                Support::DeadEnd(t) => {
+                    derivative[o..o + 3].copy_from_slice(&d[3..6]);
+                    derivative[o + 3..o + 6].copy_from_slice(&d_points[k][2]);
+                    energy += (0..3)
+                        .map(|i| {
+                            let w = std::f64::consts::TAU * t.frequency[i];
+                            t.mass * (s[3 + i] * d[3 + i] + w * w * s[i] * d[i])
+                        })
+                        .sum::<f64>();
+                    tower_forces.push(df);
+                    string_tensions.push(0.0);
+                }
+                Support::Suspension(p, t) => {
+                    let sd: [Dual; STRING_STATES] = std::array::from_fn(|i| Dual::new(s[i], d[i]));
+                    let f = std::array::from_fn(|i| Dual::new(forces[3 * k + i], df[i]));
+                    let (e, _) = p.evaluate_on_tower(t, &sd, f);
+                    let r = p.rhs_on_tower(t, &sd, f);
+                    for (i, v) in r.iter().enumerate() {
+                        derivative[o + i] = v.d;
+                    }
+                    energy += string_energy(p, t, &sd).d;
+                    tower_forces.push(e.reaction.map(|v| v.d));
+                    string_tensions.push(e.tension.d);
+                }
+            }
+        }
+        Ok(LineTangent {
+            derivative,
+            end_forces,
+            tension_increments: span_tangents.iter().map(|t| t.tension_increment).collect(),
+            span_energies: span_tangents.iter().map(|t| t.energy).collect(),
+            twists: span_tangents.into_iter().map(|t| t.twist).collect(),
+            points: d_points,
             tower_forces,
             string_tensions,
             energy,

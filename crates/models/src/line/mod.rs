@@ -122,10 +122,16 @@ pub struct LineDirection {
     state: Vec<f64>,
 }
 
-/// The derivative of every unknown along a direction (not provided: see
-/// [`Continuous::tangent`] of [`Line`]).
+/// The derivative of every unknown along a direction: each span's outputs and each support's
+/// (in the table's order), the declared states and derivatives, the total energy.
 #[derive(Debug, Clone)]
-pub struct LineTangent;
+pub struct LineTangent {
+    span: Vec<[f64; variables::SPAN_OUTPUTS]>,
+    support: Vec<[f64; variables::SUPPORT_OUTPUTS]>,
+    states: Vec<f64>,
+    derivatives: Vec<f64>,
+    energy: f64,
+}
 
 /// Station `j`'s position along the line and its height: the chord midpoint of span j.
 pub fn station_positions(spans: &[SpanParams]) -> (Vec<f64>, Vec<f64>) {
@@ -636,12 +642,65 @@ impl Continuous for Line {
         }
     }
 
-    /// Not provided yet: the exact derivative of the composition (the spans' tangents through
-    /// the algebraic loop) is future work, and a finite difference is not exact.
-    fn tangent(&self, _d: &LineDirection) -> Result<LineTangent, ModelError> {
-        Err(ModelError(
-            "LineSection: directional derivatives are not provided (docs/line-section.md)".into(),
-        ))
+    /// Exact: [`LineSystem::tangent`] (the parts' exact derivatives through the algebraic
+    /// loop); the stations are linear in the end motion, the amplitudes and the twist.
+    fn tangent(&self, d: &LineDirection) -> Result<LineTangent, ModelError> {
+        let p = self
+            .prepared
+            .as_ref()
+            .ok_or("directional derivatives need the line's equations (initialise first)")?;
+        let sys = &p.system;
+        let n = self.n_spans;
+        let tables = self.tables()?;
+        let winds = Self::winds(p, self.clock.time);
+        let aero: Vec<_> = (0..n).map(|j| (tables[j], &winds[j])).collect();
+        let dx = self.gather(&d.state).ok_or("no equations")?;
+        let t = sys
+            .tangent(&aero, &self.state, &dx)
+            .map_err(|e| ModelError(format!("directional derivative: {}", e.0)))?;
+        let span = (0..MAX_SPANS)
+            .map(|j| {
+                let mut out = [0.0; variables::SPAN_OUTPUTS];
+                if j < n {
+                    let ends = EndMotion {
+                        displacement: [t.points[j][0], t.points[j + 1][0]],
+                        velocity: [t.points[j][1], t.points[j + 1][1]],
+                        acceleration: [t.points[j][2], t.points[j + 1][2]],
+                    };
+                    let ds = sys.span_state(&dx, j);
+                    for k in 0..STATIONS {
+                        let v =
+                            sys.spans[j].displacement_at(&ends, ds, &t.twists[j], p.stations[j][k]);
+                        out[3 * k..3 * k + 3].copy_from_slice(&v);
+                    }
+                    let o = 3 * STATIONS;
+                    out[o] = t.tension_increments[j];
+                    out[o + 1] = t.tension_increments[j];
+                    out[o + 2] = t.span_energies[j];
+                    for e in 0..2 {
+                        out[o + 3 + 3 * e..o + 6 + 3 * e].copy_from_slice(&t.end_forces[j][e]);
+                    }
+                }
+                out
+            })
+            .collect();
+        let support = (0..=MAX_SPANS)
+            .map(|k| {
+                let mut out = [0.0; variables::SUPPORT_OUTPUTS];
+                if k <= n {
+                    out[..3].copy_from_slice(&t.tower_forces[k]);
+                    out[3] = t.string_tensions[k];
+                }
+                out
+            })
+            .collect();
+        Ok(LineTangent {
+            span,
+            support,
+            states: self.scatter(&dx),
+            derivatives: self.scatter(&t.derivative),
+            energy: t.energy,
+        })
     }
 
     /// 1: the first layout.

@@ -38,7 +38,7 @@ variables! {
     MAX_STEPS = 3 => V::max_steps(100_000),
     MAX_STEP_TIME = 4 => V::max_step_time(),
     E_TOTAL = 5 => V::output("E_total", "J", "Total mechanical energy: the spans' E_mech less their static end reactions' work on the end displacements, plus the towers' and strings' energies (conserved without wind and damping, docs/line-section.md)")
-        .value(|m| m.total_energy()).depends_on(&all_states()).tangent(|_| 0.0),
+        .value(|m| m.total_energy()).depends_on(&all_states()).tangent(|t| t.energy),
     WIND_P[wind_parameters().len()] = 100 => forward_wind,
     WIND_U[MAX_SPANS] = 150 => |j| wind_output(j, 0),
     WIND_PSI[MAX_SPANS] = 160 => |j| wind_output(j, 1),
@@ -57,10 +57,11 @@ variables! {
     SUPPORT5[support_parameters(5).len()] = 4500 => |i| forward_support(5, i),
     SUPPORT6[support_parameters(6).len()] = 4600 => |i| forward_support(6, i),
     SUPPORT_OUT[(MAX_SPANS + 1) * SUPPORT_OUTPUTS] = 5000 => |i| support_output(i / SUPPORT_OUTPUTS, i % SUPPORT_OUTPUTS),
-    SUPPORT_STATE[(MAX_SPANS + 1) * SUPPORT_STATES] = 6000 => support_state,
-    DER_SUPPORT_STATE[(MAX_SPANS + 1) * SUPPORT_STATES] = 6100 => support_derivative,
+    // The states in the order of the declared vector: the spans', then the supports'.
     SPAN_STATE[MAX_SPANS * SPAN_STATES] = 10000 => span_state,
     DER_SPAN_STATE[MAX_SPANS * SPAN_STATES] = 11000 => span_derivative,
+    SUPPORT_STATE[(MAX_SPANS + 1) * SUPPORT_STATES] = 6000 => support_state,
+    DER_SUPPORT_STATE[(MAX_SPANS + 1) * SUPPORT_STATES] = 6100 => support_derivative,
 }
 
 type V = icedsection_fmi::Variable<Line>;
@@ -286,7 +287,7 @@ fn span_output(j: usize, o: usize) -> V {
     let row = V::output(format!("span{n}.{name}"), unit, description)
         .value(move |m| m.span_output(j, what))
         .depends_on(&knowns)
-        .tangent(|_| 0.0);
+        .tangent(move |t| t.span[j][o]);
     if unit == "rad" {
         row.display("deg")
     } else {
@@ -316,7 +317,7 @@ fn support_output(k: usize, o: usize) -> V {
     V::output(format!("support{k}.{name}"), unit, description)
         .value(move |m| m.support_output(k, what))
         .depends_on(&all_states())
-        .tangent(|_| 0.0)
+        .tangent(move |t| t.support[k][o])
 }
 
 const SUPPORT_STATE_NAMES: [(&str, &str, &str); SUPPORT_STATES] = [
@@ -356,7 +357,7 @@ fn support_state(i: usize) -> V {
         .value(move |m| m.declared_state(declared))
         .depends_on(&[vr::SUPPORT_STATE + i as u32])
         .seed(move |d, s| d.state[declared] += s)
-        .tangent(|_| 0.0);
+        .tangent(move |t| t.states[declared]);
     if unit == "rad" {
         row.display("deg")
     } else {
@@ -420,7 +421,7 @@ fn span_derivative(i: usize) -> V {
     )
     .value(move |m| m.declared_derivative(i))
     .depends_on(&span_knowns(j))
-    .tangent(|_| 0.0)
+    .tangent(move |t| t.derivatives[i])
 }
 
 const _: () =

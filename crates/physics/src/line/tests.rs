@@ -1,6 +1,9 @@
 use super::*;
 use icedsection_numerics::ode::Dopri5;
 
+const ILLUSTRATIVE: &str =
+    include_str!("../../../../fmu/resources/iced_conductor_illustrative.csv");
+
 /// A tower top with the SupportTower defaults but stiffer (f = 3 Hz) and no damping.
 fn tower(zeta: f64) -> TowerParams {
     TowerParams {
@@ -310,5 +313,131 @@ fn the_support_reactions_carry_the_weight_of_conductors_and_strings() {
     assert!(
         total[0].abs() < 1e-9 * weight && total[1].abs() < 1e-9 * weight,
         "{total:?}"
+    );
+}
+
+#[test]
+fn the_string_energy_is_the_suspension_modules_without_the_tip_force() {
+    let (p, t) = (string(0.0), tower(0.0));
+    let s = [0.1, -0.05, 0.3, 0.2, 0.01, -0.02, 0.005, 0.1, 0.2, -0.3];
+    let ours = string_energy(&p, &t, &s);
+    let theirs = p.energy_on_tower(&t, &s, [0.0; 3]);
+    assert!(
+        (ours - theirs).abs() < 1e-12 * theirs.abs(),
+        "{ours} vs {theirs}"
+    );
+}
+
+/// The composed tangent against central differences of the evaluation, in wind.
+#[test]
+fn the_directional_derivatives_equal_central_differences() {
+    let table = crate::section::aero_table::AeroTable::parse(
+        ILLUSTRATIVE,
+        std::path::Path::new("illustrative.csv"),
+    )
+    .unwrap();
+    let sys = line(
+        vec![
+            span(150.0, |_| ()),
+            span(200.0, |p| p.section.eccentricity = 0.01),
+        ],
+        0.02,
+        50.0,
+    );
+    let winds = [
+        Wind {
+            speed: 9.0,
+            psi: 0.3,
+            phi: std::f64::consts::FRAC_PI_2,
+        },
+        Wind {
+            speed: 11.0,
+            psi: 0.2,
+            phi: std::f64::consts::FRAC_PI_2,
+        },
+    ];
+    let aero: Vec<(&AeroTable, &Wind)> = winds.iter().map(|w| (&table, w)).collect();
+    let loads: Vec<Loads> = aero.iter().map(|&(t, w)| Some((t, w))).collect();
+    let mut x = sys.static_equilibrium(&still(2)).unwrap();
+    for (i, v) in x.iter_mut().enumerate() {
+        *v += 0.003 * (i as f64 * 0.7).cos();
+    }
+    let dx: Vec<f64> = (0..x.len()).map(|i| (i as f64 * 1.3).sin()).collect();
+    let t = sys.tangent(&aero, &x, &dx).unwrap();
+    let eps = 1e-6;
+    let at = |e: f64| {
+        let y: Vec<f64> = x.iter().zip(&dx).map(|(a, b)| a + e * b).collect();
+        sys.evaluate(&loads, &y).unwrap()
+    };
+    let (p, m) = (at(eps), at(-eps));
+    let fd = |a: f64, b: f64| (a - b) / (2.0 * eps);
+    let check = |name: &str, exact: f64, numeric: f64, scale: f64| {
+        assert!(
+            (exact - numeric).abs() < 1e-5 * scale,
+            "{name}: exact {exact}, central {numeric}"
+        );
+    };
+    let dmax = t.derivative.iter().fold(0.0f64, |a, v| a.max(v.abs()));
+    for i in 0..x.len() {
+        check(
+            &format!("derivative {i}"),
+            t.derivative[i],
+            fd(p.derivative[i], m.derivative[i]),
+            dmax,
+        );
+    }
+    let fmax = t
+        .end_forces
+        .iter()
+        .flatten()
+        .flatten()
+        .fold(0.0f64, |a, v| a.max(v.abs()));
+    for j in 0..2 {
+        for e in 0..2 {
+            for i in 0..3 {
+                check(
+                    "end force",
+                    t.end_forces[j][e][i],
+                    fd(p.end_forces[j][e][i], m.end_forces[j][e][i]),
+                    fmax,
+                );
+            }
+        }
+        check(
+            "h",
+            t.tension_increments[j],
+            fd(p.tension_increments[j], m.tension_increments[j]),
+            fmax,
+        );
+    }
+    for k in 0..3 {
+        for c in 0..3 {
+            for i in 0..3 {
+                check(
+                    "point",
+                    t.points[k][c][i],
+                    fd(p.points[k][c][i], m.points[k][c][i]),
+                    1.0 + dmax,
+                );
+            }
+            check(
+                "tower force",
+                t.tower_forces[k][c],
+                fd(p.tower_forces[k][c], m.tower_forces[k][c]),
+                fmax,
+            );
+        }
+        check(
+            "string tension",
+            t.string_tensions[k],
+            fd(p.string_tensions[k], m.string_tensions[k]),
+            fmax,
+        );
+    }
+    check(
+        "energy",
+        t.energy,
+        fd(p.energy, m.energy),
+        t.energy.abs().max(1.0),
     );
 }
