@@ -14,6 +14,7 @@ use icedsection::fmi::bytes::{seal, unseal};
 use icedsection::fmi::instance::MachineState::{self, *};
 use icedsection::fmi::state_table::Allowed;
 use icedsection::fmi::{Causality, Continuous, Start, VarType, VariableSpec as Variable};
+use icedsection::models::line::Line;
 use icedsection::models::rotorcraft::TetheredRotorcraft;
 use icedsection::models::section::Section;
 use icedsection::models::span::Span;
@@ -278,6 +279,7 @@ fn random_call_sequences_keep_the_state_machine_and_finite_outputs() {
         n += fuzz::<WindSource>(seed);
         n += fuzz::<WindField>(seed);
         n += fuzz::<TetheredRotorcraft>(seed);
+        n += fuzz::<Line>(seed);
     }
     eprintln!(
         "{n} random FMI calls in {:.1} s",

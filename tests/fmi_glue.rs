@@ -7,6 +7,7 @@ mod common;
 use common::glue::{settable_reals, Glue, DISCARD, ERROR, OK, WARNING};
 use icedsection::fmi::bytes::{seal, unseal};
 use icedsection::fmi::{Causality, CoSim, Continuous, Start, VarType, Variables};
+use icedsection::models::line::Line;
 use icedsection::models::rotorcraft::TetheredRotorcraft;
 use icedsection::models::section::variables::vr;
 use icedsection::models::span::Span;
@@ -298,6 +299,7 @@ fn serialized_states_of_every_model_pass_the_setters_rules() {
         ("suspension", every_real_field_is_checked::<Suspension>()),
         ("wind", every_real_field_is_checked::<WindSource>()),
         ("windfield", every_real_field_is_checked::<WindField>()),
+        ("line", every_real_field_is_checked::<Line>()),
         (
             "rotorcraft",
             every_real_field_is_checked::<TetheredRotorcraft>(),
@@ -358,6 +360,7 @@ fn huge_values_in_every_model() {
         huge_values_are_never_ok_with_non_finite_outputs::<WindSource>(),
         huge_values_are_never_ok_with_non_finite_outputs::<WindField>(),
         huge_values_are_never_ok_with_non_finite_outputs::<TetheredRotorcraft>(),
+        huge_values_are_never_ok_with_non_finite_outputs::<Line>(),
     ];
     eprintln!("refused at initialisation: {refused:?}");
 }
