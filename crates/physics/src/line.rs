@@ -112,20 +112,9 @@ pub struct LineEvaluation {
     pub energy: f64,
 }
 
-/// The exact first-order change of a [`LineEvaluation`] along a direction of the state.
-#[derive(Debug, Clone, PartialEq)]
-pub struct LineTangent {
-    pub derivative: Vec<f64>,
-    pub end_forces: Vec<[[f64; 3]; 2]>,
-    pub tension_increments: Vec<f64>,
-    pub span_energies: Vec<f64>,
-    pub twists: Vec<DVector<f64>>,
-    /// Each support point's displacement, velocity and acceleration.
-    pub points: Vec<[[f64; 3]; 3]>,
-    pub tower_forces: Vec<[f64; 3]>,
-    pub string_tensions: Vec<f64>,
-    pub energy: f64,
-}
+/// The exact first-order change of every field of a [`LineEvaluation`] along a direction of
+/// the state (the same shape).
+pub type LineTangent = LineEvaluation;
 
 /// The equations of a section, built once.
 #[derive(Debug, Clone)]
