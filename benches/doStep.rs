@@ -17,6 +17,8 @@ use icedsection::models::span::SpanModel;
 use icedsection::models::wind::variables::vr as wind_vr;
 use icedsection::models::wind::WindModel;
 use icedsection::physics::section::state_derivative;
+use icedsection::physics::span::{EndMotion, SpanSystem};
+use icedsection::physics::Wind;
 
 fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
@@ -94,20 +96,35 @@ fn main() {
         );
     }
 
-    // The span, rtol 1e-6 and h = 10 ms like the first section case.
+    // The span, rtol 1e-6 and h = 10 ms like the first section case; its bare right-hand side
+    // at the state reached after 1 s, and the doStep's cost in right-hand sides.
     for modes in [[1, 1, 0], [1, 1, 1], [5, 3, 1], [10, 10, 0], [10, 10, 10]] {
         let h = 0.01;
         let wall = time_steps(|| galloping_span(modes), h, sim_time);
         let per_step = wall / (sim_time / h);
+        let mut m = galloping_span(modes);
+        for k in 0..100 {
+            m.do_step(k as f64 * h, h).unwrap();
+        }
+        let system = SpanSystem::new(*m.inner().params()).unwrap();
+        let x = m.inner().states();
+        let active: Vec<f64> = m.inner().active_states().iter().map(|&i| x[i]).collect();
+        let span_wind = Wind { psi: 0.0, ..wind };
+        let rhs = common::median_ns(2000, || {
+            black_box(system.derivative(&table, &span_wind, &EndMotion::default(), &active));
+        });
         println!(
             "span doStep ({}+{}+{} in-plane+out-of-plane+twist modes, rtol 1e-6, h = {h} s): \
-             {:.1} us/doStep = {:.1}x the section's, real-time factor {:.0}x",
+             {:.1} us/doStep = {:.1}x the section's, real-time factor {:.0}x; right-hand side \
+             {:.2} us ({:.1} per doStep)",
             modes[0],
             modes[1],
             modes[2],
             per_step * 1e6,
             per_step / section_cost,
-            sim_time / wall
+            sim_time / wall,
+            rhs * 1e-3,
+            per_step * 1e9 / rhs
         );
     }
 

@@ -8,6 +8,10 @@
 //!   cp tests/common/bits.rs /tmp/ref/tests/common/
 //! cd /tmp/ref && WRITE_BITS=$PWD cargo test --release --test span_cs_bit_for_bit
 //! ```
+//!
+//! Rewritten since at rounding level only: by the right-hand side's reordered sums and the
+//! station loads' square roots and direction cosines (issue 19, speed; every number within
+//! 1e-12 relative of the record before, the Gauss-point count held at that code's).
 
 #[path = "common/bits.rs"]
 mod bits;
@@ -61,9 +65,19 @@ fn probe() -> Vec<f64> {
         for (r, v) in reals {
             m.set_real(r, v).unwrap();
         }
+        let mut modes = [1; 3];
         for (r, v) in integers {
             m.set_integer(r, v).unwrap();
+            if let Some(f) = [vr::N_IN, vr::N_OUT, vr::N_TWIST]
+                .iter()
+                .position(|&n| n == r)
+            {
+                modes[f] = v;
+            }
         }
+        // And the Gauss-point count of n_gauss = 0 then, 4 n_max + 8 (now 2 n_max + 12).
+        m.set_integer(vr::N_GAUSS, 4 * modes.iter().max().unwrap() + 8)
+            .unwrap();
         m.set_boolean(vr::TWIST_QUASI_STATIC, quasi_static).unwrap();
         m.exit_initialization().unwrap();
         for k in 0..steps {

@@ -118,7 +118,7 @@ pub struct SpanParams {
     /// instead of being states (see [`SpanSystem::twist_amplitudes`]).
     pub quasi_static_twist: bool,
     pub profile: WindProfile,
-    /// Gauss points for the loads along the span (0: 4 n_max + 8).
+    /// Gauss points for the loads along the span (0: [`default_gauss_points`]).
     pub gauss_points: usize,
 }
 
@@ -323,11 +323,37 @@ pub fn irvine_symmetric(lambda2: f64, count: usize) -> Vec<f64> {
     roots
 }
 
+/// The Gauss–Legendre points for the loads when `n_gauss` = 0: 2 n_max + 12 for n_max sines in
+/// the largest family. The N-point rule is exact for polynomials of degree 2N − 1, and a product
+/// of two basis functions (sin kπξ sin jπξ with k + j ≤ 2 n_max, the end shapes' polynomials
+/// times sines) is a polynomial to 1e-13 at a degree growing like π n_max (its Chebyshev
+/// coefficients on [0, 1] are Bessel values J_m((k+j)π/2), which vanish fast past
+/// m = (k+j)π/2). 2 n_max + 12 is the smallest such rule, with one point to spare, that
+/// integrates every such product to 1e-13 for n_max = 1 … 10 (`tests/span_physics.rs`): the part
+/// of the loads linear in the fields (gravity, uniform loads, the linearised aerodynamic damping
+/// and stiffness with constant coefficients) is integrated exactly, and the nonlinear rest
+/// converges with the count (ibid.). The former 4 n_max + 8 cost 1.5x the points at 10 modes.
+pub fn default_gauss_points(modes: [usize; 3]) -> usize {
+    2 * modes.iter().copied().max().unwrap_or(1) + 12
+}
+
 /// Shape function k of a sine family at ξ: (value, d/dξ).
 fn sine(k: usize, xi: f64) -> (f64, f64) {
     let w = k as f64 * PI;
     let (s, c) = (w * xi).sin_cos();
     (s, w * c)
+}
+
+/// sin kπξ for k = 1 … MAX_MODES from one sine and cosine, by rotating (cos, sin) of kπξ by πξ
+/// (rounding errors grow like k, not faster).
+fn sines(xi: f64) -> [f64; MAX_MODES] {
+    let (s1, c1) = (PI * xi).sin_cos();
+    let (mut s, mut c) = (s1, c1);
+    std::array::from_fn(|_| {
+        let out = s;
+        (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
+        out
+    })
 }
 
 /// Quasi-static shapes (value, d/dξ): 1 − ξ, ξ, ξ(1 − ξ).
@@ -395,7 +421,15 @@ pub struct SpanSystem {
     wind_factor: Vec<f64>,
     stations: Vec<f64>,
     station_width: usize,
+    /// The same shape functions transposed, one contiguous row per basis function over all the
+    /// points (`shape_rows`), and times the Gauss weights (`weighted_rows`): the fields at the
+    /// points and the loads' work over the basis are dense mat-vecs ([`SpanSystem::generalised_forces`]).
+    shape_rows: Vec<f64>,
+    weighted_rows: Vec<f64>,
 }
+
+/// Gauss points the right-hand side handles at a time (its stack buffers' length).
+const CHUNK: usize = 32;
 
 /// The largest coefficient vectors: the y basis (3 end shapes and the in-plane sines), the x
 /// basis (2 end shapes and the out-of-plane sines) and the dynamic coordinates. The right-hand
@@ -737,11 +771,10 @@ impl SpanSystem {
         let damping = &mv * modal * mv.transpose();
 
         // Load stations.
-        let n_max = p.modes.iter().copied().max().unwrap_or(1);
         let n_g = if p.gauss_points > 0 {
             p.gauss_points
         } else {
-            4 * n_max + 8
+            default_gauss_points(p.modes)
         };
         let (gx, gw) = gauss_legendre(n_g, 0.0, 1.0);
         let gauss_s: Vec<f64> = gx.iter().map(|xi| xi * l).collect();
@@ -768,13 +801,22 @@ impl SpanSystem {
             .collect::<Result<Vec<_>, _>>()?;
         // The shape functions at the stations, one contiguous row per point.
         let station_width = 3 + n_in + 2 + n_out + n_tw;
-        let stations = gx
+        let stations: Vec<f64> = gx
             .iter()
             .flat_map(|&xi| {
                 let y = (0..3 + n_in).map(move |i| basis_y(xi, i).0);
                 let x = (0..2 + n_out).map(move |i| basis_x(xi, i).0);
                 y.chain(x).chain((0..n_tw).map(move |i| sine(i + 1, xi).0))
             })
+            .collect();
+        let shape_rows: Vec<f64> = (0..station_width)
+            .flat_map(|i| (0..n_g).map(move |g| (g, i)))
+            .map(|(g, i)| stations[g * station_width + i])
+            .collect();
+        let weighted_rows = shape_rows
+            .iter()
+            .enumerate()
+            .map(|(k, v)| v * gauss_w[k % n_g])
             .collect();
         let mass_inverse = rows(&mass_chol.inverse());
         let gravity_coefficient =
@@ -812,6 +854,8 @@ impl SpanSystem {
             wind_factor,
             stations,
             station_width,
+            shape_rows,
+            weighted_rows,
         })
     }
 
@@ -967,33 +1011,68 @@ impl SpanSystem {
                 wind.speed,
             )
         });
+        // Without twist modes the moment does no work, and the twist is zero.
+        let torque = n_tw > 0;
+        let gravity = torque && self.gravity_coefficient != 0.0;
+        let n_g = self.gauss_w.len();
         let mut work = [0.0; STATION];
-        for g in 0..self.gauss_w.len() {
-            let station = self.station(g);
-            let theta = dot(station.twist, twist);
-            let velocity = [
-                dot(station.x, &k.vx[..nx]),
-                dot(station.y, &k.vy[..ny]),
-                dot(station.twist, twist_rates),
-            ];
-            let mut load = extra_load;
-            if let Some((context, speed)) = &context {
-                let a = context.loads(
-                    speed * self.wind_factor[g],
-                    self.params.reference_rotation + theta,
-                    velocity,
-                );
-                for (l, a) in load.iter_mut().zip(a.load) {
-                    *l += a;
+        for start in (0..n_g).step_by(CHUNK) {
+            let len = CHUNK.min(n_g - start);
+            // The velocities (ẋ, ẏ), the twist and its rate at the chunk's points.
+            let [mut vx, mut vy, mut theta, mut omega] = [[0.0; CHUNK]; 4];
+            self.field_at(ny, &k.vx[..nx], start, &mut vx[..len]);
+            self.field_at(0, &k.vy[..ny], start, &mut vy[..len]);
+            if torque {
+                self.field_at(ny + nx, twist, start, &mut theta[..len]);
+                self.field_at(ny + nx, twist_rates, start, &mut omega[..len]);
+            }
+            let mut load = [[0.0; CHUNK]; 3];
+            for j in 0..len {
+                let mut f = extra_load;
+                if let Some((context, speed)) = &context {
+                    let a = context.load(
+                        speed * self.wind_factor[start + j],
+                        self.params.reference_rotation + theta[j],
+                        [vx[j], vy[j], omega[j]],
+                    );
+                    for (f, a) in f.iter_mut().zip(a) {
+                        *f += a;
+                    }
+                }
+                if gravity {
+                    f[THETA] += self.gravity_torque(theta[j]);
+                }
+                for (l, f) in load.iter_mut().zip(f) {
+                    l[j] = f;
                 }
             }
-            if self.gravity_coefficient != 0.0 {
-                load[THETA] += self.gravity_torque(theta);
+            // ∫ ψ F_y over the y basis, ∫ ψ F_x over the x basis, ∫ φ M_θ over the twist sines.
+            let rows = [
+                (0, ny, Y),
+                (ny, nx, X),
+                (ny + nx, if torque { n_tw } else { 0 }, THETA),
+            ];
+            for (first, count, dof) in rows {
+                for (i, w) in work[first..first + count].iter_mut().enumerate() {
+                    let row = &self.weighted_rows[(first + i) * n_g + start..][..len];
+                    *w += dot(row, &load[dof][..len]);
+                }
             }
-            station.add_load(self.gauss_w[g], load, &mut work);
         }
         self.add_work(&work, &mut forces);
         forces
+    }
+
+    /// Adds Σ_i c_i ψ_i at the Gauss points start.. (as many as `out` holds) to `out`, for the
+    /// basis functions from row `first` of the station order (y basis, x basis, twist sines).
+    fn field_at(&self, first: usize, coefficients: &[f64], start: usize, out: &mut [f64]) {
+        let n_g = self.gauss_w.len();
+        for (i, c) in coefficients.iter().enumerate() {
+            let row = &self.shape_rows[(first + i) * n_g + start..][..out.len()];
+            for (o, r) in out.iter_mut().zip(row) {
+                *o += c * r;
+            }
+        }
     }
 
     /// Adds the loads' work over the whole basis, `work` (as [`SpanSystem::station`] orders
@@ -1159,15 +1238,11 @@ impl SpanSystem {
     ) -> [f64; 3] {
         let [n_in, n_out, _] = self.params.modes;
         let (cy, cx) = self.field_coefficients(&self.quasi_static(ends), &state[..self.n]);
-        let field = |c: &[f64], n_qs: usize| -> f64 {
-            c.iter()
-                .enumerate()
-                .map(|(i, c)| c * basis(n_qs, i, xi).0)
-                .sum()
-        };
-        let (y, x) = (field(&cy[..3 + n_in], 3), field(&cx[..2 + n_out], 2));
-        let theta: f64 = (0..twist.len()).map(|i| twist[i] * sine(i + 1, xi).0).sum();
-        [x, y, theta]
+        let sines = sines(xi);
+        let shapes = [end_shape(0, xi).0, end_shape(1, xi).0, end_shape(2, xi).0];
+        let y = dot(&cy[..3], &shapes) + dot(&cy[3..3 + n_in], &sines);
+        let x = dot(&cx[..2], &shapes) + dot(&cx[2..2 + n_out], &sines);
+        [x, y, dot(twist.as_slice(), &sines)]
     }
 
     /// The static reactions of the reference configuration on the supports, in the chord frame:

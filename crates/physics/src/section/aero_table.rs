@@ -86,6 +86,11 @@ pub struct PeriodicSpline {
     /// The knot spacing when the knots are evenly spaced (a table's usual 1° or 5° grid), which
     /// finds the interval of an angle without a search; NaN otherwise.
     even_step: f64,
+    /// 1 / even_step (a first guess of the interval, corrected exactly, without a division).
+    inverse_step: f64,
+    /// Each interval's cubic in u = (α − k_i)/h_i ∈ [0, 1), coefficients of 1, u, u², u³, and
+    /// 1/h_i: the values alone without a division ([`PeriodicSpline::value_at`]).
+    cubics: Vec<[f64; 5]>,
 }
 
 /// The knot interval [x0, x1) holding an angle (wrapped into the period): its knots i and j,
@@ -132,11 +137,29 @@ impl PeriodicSpline {
         let curvature = solve_cyclic_tridiagonal(&sub, &diag, &sup, &rhs);
         let step = (knots[n - 1] - knots[0]) / (n - 1) as f64;
         let even = (1..n).all(|i| (knots[i] - knots[i - 1] - step).abs() <= 1e-9 * step);
+        // The interval's spline s y0 + t y1 + (h²/6)((s³ − s) m0 + (t³ − t) m1), s = 1 − u, t = u,
+        // expanded in powers of u.
+        let cubics = (0..n)
+            .map(|i| {
+                let (j, hi) = ((i + 1) % n, h(i));
+                let (y0, y1, m0, m1) = (values[i], values[j], curvature[i], curvature[j]);
+                let c = hi * hi / 6.0;
+                [
+                    y0,
+                    (y1 - y0) - c * (2.0 * m0 + m1),
+                    3.0 * c * m0,
+                    c * (m1 - m0),
+                    1.0 / hi,
+                ]
+            })
+            .collect();
         Self {
             knots,
             values,
             curvature,
             even_step: if even { step } else { f64::NAN },
+            inverse_step: if even { 1.0 / step } else { f64::NAN },
+            cubics,
         }
     }
 
@@ -147,8 +170,40 @@ impl PeriodicSpline {
 
     /// α [rad] wrapped into the period and the interval [k_i, k_{i+1}) containing it (the last
     /// one wraps to k_0 + 2π): the binary search's interval, found directly on an even grid.
-    #[inline]
+    #[inline(always)]
     pub fn locate(&self, alpha: f64) -> KnotInterval {
+        let n = self.knots.len();
+        let a0 = self.knots[0];
+        let (i, a) = self.position(alpha);
+        let (x0, x1) = if i + 1 < n {
+            (self.knots[i], self.knots[i + 1])
+        } else {
+            (self.knots[i], a0 + TAU)
+        };
+        let h = x1 - x0;
+        KnotInterval {
+            i,
+            j: if i + 1 < n { i + 1 } else { 0 },
+            h,
+            s: (x1 - a) / h,
+            t: (a - x0) / h,
+        }
+    }
+
+    /// The value alone at α in interval i ([`PeriodicSpline::position`]) of this spline or of one
+    /// on the same knots: equal to [`PeriodicSpline::eval_at`]'s to rounding, from the
+    /// interval's cubic (three multiply-adds, no division).
+    #[inline(always)]
+    pub fn value_at(&self, (i, a): (usize, f64)) -> f64 {
+        let [c0, c1, c2, c3, inverse_width] = self.cubics[i];
+        let u = (a - self.knots[i]) * inverse_width;
+        c0 + u * (c1 + u * (c2 + u * c3))
+    }
+
+    /// α [rad] wrapped into the period and the index i of the interval [k_i, k_{i+1}) holding it,
+    /// as (i, wrapped α).
+    #[inline(always)]
+    pub fn position(&self, alpha: f64) -> (usize, f64) {
         let n = self.knots.len();
         let a0 = self.knots[0];
         let r = alpha - a0;
@@ -163,7 +218,7 @@ impl PeriodicSpline {
             self.knots.partition_point(|&k| k <= a)
         } else {
             // The number of knots at or below a, from the grid and then exactly.
-            let mut p = (((a - a0) / self.even_step) as usize + 1).min(n);
+            let mut p = (((a - a0) * self.inverse_step) as usize + 1).min(n);
             while p < n && self.knots[p] <= a {
                 p += 1;
             }
@@ -172,25 +227,12 @@ impl PeriodicSpline {
             }
             p
         };
-        let i = p.saturating_sub(1);
-        let (x0, x1) = if i + 1 < n {
-            (self.knots[i], self.knots[i + 1])
-        } else {
-            (self.knots[i], a0 + TAU)
-        };
-        let h = x1 - x0;
-        KnotInterval {
-            i,
-            j: (i + 1) % n,
-            h,
-            s: (x1 - a) / h,
-            t: (a - x0) / h,
-        }
+        (p.saturating_sub(1), a)
     }
 
     /// Value and first derivative in a located interval (of this spline or of one on the same
     /// knots).
-    #[inline]
+    #[inline(always)]
     pub fn eval_at(&self, at: KnotInterval) -> (f64, f64) {
         let KnotInterval { i, j, h, s, t } = at;
         let (y0, y1) = (self.values[i], self.values[j]);
@@ -260,7 +302,18 @@ struct CoeffCurves {
 }
 
 impl CoeffCurves {
-    #[inline]
+    /// C_D, C_L, C_M alone at α ([`PeriodicSpline::value_at`]).
+    #[inline(always)]
+    fn values(&self, alpha: f64) -> [f64; 3] {
+        let at = self.cd.position(alpha);
+        [
+            self.cd.value_at(at),
+            self.cl.value_at(at),
+            self.cm.value_at(at),
+        ]
+    }
+
+    #[inline(always)]
     fn eval(&self, alpha: f64) -> [(f64, f64); 3] {
         let at = self.cd.locate(alpha);
         [
@@ -282,7 +335,7 @@ struct PhiBlock {
 
 impl PhiBlock {
     /// Values and α-slopes at (α, Re), and dC/dRe.
-    #[inline]
+    #[inline(always)]
     fn eval(&self, alpha: f64, re: f64) -> ([(f64, f64); 3], [f64; 3]) {
         let n = self.curves.len();
         if n == 1 {
@@ -508,6 +561,20 @@ impl AeroTable {
 
     /// Coefficients at angle of attack α [rad], Reynolds number `re` and cable–wind angle ϕ [rad]
     /// (ϕ is ignored by a table without a `phi_deg` axis).
+    /// C_D, C_L, C_M alone at (α, Re, ϕ): [`AeroTable::eval`]'s values to rounding, cheaper
+    /// for a table of one curve set (no Reynolds-number or ϕ axis), which needs neither the
+    /// slopes nor the interpolation between blocks.
+    #[inline(always)]
+    pub fn coefficients(&self, alpha: f64, re: f64, phi: f64) -> [f64; 3] {
+        match self.blocks.as_slice() {
+            [block] if block.curves.len() == 1 => block.curves[0].values(alpha),
+            _ => {
+                let c = self.eval(alpha, re, phi);
+                [c.cd, c.cl, c.cm]
+            }
+        }
+    }
+
     pub fn eval(&self, alpha: f64, re: f64, phi: f64) -> CoeffSample {
         let n = self.blocks.len();
         let (first, last) = (&self.blocks[0], &self.blocks[n - 1]);
@@ -774,6 +841,40 @@ mod tests {
             assert!((s.cl - 0.5 * (2.0 * a).sin()).abs() < 2e-5, "cl at {a}");
             assert!((s.dcl_dalpha - (2.0 * a).cos()).abs() < 2e-3, "dcl at {a}");
             assert!((s.dcd_dalpha + 0.3 * a.sin()).abs() < 1e-3, "dcd at {a}");
+        }
+    }
+
+    #[test]
+    fn values_alone_equal_the_full_evaluation_to_rounding() {
+        // An even grid (the O(1) lookup) and uneven knots (the search), angles in and outside
+        // the period, and a table with a Reynolds-number axis (the general path).
+        let even = AeroTable::parse(
+            &table_text(36, |a| {
+                [1.0 + 0.3 * a.cos(), (2.0 * a).sin(), 0.1 * a.sin()]
+            }),
+            Path::new("even.csv"),
+        )
+        .unwrap();
+        let uneven = "alpha_deg,CD,CL,CM\n0,1,0,0\n20,1.2,-0.5,0.01\n35,0.9,0.3,0\n90,1.4,2,0.1\n\
+                      180,1,0,0\n200,1.1,0.7,-0.02\n300,1.3,-1.2,0.03\n";
+        let uneven = AeroTable::parse(uneven, Path::new("uneven.csv")).unwrap();
+        let reynolds = "Re,alpha_deg,CD,CL,CM\n1e4,0,1,0,0\n1e4,90,1.2,0.5,0\n1e4,180,1.1,-0.5,0\n\
+                        1e4,270,1,0.2,0\n1e5,0,0.8,0,0\n1e5,90,1.0,0.4,0.01\n1e5,180,0.9,-0.4,0\n\
+                        1e5,270,0.8,0.1,0\n";
+        let reynolds = AeroTable::parse(reynolds, Path::new("re.csv")).unwrap();
+        for t in [&even, &uneven, &reynolds] {
+            for k in 0..2000 {
+                let a = -9.0 + 18.0 * k as f64 / 2000.0;
+                let (re, phi) = (3e4, FRAC_PI_2);
+                let full = t.eval(a, re, phi);
+                let values = t.coefficients(a, re, phi);
+                for (v, f) in values.iter().zip([full.cd, full.cl, full.cm]) {
+                    assert!(
+                        (v - f).abs() <= 1e-14 * (1.0 + f.abs()),
+                        "{v} vs {f} at {a}"
+                    );
+                }
+            }
         }
     }
 

@@ -181,15 +181,16 @@ impl WindAngles {
     }
 }
 
-/// Relative velocity at the reference point `rp` (with sin δ, cos δ) for wind speed `speed` and
-/// the wind's angles (seed Eqs. 1–2).
-fn relative_flow_in(
+/// The relative velocity's components (U_p, U_PR, U_A) at the reference point `rp` (with sin δ,
+/// cos δ) for wind speed `speed` and the wind's angles (seed Eqs. 1–2).
+#[inline]
+fn relative_components(
     angles: &WindAngles,
     speed: f64,
     rp: &ReferencePoint,
     (sin_delta, cos_delta): (f64, f64),
     velocity: [f64; 3],
-) -> RelativeFlow {
+) -> [f64; 3] {
     let [vx, vy, omega] = velocity;
     let WindAngles {
         sin_psi,
@@ -202,7 +203,20 @@ fn relative_flow_in(
     // e_⊥ = (−sin ψ, cos ψ) gives −R_δ θ̇ cos δ.
     let u_p = u_normal_wind - vx * cos_psi - vy * sin_psi - rp.r_delta * omega * sin_delta;
     let u_pr = vx * sin_psi - vy * cos_psi + rp.r_delta * omega * cos_delta;
-    let u_axial = speed * cos_phi;
+    [u_p, u_pr, speed * cos_phi]
+}
+
+/// Relative velocity at the reference point `rp` (with sin δ, cos δ) for wind speed `speed` and
+/// the wind's angles (seed Eqs. 1–2).
+fn relative_flow_in(
+    angles: &WindAngles,
+    speed: f64,
+    rp: &ReferencePoint,
+    (sin_delta, cos_delta): (f64, f64),
+    velocity: [f64; 3],
+) -> RelativeFlow {
+    let [u_p, u_pr, u_axial] =
+        relative_components(angles, speed, rp, (sin_delta, cos_delta), velocity);
     let u_normal = u_p.hypot(u_pr);
     RelativeFlow {
         u_axial,
@@ -285,6 +299,52 @@ impl<'a> LoadContext<'a> {
             ],
         }
     }
+
+    /// The load (F_x, F_y, M_θ) of [`LoadContext::loads`] alone, equal to it to rounding and
+    /// cheaper (a span evaluates it at every Gauss point of every right-hand side): the direction
+    /// ψ + β of the in-plane relative wind as (cos ψ U_p − sin ψ U_PR, sin ψ U_p + cos ψ U_PR)/U_NR
+    /// instead of the sine and cosine of the angle, and plain square roots for U_NR and U_R.
+    /// A table with a leading edge, and U_NR = 0 (where only the angle convention
+    /// atan2(0, 0) = 0 gives a direction), take [`LoadContext::loads`].
+    #[inline]
+    pub fn load(&self, speed: f64, theta: f64, velocity: [f64; 3]) -> [f64; 3] {
+        let (p, wind) = (self.p, &self.wind);
+        if self.table.leading_edge().is_some() {
+            return self.loads(speed, theta, velocity).load;
+        }
+        let [u_p, u_pr, u_axial] =
+            relative_components(&self.angles, speed, &self.fixed, self.fixed_angle, velocity);
+        let u_normal2 = u_p * u_p + u_pr * u_pr;
+        if u_normal2 == 0.0 {
+            return self.loads(speed, theta, velocity).load;
+        }
+        let u_rel = (u_axial * u_axial + u_normal2).sqrt();
+        let alpha = wind.psi + u_pr.atan2(u_p) - theta;
+        let [cd, cl, cm] =
+            self.table
+                .coefficients(alpha, u_rel * p.diameter / p.kinematic_viscosity, wind.phi);
+        // q / U_NR, with q = ½ ρ U_R (U_R or U_NR) D.
+        let half_rho_d = 0.5 * p.air_density * p.diameter;
+        let (q, scale) = match p.load_formulation {
+            LoadFormulation::Seed => {
+                let u_normal = u_normal2.sqrt();
+                let q = half_rho_d * u_rel * u_rel;
+                (q, q / u_normal)
+            }
+            LoadFormulation::MacdonaldLarose => {
+                (half_rho_d * u_rel * u_normal2.sqrt(), half_rho_d * u_rel)
+            }
+        };
+        let WindAngles {
+            sin_psi, cos_psi, ..
+        } = self.angles;
+        // q times the unit vector along ψ + β and the one 90° counter-clockwise from it.
+        let (co, s) = (
+            scale * (cos_psi * u_p - sin_psi * u_pr),
+            scale * (sin_psi * u_p + cos_psi * u_pr),
+        );
+        [cd * co - cl * s, cd * s + cl * co, q * p.diameter * cm]
+    }
 }
 
 #[cfg(test)]
@@ -324,6 +384,39 @@ mod tests {
             assert!((l.alpha).abs() < 1e-12);
             assert!((l.load[0] - q * 1.2 * psi.cos()).abs() < 1e-9);
             assert!((l.load[1] - q * 1.2 * psi.sin()).abs() < 1e-9);
+        }
+    }
+
+    #[test]
+    fn station_load_equals_the_full_loads_to_rounding() {
+        // LoadContext::load (the span's) against LoadContext::loads (= aero_loads), both
+        // formulations, winds off the normal, moving and twisting sections.
+        let t = linear_table(1.1, 0.2, -2.5);
+        for formulation in [LoadFormulation::Seed, LoadFormulation::MacdonaldLarose] {
+            let p = SectionParams {
+                load_formulation: formulation,
+                r_delta: 0.01,
+                delta: 0.4,
+                ..SectionParams::default()
+            };
+            for (psi, phi) in [(0.0, FRAC_PI_2), (0.7, 1.2), (-2.0, 2.0)] {
+                let w = Wind {
+                    speed: 12.0,
+                    psi,
+                    phi,
+                };
+                let context = LoadContext::new(&p, &t, &w);
+                for k in 0..200 {
+                    let x = k as f64 * 0.37;
+                    let v = [3.0 * x.sin(), -4.0 * (1.3 * x).cos(), 2.0 * (0.7 * x).sin()];
+                    let (speed, theta) = (12.0 * (1.0 + 0.2 * x.cos()), 0.5 * (0.9 * x).sin());
+                    let full = context.loads(speed, theta, v);
+                    let scale = 0.5 * p.air_density * full.flow.u_rel.powi(2) * p.diameter;
+                    for (a, b) in context.load(speed, theta, v).iter().zip(full.load) {
+                        assert!((a - b).abs() <= 1e-13 * scale, "{a} vs {b}");
+                    }
+                }
+            }
         }
     }
 
