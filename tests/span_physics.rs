@@ -689,3 +689,108 @@ fn the_error_of_each_in_plane_mode_count_over_the_range_of_lambda2() {
         }
     }
 }
+
+#[test]
+fn default_gauss_points_integrate_every_product_of_two_basis_functions_to_1e_13() {
+    // Closed forms on ξ ∈ [0, 1]: ∫ sin kπξ sin jπξ = δ_kj / 2, ∫ (1 − ξ) sin kπξ = 1/(kπ),
+    // ∫ ξ sin kπξ = (−1)^(k+1)/(kπ), ∫ ξ(1 − ξ) sin kπξ = 2 (1 − (−1)^k)/(kπ)³.
+    use icedsection::numerics::quadrature::gauss_legendre;
+    use icedsection::physics::span::{default_gauss_points, MAX_MODES};
+    for n_max in 1..=MAX_MODES {
+        let n_g = default_gauss_points([n_max, 0, 1]);
+        assert_eq!(n_g, default_gauss_points([1, n_max, 0]));
+        let (xs, ws) = gauss_legendre(n_g, 0.0, 1.0);
+        let integral =
+            |f: &dyn Fn(f64) -> f64| -> f64 { xs.iter().zip(&ws).map(|(&x, &w)| w * f(x)).sum() };
+        let mut worst: f64 = 0.0;
+        for k in 1..=n_max {
+            let kp = k as f64 * PI;
+            let sign = if k % 2 == 1 { 1.0 } else { -1.0 };
+            let s = move |x: f64| (kp * x).sin();
+            for (shape, exact) in [
+                (&(|x: f64| 1.0 - x) as &dyn Fn(f64) -> f64, 1.0 / kp),
+                (&|x: f64| x, sign / kp),
+                (&|x: f64| x * (1.0 - x), 2.0 * (1.0 + sign) / kp.powi(3)),
+            ] {
+                worst = worst.max((integral(&|x| shape(x) * s(x)) - exact).abs());
+            }
+            for j in 1..=n_max {
+                let exact = if j == k { 0.5 } else { 0.0 };
+                let jp = j as f64 * PI;
+                worst = worst.max((integral(&|x| s(x) * (jp * x).sin()) - exact).abs());
+            }
+        }
+        assert!(
+            worst < 1e-13,
+            "n_max = {n_max}, {n_g} points: error {worst:e}"
+        );
+        // One point fewer is not enough for the largest family (the count is not generous).
+        if n_max == MAX_MODES {
+            let (xs, ws) = gauss_legendre(n_g - 2, 0.0, 1.0);
+            let s = |x: f64| (n_max as f64 * PI * x).sin();
+            let e: f64 = xs.iter().zip(&ws).map(|(&x, &w)| w * s(x) * s(x)).sum();
+            assert!((e - 0.5).abs() > 1e-13, "{n_g} - 2 points suffice: {e}");
+        }
+    }
+}
+
+#[test]
+fn aerodynamic_generalised_forces_converge_with_the_gauss_points() {
+    // 10 + 10 + 10 modes galloping (the bundled table's nonlinear coefficients, amplitudes of a
+    // few diameters in every mode, velocities of the order of the wind's): the aerodynamic
+    // generalised forces with the default count against 400 points, and the error falling as
+    // points are added.
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("fmu/resources/iced_conductor_illustrative.csv");
+    let table = AeroTable::from_file(&path).unwrap();
+    let wind = Wind {
+        speed: 15.0,
+        psi: 0.0,
+        phi: std::f64::consts::FRAC_PI_2,
+    };
+    let system = |gauss_points: usize| {
+        span([10, 10, 10], |p| {
+            p.gauss_points = gauss_points;
+            p.reference_rotation = -38f64.to_radians();
+        })
+    };
+    let reference = system(400);
+    let n = reference.n;
+    let q: Vec<f64> = (0..n)
+        .map(|k| 0.05 * (1.0 + (k % 10) as f64).recip() * (1.7 * k as f64).cos())
+        .collect();
+    let v: Vec<f64> = (0..n)
+        .map(|k| 0.6 * (1.0 + (k % 10) as f64).recip() * (0.9 * k as f64).sin())
+        .collect();
+    let ends = EndMotion::default();
+    // The aerodynamic part of ṗ: with the loads minus without.
+    let aero = |s: &SpanSystem| -> Vec<f64> {
+        let x = s.state_from(&ends, &q, &v);
+        let with = s.derivative(&table, &wind, &ends, &x).unwrap();
+        let without = s.derivative_with(None, [0.0; 3], &ends, &x).unwrap();
+        with[n..]
+            .iter()
+            .zip(&without[n..])
+            .map(|(a, b)| a - b)
+            .collect()
+    };
+    let exact = aero(&reference);
+    let size = exact.iter().map(|f| f * f).sum::<f64>().sqrt();
+    assert!(size > 1.0, "the loads do work: {size}");
+    let error = |gauss_points: usize| -> f64 {
+        let f = aero(&system(gauss_points));
+        f.iter()
+            .zip(&exact)
+            .map(|(a, b)| (a - b).powi(2))
+            .sum::<f64>()
+            .sqrt()
+            / size
+    };
+    let default = error(0);
+    let errors: Vec<f64> = [16, 24, 0, 48, 64].map(error).into();
+    println!(
+        "relative error of the aerodynamic forces, 16/24/32(default)/48/64 points: {errors:?}"
+    );
+    assert!(default < 2e-6, "default count: relative error {default:e}");
+    assert!(errors.windows(2).all(|w| w[1] <= w[0]), "{errors:?}");
+}
