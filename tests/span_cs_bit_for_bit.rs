@@ -10,7 +10,8 @@
 //! ```
 //!
 //! Rewritten since at rounding level only: by the right-hand side's reordered sums and the
-//! station loads' square roots and direction cosines (issue 19, speed; every number within
+//! station loads' square roots and direction cosines, the Galerkin matrices' quadrature noise
+//! dropped (issue 19, speed; every number within
 //! 1e-12 relative of the record before, the Gauss-point count held at that code's).
 
 #[path = "common/bits.rs"]

@@ -403,13 +403,13 @@ pub struct SpanSystem {
     /// (3 end shapes + n_in sines) and the x basis (2 + n_out), ∫ Y0' ψ_i' ds over the y basis,
     /// ∫ φ_j' φ_k' ds of the twist sines, M, M⁻¹, C, B (n × 5) and the kinetic-energy matrix of
     /// the quasi-static velocities M_qs.
-    g1_y_rows: Vec<f64>,
-    g1_x_rows: Vec<f64>,
+    g1_y_rows: SparseRows,
+    g1_x_rows: SparseRows,
     g_y_row: Vec<f64>,
-    g1_t_rows: Vec<f64>,
-    mass_rows: Vec<f64>,
-    mass_inverse: Vec<f64>,
-    damping_rows: Vec<f64>,
+    g1_t_rows: SparseRows,
+    mass_rows: SparseRows,
+    mass_inverse: SparseRows,
+    damping_rows: SparseRows,
     coupling_rows: Vec<f64>,
     qs_mass_rows: Vec<f64>,
     /// m g cos θ_c L_e: the offset mass's weight normal to the chord times its lever arm.
@@ -458,10 +458,42 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     (partial[0] + partial[2]) + (partial[1] + partial[3]) + tail
 }
 
-/// `out = m x` for the row-major matrix m of `out.len()` rows and `x.len()` columns.
-fn mat_vec(m: &[f64], x: &[f64], out: &mut [f64]) {
-    for (o, row) in out.iter_mut().zip(m.chunks_exact(x.len().max(1))) {
-        *o = dot(row, x);
+/// A square matrix by its entries that matter, row by row: the Galerkin matrices are mostly
+/// zeros by the orthogonality of the sines (M, M⁻¹, G₁ of the sines and twist, much of C), which
+/// their quadrature leaves as noise of ~1e-17 of the diagonal. Entries within 1e-13 of the
+/// geometric mean of their row's and column's diagonal entries are dropped: a product changes by
+/// less than rounding and costs its nonzeros instead of n².
+#[derive(Debug, Clone)]
+struct SparseRows {
+    /// Row i's entries are `entries[starts[i]..starts[i + 1]]`, (column, value).
+    starts: Vec<usize>,
+    entries: Vec<(usize, f64)>,
+}
+
+impl SparseRows {
+    fn new(m: &DMatrix<f64>) -> Self {
+        let mut starts = vec![0];
+        let mut entries = Vec::new();
+        for i in 0..m.nrows() {
+            for j in 0..m.ncols() {
+                let (v, scale) = (m[(i, j)], (m[(i, i)] * m[(j, j)]).abs().sqrt());
+                if v != 0.0 && (i == j || v.abs() > 1e-13 * scale) {
+                    entries.push((j, v));
+                }
+            }
+            starts.push(entries.len());
+        }
+        Self { starts, entries }
+    }
+
+    /// `out = m x` (`out.len()` rows).
+    fn mul(&self, x: &[f64], out: &mut [f64]) {
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = self.entries[self.starts[i]..self.starts[i + 1]]
+                .iter()
+                .map(|&(j, v)| v * x[j])
+                .sum();
+        }
     }
 }
 
@@ -818,7 +850,7 @@ impl SpanSystem {
             .enumerate()
             .map(|(k, v)| v * gauss_w[k % n_g])
             .collect();
-        let mass_inverse = rows(&mass_chol.inverse());
+        let mass_inverse = SparseRows::new(&mass_chol.inverse());
         let gravity_coefficient =
             p.section.mass * p.gravity * p.chord_angle.cos() * p.section.eccentricity;
 
@@ -832,13 +864,13 @@ impl SpanSystem {
             n,
             twist_stiffness,
             offsets,
-            g1_y_rows: rows(&g1_y),
-            g1_x_rows: rows(&g1_x),
+            g1_y_rows: SparseRows::new(&g1_y),
+            g1_x_rows: SparseRows::new(&g1_x),
             g_y_row: g_y.as_slice().to_vec(),
-            g1_t_rows: rows(&g1_t),
-            mass_rows: rows(&mass),
+            g1_t_rows: SparseRows::new(&g1_t),
+            mass_rows: SparseRows::new(&mass),
             mass_inverse,
-            damping_rows: rows(&damping),
+            damping_rows: SparseRows::new(&damping),
             coupling_rows: rows(&qs_coupling),
             qs_mass_rows: rows(&qs_mass),
             gravity_coefficient,
@@ -942,7 +974,7 @@ impl SpanSystem {
             *m = p[i] - dot(&self.coupling_rows[5 * i..5 * i + 5], &v_qs);
         }
         let mut rates = [0.0; NQ];
-        mat_vec(&self.mass_inverse, &momentum[..n], &mut rates[..n]);
+        self.mass_inverse.mul(&momentum[..n], &mut rates[..n]);
         let (cy, cx) = self.field_coefficients(&qs, q);
         let (mut vy, mut vx) = ([0.0; NY], [0.0; NX]);
         vy[..3].copy_from_slice(&qs.y_rate);
@@ -950,8 +982,8 @@ impl SpanSystem {
         vx[..2].copy_from_slice(&qs.x_rate);
         vx[2..nx].copy_from_slice(&rates[o_out..o_out + n_out]);
         let (mut gy, mut gx) = ([0.0; NY], [0.0; NX]);
-        mat_vec(&self.g1_y_rows, &cy[..ny], &mut gy[..ny]);
-        mat_vec(&self.g1_x_rows, &cx[..nx], &mut gx[..nx]);
+        self.g1_y_rows.mul(&cy[..ny], &mut gy[..ny]);
+        self.g1_x_rows.mul(&cx[..nx], &mut gx[..nx]);
         let strain = dot(&self.g_y_row, &cy[..ny])
             + 0.5 * (dot(&cy[..ny], &gy[..ny]) + dot(&cx[..nx], &gx[..nx]))
             + qs.chord_stretch;
@@ -1001,7 +1033,7 @@ impl SpanSystem {
         for i in 0..n_out {
             forces.translation[o_out + i] = -(t + h) * k.gx[2 + i];
         }
-        mat_vec(&self.g1_t_rows, twist, &mut forces.twist[..n_tw]);
+        self.g1_t_rows.mul(twist, &mut forces.twist[..n_tw]);
         for f in &mut forces.twist[..n_tw] {
             *f *= -self.params.torsional_stiffness;
         }
@@ -1182,7 +1214,7 @@ impl SpanSystem {
         out[..translations].copy_from_slice(&forces.translation[..translations]);
         out[translations..n].copy_from_slice(&forces.twist[..n - translations]);
         let mut damping = [0.0; NQ];
-        mat_vec(&self.damping_rows, &rates[..n], &mut damping[..n]);
+        self.damping_rows.mul(&rates[..n], &mut damping[..n]);
         for (o, d) in out[..n].iter_mut().zip(&damping) {
             *o -= d;
         }
@@ -1275,7 +1307,7 @@ impl SpanSystem {
             *r = momentum_rate[i] - dot(&self.coupling_rows[5 * i..5 * i + 5], &a_qs);
         }
         let mut acceleration = [0.0; NQ];
-        mat_vec(&self.mass_inverse, &rhs[..n], &mut acceleration[..n]);
+        self.mass_inverse.mul(&rhs[..n], &mut acceleration[..n]);
         std::array::from_fn(|j| {
             (0..n)
                 .map(|i| self.coupling_rows[5 * i + j] * acceleration[i])
@@ -1365,7 +1397,7 @@ impl SpanSystem {
         let (rates, twist) = (&k.rates[..n], &twist[..n_tw]);
         let v_qs = k.qs.rates();
         let mut m_rates = [0.0; NQ];
-        mat_vec(&self.mass_rows, rates, &mut m_rates[..n]);
+        self.mass_rows.mul(rates, &mut m_rates[..n]);
         let coupled: f64 = (0..n)
             .map(|i| rates[i] * dot(&self.coupling_rows[5 * i..5 * i + 5], &v_qs))
             .sum();
@@ -1383,7 +1415,7 @@ impl SpanSystem {
             })
             .sum();
         let mut g_twist = [0.0; MAX_MODES];
-        mat_vec(&self.g1_t_rows, twist, &mut g_twist[..n_tw]);
+        self.g1_t_rows.mul(twist, &mut g_twist[..n_tw]);
         let potential = 0.5 * t * (dot(&k.cy[..ny], &k.gy[..ny]) + dot(&k.cx[..nx], &k.gx[..nx]))
             + stretching_energy(t, k.h_elastic) / self.stretch_stiffness
             + 0.5 * self.params.torsional_stiffness * dot(twist, &g_twist[..n_tw])
@@ -1483,7 +1515,7 @@ impl SpanSystem {
         for i in 0..n_out {
             d_forces.translation[o_out + i] = -dh * at.gx[2 + i] - (t + h) * dk.gx[2 + i];
         }
-        mat_vec(&self.g1_t_rows, d_twist, &mut d_forces.twist[..n_tw]);
+        self.g1_t_rows.mul(d_twist, &mut d_forces.twist[..n_tw]);
         for f in &mut d_forces.twist[..n_tw] {
             *f *= -self.params.torsional_stiffness;
         }
@@ -1597,7 +1629,7 @@ impl SpanSystem {
         let (rates, d_rates) = (&at.rates[..n], &dk.rates[..n]);
         let (v_qs, dv_qs) = (at.qs.rates(), dk.qs.rates());
         let mut m_d_rates = [0.0; NQ];
-        mat_vec(&self.mass_rows, d_rates, &mut m_d_rates[..n]);
+        self.mass_rows.mul(d_rates, &mut m_d_rates[..n]);
         let coupling = |i: usize| &self.coupling_rows[5 * i..5 * i + 5];
         let kinetic = dot(rates, &m_d_rates[..n])
             + (0..n)
@@ -1618,7 +1650,7 @@ impl SpanSystem {
             })
             .sum();
         let mut g_d_twist = [0.0; MAX_MODES];
-        mat_vec(&self.g1_t_rows, &d_twist, &mut g_d_twist[..n_tw]);
+        self.g1_t_rows.mul(&d_twist, &mut g_d_twist[..n_tw]);
         let potential = t * (dot(&at.cy[..ny], &dk.gy[..ny]) + dot(&at.cx[..nx], &dk.gx[..nx]))
             + h * dh_elastic / self.stretch_stiffness
             + self.params.torsional_stiffness * dot(twist, &g_d_twist[..n_tw])
