@@ -426,6 +426,8 @@ pub struct SpanSystem {
     /// points and the loads' work over the basis are dense mat-vecs ([`SpanSystem::generalised_forces`]).
     shape_rows: Vec<f64>,
     weighted_rows: Vec<f64>,
+    /// [`SpanSystem::chord_frame`], computed once (every right-hand side needs it).
+    frame: [[f64; 3]; 3],
 }
 
 /// Gauss points the right-hand side handles at a time (its stack buffers' length).
@@ -888,6 +890,10 @@ impl SpanSystem {
             station_width,
             shape_rows,
             weighted_rows,
+            frame: {
+                let (s, c) = p.chord_angle.sin_cos();
+                [[c, 0.0, s], [-s, 0.0, c], [0.0, 1.0, 0.0]]
+            },
         })
     }
 
@@ -898,8 +904,7 @@ impl SpanSystem {
 
     /// Chord-frame basis (e_1, e_y, e_x) in global coordinates.
     pub fn chord_frame(&self) -> [[f64; 3]; 3] {
-        let (s, c) = self.params.chord_angle.sin_cos();
-        [[c, 0.0, s], [-s, 0.0, c], [0.0, 1.0, 0.0]]
+        self.frame
     }
 
     /// The quasi-static part for the given end motion.

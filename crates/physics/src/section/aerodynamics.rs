@@ -303,7 +303,8 @@ impl<'a> LoadContext<'a> {
     /// The load (F_x, F_y, M_θ) of [`LoadContext::loads`] alone, equal to it to rounding and
     /// cheaper (a span evaluates it at every Gauss point of every right-hand side): the direction
     /// ψ + β of the in-plane relative wind as (cos ψ U_p − sin ψ U_PR, sin ψ U_p + cos ψ U_PR)/U_NR
-    /// instead of the sine and cosine of the angle, and plain square roots for U_NR and U_R.
+    /// instead of the sine and cosine of the angle, plain square roots for U_NR and U_R and the
+    /// table's values alone ([`AeroTable::coefficients`]).
     /// A table with a leading edge, and U_NR = 0 (where only the angle convention
     /// atan2(0, 0) = 0 gives a direction), take [`LoadContext::loads`].
     #[inline]
