@@ -128,31 +128,31 @@
     <ScalarVariable name="aZ_B" valueReference="28" description="Acceleration of end B along Z, for the end forces only" causality="input" variability="continuous">
       <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="x_1" valueReference="100" description="Out-of-plane displacement x along e_x = global +Y (across the line; not global X) from the static profile, at station 1 (s_1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="out_of_plane_1" valueReference="100" description="Out-of-plane displacement along e_x = global +Y: horizontal, across the line (not along global X), positive towards +Y; from the static profile, at station 1 (s_1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_1" valueReference="101" description="In-plane displacement y along e_y = (-sin(chord_angle), 0, cos(chord_angle)) in global (X, Y, Z): normal to the chord, global +Z (up) for a horizontal chord; from the static profile, at station 1 (s_1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="in_plane_1" valueReference="101" description="In-plane displacement along e_y = (-sin(chord_angle), 0, cos(chord_angle)) in global (X, Y, Z): normal to the chord in the line&apos;s vertical plane, positive upwards (global +Z for a horizontal chord); from the static profile, at station 1 (s_1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_1" valueReference="102" description="Twist from the reference configuration, at station 1 (s_1)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist_1" valueReference="102" description="Twist from the reference configuration about the chord e_1 = (cos(chord_angle), 0, sin(chord_angle)) from end A to end B, positive by the right-hand rule (turning e_x = +Y towards e_y, up), at station 1 (s_1)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="x_2" valueReference="103" description="Out-of-plane displacement x along e_x = global +Y (across the line; not global X) from the static profile, at station 2 (s_2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="out_of_plane_2" valueReference="103" description="Out-of-plane displacement along e_x = global +Y: horizontal, across the line (not along global X), positive towards +Y; from the static profile, at station 2 (s_2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_2" valueReference="104" description="In-plane displacement y along e_y = (-sin(chord_angle), 0, cos(chord_angle)) in global (X, Y, Z): normal to the chord, global +Z (up) for a horizontal chord; from the static profile, at station 2 (s_2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="in_plane_2" valueReference="104" description="In-plane displacement along e_y = (-sin(chord_angle), 0, cos(chord_angle)) in global (X, Y, Z): normal to the chord in the line&apos;s vertical plane, positive upwards (global +Z for a horizontal chord); from the static profile, at station 2 (s_2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_2" valueReference="105" description="Twist from the reference configuration, at station 2 (s_2)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist_2" valueReference="105" description="Twist from the reference configuration about the chord e_1 = (cos(chord_angle), 0, sin(chord_angle)) from end A to end B, positive by the right-hand rule (turning e_x = +Y towards e_y, up), at station 2 (s_2)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="x_3" valueReference="106" description="Out-of-plane displacement x along e_x = global +Y (across the line; not global X) from the static profile, at station 3 (s_3)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="out_of_plane_3" valueReference="106" description="Out-of-plane displacement along e_x = global +Y: horizontal, across the line (not along global X), positive towards +Y; from the static profile, at station 3 (s_3)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="y_3" valueReference="107" description="In-plane displacement y along e_y = (-sin(chord_angle), 0, cos(chord_angle)) in global (X, Y, Z): normal to the chord, global +Z (up) for a horizontal chord; from the static profile, at station 3 (s_3)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="in_plane_3" valueReference="107" description="In-plane displacement along e_y = (-sin(chord_angle), 0, cos(chord_angle)) in global (X, Y, Z): normal to the chord in the line&apos;s vertical plane, positive upwards (global +Z for a horizontal chord); from the static profile, at station 3 (s_3)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="theta_3" valueReference="108" description="Twist from the reference configuration, at station 3 (s_3)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="twist_3" valueReference="108" description="Twist from the reference configuration about the chord e_1 = (cos(chord_angle), 0, sin(chord_angle)) from end A to end B, positive by the right-hand rule (turning e_x = +Y towards e_y, up), at station 3 (s_3)" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
     <ScalarVariable name="h" valueReference="110" description="Dynamic tension increment h = (EA/L_e) (int Y0&apos; y&apos; + 1/2 int (x&apos;^2 + y&apos;^2) + chord stretch), held at h &gt;= -T: a slack cable carries no compression (docs/span.md, A cable cannot push)" causality="output" variability="continuous" initial="calculated">
@@ -701,7 +701,7 @@
     <ScalarVariable name="n_twist" valueReference="232" description="Number of twist sine modes (0..10)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="0" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="n_gauss" valueReference="233" description="Gauss-Legendre points for the wind loads along the span (0: 4 n_max + 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="n_gauss" valueReference="233" description="Gauss-Legendre points for the wind loads along the span (0: 2 n_max + 12, which integrates every product of two shape functions exactly)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="400"/>
     </ScalarVariable>
     <ScalarVariable name="twist_quasi_static" valueReference="234" description="Quasi-static twist: no twist inertia, the twist follows the torque balance at every instant; false = dynamic twist modes" causality="parameter" variability="fixed" initial="exact">

@@ -111,7 +111,7 @@ def test_libcosim_ssp_run_matches_the_reference_master(example, runs):
 def test_ecos_applies_the_one_parameter_set_to_every_component(example, runs):
     # A second SSP master (ecos, via ecospy) with parameter_set="default", the one name every SSV
     # has: it agrees with libcosim (same initialisation), measured <= 7e-13 of each signal's range
-    # except the tower-line span's y_2 (3.3e-4) and F_A_Z (1.9e-5); an unapplied SSV would differ
+    # except the tower-line span's in_plane_2 (3.3e-4) and F_A_Z (1.9e-5); an unapplied SSV would differ
     # by 1e-2 to 0.5 (the zero-started run shows such differences).
     for signal in signals(example):
         d = cosim.max_difference(runs["libcosim"], runs["ecos"], signal)

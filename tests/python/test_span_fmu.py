@@ -50,18 +50,18 @@ def test_model_structure_declares_the_direct_dependencies(span_fmu):
     assert deps["q_in_1"] == ["a_in_1"] and deps["q_out_3"] == ["a_out_3"]
     # The twist may be quasi-static (a parameter), so it is declared to depend on every input
     # and state.
-    assert len(deps["theta_2"]) == 75 and len(deps["E_mech"]) == 75
+    assert len(deps["twist_2"]) == 75 and len(deps["E_mech"]) == 75
     assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
 
 
 def test_still_air_span_hangs_with_its_weight_on_the_towers(span_fmu):
     r = simulate_fmu(span_fmu, stop_time=2.0, output_interval=0.5,
                      start_values={"U": 0.0, "chord_angle": 0.2},
-                     output=["F_A_X", "F_B_X", "F_A_Z", "F_B_Z", "h", "y_2"])
+                     output=["F_A_X", "F_B_X", "F_A_Z", "F_B_Z", "h", "in_plane_2"])
     w = M * G * L
     assert r["F_A_Z"][-1] + r["F_B_Z"][-1] == pytest.approx(-w, rel=1e-9)
     assert r["F_A_X"][-1] == pytest.approx(-r["F_B_X"][-1], rel=1e-9)
-    assert np.all(r["h"] == 0.0) and np.all(r["y_2"] == 0.0)
+    assert np.all(r["h"] == 0.0) and np.all(r["in_plane_2"] == 0.0)
 
 
 def test_first_in_plane_mode_gallops_at_den_hartogs_rate(span_fmu, tmp_path):
@@ -74,8 +74,8 @@ def test_first_in_plane_mode_gallops_at_den_hartogs_rate(span_fmu, tmp_path):
                      start_values={"coefficient_table": table, "U": u, "zeta_in": zeta,
                                    "theta_ref": 0.0,  # the mean angle of attack 0
                                    "n_in": 5, "n_out": 0, "n_twist": 0, "q_in1_0": 1e-4},
-                     output=["y_2"])
-    rate = growth_rate(r["time"], r["y_2"])
+                     output=["in_plane_2"])
+    rate = growth_rate(r["time"], r["in_plane_2"])
     assert rate == pytest.approx(expected, rel=0.02)
     # Below the onset speed the same mode decays.
     u_c = 4 * M * zeta * w1 / (RHO * D * 2.0)
@@ -83,8 +83,8 @@ def test_first_in_plane_mode_gallops_at_den_hartogs_rate(span_fmu, tmp_path):
                      start_values={"coefficient_table": table, "U": 0.8 * u_c, "zeta_in": zeta,
                                    "theta_ref": 0.0,
                                    "n_in": 5, "n_out": 0, "n_twist": 0, "q_in1_0": 1e-4},
-                     output=["y_2"])
-    assert growth_rate(r["time"], r["y_2"]) < 0
+                     output=["in_plane_2"])
+    assert growth_rate(r["time"], r["in_plane_2"]) < 0
 
 
 def test_serialized_state_replays_bit_for_bit(span_fmu, tmp_path):
@@ -95,7 +95,7 @@ def test_serialized_state_replays_bit_for_bit(span_fmu, tmp_path):
     fmu.setReal([vrs["q_in1_0"], vrs["U"]], [0.2, 12.0])
     fmu.setInteger([vrs["n_in"], vrs["n_out"]], [3, 2])
     fmu.exitInitializationMode()
-    outs = [vrs[n] for n in ["y_2", "x_2", "theta_2", "h", "F_B_Z"]]
+    outs = [vrs[n] for n in ["in_plane_2", "out_of_plane_2", "twist_2", "h", "F_B_Z"]]
     t, h = 0.0, 0.1
     for _ in range(20):
         fmu.doStep(t, h)
@@ -160,10 +160,10 @@ q_in1_0 = 0.05
 U = {{ values = [1.0, 10.0] }}
 L_e = {{ values = [0.0, 0.008] }}
 [metrics]
-extract = ["amplitude(y_2)"]
+extract = ["amplitude(in_plane_2)"]
 tail = 0.25
 window = 4.0
-gallop_variable = "y_2"
+gallop_variable = "in_plane_2"
 gallop_amplitude = 0.05
 ''')
     study = load(path)
@@ -175,7 +175,7 @@ gallop_amplitude = 0.05
     assert amp[(1.0, 0.0)] < 0.05 < amp[(10.0, 0.0)]
     r = simulate_fmu(span_fmu, stop_time=40.0, output_interval=0.02,
                      start_values={"U": 10.0, "L_e": 0.008, "theta_ref": math.radians(-38.0),
-                                   "q_in1_0": 0.05}, output=["y_2"])
-    tail = r["y_2"][r["time"] >= 30.0]
+                                   "q_in1_0": 0.05}, output=["in_plane_2"])
+    tail = r["in_plane_2"][r["time"] >= 30.0]
     # The same case straight from fmpy (the tail's first sample may differ by one).
     assert amp[(10.0, 0.008)] == pytest.approx(0.5 * (tail.max() - tail.min()), rel=1e-2)

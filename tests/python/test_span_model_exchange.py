@@ -15,7 +15,7 @@ from conftest import fmu_from_env
 # in-plane modes, the twist coupled by the eccentricity.
 GALLOPING = {"U": 10.0, "L_e": 0.008, "theta_ref": math.radians(-38.0), "q_in1_0": 0.05,
              "n_in": 2}
-OUT = ["y_2", "x_2", "theta_2", "h", "F_A_Z"]
+OUT = ["in_plane_2", "out_of_plane_2", "twist_2", "h", "F_A_Z"]
 
 
 @pytest.fixture(scope="module")
@@ -59,7 +59,7 @@ def test_cvode_equals_co_simulation_for_a_galloping_span(span_fmu):
     me = simulate_fmu(span_fmu, fmi_type="ModelExchange", solver="CVode",
                       relative_tolerance=1e-12, stop_time=10.0, output_interval=0.02,
                       output=OUT, start_values=GALLOPING)
-    assert np.max(np.abs(cs["y_2"])) > 0.05
+    assert np.max(np.abs(cs["in_plane_2"])) > 0.05
     for name in OUT:
         scale = np.max(np.abs(cs[name] - cs[name][0])) or np.max(np.abs(cs[name]))
         diff = np.max(np.abs(me[name] - cs[name]))
@@ -75,8 +75,8 @@ def test_euler_converges_to_co_simulation_at_first_order(span_fmu):
         cs = run_cs(span_fmu, 1.0, h)
         me = simulate_fmu(span_fmu, fmi_type="ModelExchange", solver="Euler", step_size=h,
                           stop_time=1.0, output_interval=h, output=OUT, start_values=GALLOPING)
-        errors.append(np.max(np.abs(me["y_2"] - cs["y_2"])))
-    print(f"CableSpan Euler errors of y_2 at h = 1e-3, 1e-4: {errors[0]:.2e}, {errors[1]:.2e} m "
+        errors.append(np.max(np.abs(me["in_plane_2"] - cs["in_plane_2"])))
+    print(f"CableSpan Euler errors of in_plane_2 at h = 1e-3, 1e-4: {errors[0]:.2e}, {errors[1]:.2e} m "
           f"(ratio {errors[0] / errors[1]:.2f})")
     assert 8.0 < errors[0] / errors[1] < 12.0, errors
 

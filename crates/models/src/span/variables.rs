@@ -47,7 +47,7 @@ variables! {
     AX_B = 26 => end_acceleration(3, "aX_B", "Acceleration of end B along X, for the end forces only"),
     AY_B = 27 => end_acceleration(4, "aY_B", "Acceleration of end B along Y, for the end forces only"),
     AZ_B = 28 => end_acceleration(5, "aZ_B", "Acceleration of end B along Z, for the end forces only"),
-    // Outputs: stations k = 1..3 as (x_k, y_k, theta_k) at 100 + 3 (k - 1).
+    // Outputs: stations k = 1..3 as (out_of_plane_k, in_plane_k, twist_k) at 100 + 3 (k - 1).
     STATION[9] = 100 => station,
     TENSION_INCREMENT = 110 => V::output("h", "N", "Dynamic tension increment h = (EA/L_e) (int Y0' y' + 1/2 int (x'^2 + y'^2) + chord stretch), held at h >= -T: a slack cable carries no compression (docs/span.md, A cable cannot push)")
         .value(|m| m.outputs.tension_increment).depends_on(&displacements_and_amplitudes()).tangent(|t| t.tension_increment),
@@ -101,7 +101,7 @@ variables! {
     N_IN = 230 => modes(0, "n_in", "Number of in-plane sine modes (0..10); 5 give Irvine's first three in-plane frequencies within 0.5 % for any lambda^2, seed 002's 1 only its first below the crossover (docs/span.md, Modes and their error)"),
     N_OUT = 231 => modes(1, "n_out", "Number of out-of-plane sine modes (0..10), each an exact mode of the taut cable"),
     N_TWIST = 232 => modes(2, "n_twist", "Number of twist sine modes (0..10)"),
-    N_GAUSS = 233 => V::parameter("n_gauss", "", "Gauss-Legendre points for the wind loads along the span (0: 4 n_max + 8)")
+    N_GAUSS = 233 => V::parameter("n_gauss", "", "Gauss-Legendre points for the wind loads along the span (0: 2 n_max + 12, which integrates every product of two shape functions exactly)")
         .start(0).min(0.0).max(400.0)
         .integer(|m| m.params.gauss_points as i32, |m, v| { m.params.gauss_points = v as usize; Ok(()) }),
     TWIST_QUASI_STATIC = 234 => V::parameter("twist_quasi_static", "",
@@ -206,21 +206,26 @@ fn end_acceleration(i: usize, name: &str, description: &str) -> V {
         .seed(move |d, s| d.ends.acceleration[i / 3][i % 3] += s)
 }
 
-/// Output `i` of the stations: (x_k, y_k, theta_k) of station k = i / 3 + 1.
+/// Output `i` of the stations: (out_of_plane_k, in_plane_k, twist_k) of station k = i / 3 + 1,
+/// the physics' (x, y, θ) there (named by their direction, issue 19 item 7: x is global Y).
 fn station(i: usize) -> V {
     let (k, c) = (i / 3, i % 3);
     let (name, unit, what) = [
         (
-            "x",
+            "out_of_plane",
             "m",
-            "Out-of-plane displacement x along e_x = global +Y (across the line; not global X) from the static profile",
+            "Out-of-plane displacement along e_x = global +Y: horizontal, across the line (not along global X), positive towards +Y; from the static profile",
         ),
         (
-            "y",
+            "in_plane",
             "m",
-            "In-plane displacement y along e_y = (-sin(chord_angle), 0, cos(chord_angle)) in global (X, Y, Z): normal to the chord, global +Z (up) for a horizontal chord; from the static profile",
+            "In-plane displacement along e_y = (-sin(chord_angle), 0, cos(chord_angle)) in global (X, Y, Z): normal to the chord in the line's vertical plane, positive upwards (global +Z for a horizontal chord); from the static profile",
         ),
-        ("theta", "rad", "Twist from the reference configuration"),
+        (
+            "twist",
+            "rad",
+            "Twist from the reference configuration about the chord e_1 = (cos(chord_angle), 0, sin(chord_angle)) from end A to end B, positive by the right-hand rule (turning e_x = +Y towards e_y, up)",
+        ),
     ][c];
     let row = V::output(
         format!("{name}_{}", k + 1),
