@@ -14,6 +14,12 @@
 //! cd /tmp/ref && make fmu PLATFORMS=linux64 &&
 //!   WRITE_BITS=$PWD cargo test --release --test fmu_bit_for_bit
 //! ```
+//!
+//! CableSpan.txt was rewritten by issue 19's speed work (the Gauss-point count held at the old
+//! 4 n_max + 8 by `n_gauss`): its co-simulation numbers are within 1e-12 relative of the record
+//! before; in the Model Exchange directional derivatives, entries that are rounding noise of the
+//! Galerkin matrices' quadrature (e.g. 3.5e-13 beside 1605, 1e-32 beside 0.3) changed or became
+//! exact zeros, which shifts the sparse record after them.
 
 #[path = "common/bits.rs"]
 mod bits;
@@ -232,18 +238,19 @@ fn probe() -> Vec<(&'static str, Vec<f64>)> {
                       ("geometry_file", Text("crescent_illustrative.toml"))], 0.05, 20),
             case(vec![("U", Real(11.0)), ("phi", Real(deg(60.0))), ("load_formulation", Int(1)), ("y0", Real(0.01))], 0.05, 20),
         ]),
-        // Mode counts as the record's FMUs had them by default (1 per family, before issue 19).
+        // Mode counts as the record's FMUs had them by default (1 per family, before issue 19),
+        // and their Gauss-point count 4 n_max + 8 (n_gauss = 0 is 2 n_max + 12 since).
         ("CableSpan", vec![
             case(vec![("theta_ref", Real(0.0)), ("q_in1_0", Real(0.2)), ("psi", Real(0.6)), ("vZ_B", Real(0.01)), ("X_A", Real(0.002)),
-                      ("vX_A", Real(-0.003)), ("n_in", Int(2)), ("n_out", Int(1)), ("n_twist", Int(1))], 0.04, 25),
+                      ("vX_A", Real(-0.003)), ("n_in", Int(2)), ("n_out", Int(1)), ("n_twist", Int(1)), ("n_gauss", Int(16))], 0.04, 25),
             case(vec![("U", Real(12.0)), ("theta_ref", Real(-0.66)), ("L_e", Real(0.004)), ("q_in1_0", Real(0.05)),
                       ("chord_angle", Real(0.1)), ("alpha_profile", Real(0.16)), ("vY_B", Real(0.02)),
-                      ("n_in", Int(3)), ("n_out", Int(2)), ("n_twist", Int(2))], 0.02, 30),
+                      ("n_in", Int(3)), ("n_out", Int(2)), ("n_twist", Int(2)), ("n_gauss", Int(20))], 0.02, 30),
             case(vec![("U", Real(12.0)), ("theta_ref", Real(-0.66)), ("q_out1_0", Real(0.03)), ("Z_B", Real(0.01)),
                       ("vY_A", Real(0.01)), ("n_in", Int(2)), ("n_out", Int(1)), ("n_twist", Int(3)),
-                      ("twist_quasi_static", Bool(true))], 0.05, 20),
+                      ("twist_quasi_static", Bool(true)), ("n_gauss", Int(20))], 0.05, 20),
             case(vec![("theta_ref", Real(0.0)), ("sag", Real(5.0)), ("U", Real(8.0)), ("zeta_in", Real(0.3)), ("n_in", Int(3)), ("n_out", Int(1)),
-                      ("n_twist", Int(1))], 0.05, 20),
+                      ("n_twist", Int(1)), ("n_gauss", Int(20))], 0.05, 20),
         ]),
         ("SupportTower", vec![
             case(vec![("R_x", Real(10.0)), ("R_y", Real(-4.0)), ("F_z", Real(-800.0)), ("x0", Real(0.01)),
