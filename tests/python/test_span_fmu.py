@@ -170,7 +170,7 @@ gallop_amplitude = 0.05
     execute.execute(study, serial=True, progress=False)
     rows = store.read(study.results).to_pylist()
     assert len(rows) == 4 and all(r["status"] == "ok" for r in rows)
-    amp = {(r["U"], r["L_e"]): r["amplitude_y_2"] for r in rows}
+    amp = {(r["U"], r["L_e"]): r["amplitude_in_plane_2"] for r in rows}
     # Below the onset the 5 cm seed decays; at 10 m/s the first in-plane mode gallops.
     assert amp[(1.0, 0.0)] < 0.05 < amp[(10.0, 0.0)]
     r = simulate_fmu(span_fmu, stop_time=40.0, output_interval=0.02,
