@@ -118,7 +118,7 @@ pub struct SpanParams {
     /// instead of being states (see [`SpanSystem::twist_amplitudes`]).
     pub quasi_static_twist: bool,
     pub profile: WindProfile,
-    /// Gauss points for the loads along the span (0: 4 n_max + 8).
+    /// Gauss points for the loads along the span (0: [`default_gauss_points`]).
     pub gauss_points: usize,
 }
 
@@ -323,11 +323,37 @@ pub fn irvine_symmetric(lambda2: f64, count: usize) -> Vec<f64> {
     roots
 }
 
+/// The Gauss–Legendre points for the loads when `n_gauss` = 0: 2 n_max + 12 for n_max sines in
+/// the largest family. The N-point rule is exact for polynomials of degree 2N − 1, and a product
+/// of two basis functions (sin kπξ sin jπξ with k + j ≤ 2 n_max, the end shapes' polynomials
+/// times sines) is a polynomial to 1e-13 at a degree growing like π n_max (its Chebyshev
+/// coefficients on [0, 1] are Bessel values J_m((k+j)π/2), which vanish fast past
+/// m = (k+j)π/2). 2 n_max + 12 is the smallest such rule, with one point to spare, that
+/// integrates every such product to 1e-13 for n_max = 1 … 10 (`tests/span_physics.rs`): the part
+/// of the loads linear in the fields (gravity, uniform loads, the linearised aerodynamic damping
+/// and stiffness with constant coefficients) is integrated exactly, and the nonlinear rest
+/// converges with the count (ibid.). The former 4 n_max + 8 cost 1.5x the points at 10 modes.
+pub fn default_gauss_points(modes: [usize; 3]) -> usize {
+    2 * modes.iter().copied().max().unwrap_or(1) + 12
+}
+
 /// Shape function k of a sine family at ξ: (value, d/dξ).
 fn sine(k: usize, xi: f64) -> (f64, f64) {
     let w = k as f64 * PI;
     let (s, c) = (w * xi).sin_cos();
     (s, w * c)
+}
+
+/// sin kπξ for k = 1 … MAX_MODES from one sine and cosine, by rotating (cos, sin) of kπξ by πξ
+/// (rounding errors grow like k, not faster).
+fn sines(xi: f64) -> [f64; MAX_MODES] {
+    let (s1, c1) = (PI * xi).sin_cos();
+    let (mut s, mut c) = (s1, c1);
+    std::array::from_fn(|_| {
+        let out = s;
+        (s, c) = (s * c1 + c * s1, c * c1 - s * s1);
+        out
+    })
 }
 
 /// Quasi-static shapes (value, d/dξ): 1 − ξ, ξ, ξ(1 − ξ).
@@ -377,13 +403,13 @@ pub struct SpanSystem {
     /// (3 end shapes + n_in sines) and the x basis (2 + n_out), ∫ Y0' ψ_i' ds over the y basis,
     /// ∫ φ_j' φ_k' ds of the twist sines, M, M⁻¹, C, B (n × 5) and the kinetic-energy matrix of
     /// the quasi-static velocities M_qs.
-    g1_y_rows: Vec<f64>,
-    g1_x_rows: Vec<f64>,
+    g1_y_rows: SparseRows,
+    g1_x_rows: SparseRows,
     g_y_row: Vec<f64>,
-    g1_t_rows: Vec<f64>,
-    mass_rows: Vec<f64>,
-    mass_inverse: Vec<f64>,
-    damping_rows: Vec<f64>,
+    g1_t_rows: SparseRows,
+    mass_rows: SparseRows,
+    mass_inverse: SparseRows,
+    damping_rows: SparseRows,
     coupling_rows: Vec<f64>,
     qs_mass_rows: Vec<f64>,
     /// m g cos θ_c L_e: the offset mass's weight normal to the chord times its lever arm.
@@ -395,7 +421,17 @@ pub struct SpanSystem {
     wind_factor: Vec<f64>,
     stations: Vec<f64>,
     station_width: usize,
+    /// The same shape functions transposed, one contiguous row per basis function over all the
+    /// points (`shape_rows`), and times the Gauss weights (`weighted_rows`): the fields at the
+    /// points and the loads' work over the basis are dense mat-vecs ([`SpanSystem::generalised_forces`]).
+    shape_rows: Vec<f64>,
+    weighted_rows: Vec<f64>,
+    /// [`SpanSystem::chord_frame`], computed once (every right-hand side needs it).
+    frame: [[f64; 3]; 3],
 }
+
+/// Gauss points the right-hand side handles at a time (its stack buffers' length).
+const CHUNK: usize = 32;
 
 /// The largest coefficient vectors: the y basis (3 end shapes and the in-plane sines), the x
 /// basis (2 end shapes and the out-of-plane sines) and the dynamic coordinates. The right-hand
@@ -424,10 +460,42 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     (partial[0] + partial[2]) + (partial[1] + partial[3]) + tail
 }
 
-/// `out = m x` for the row-major matrix m of `out.len()` rows and `x.len()` columns.
-fn mat_vec(m: &[f64], x: &[f64], out: &mut [f64]) {
-    for (o, row) in out.iter_mut().zip(m.chunks_exact(x.len().max(1))) {
-        *o = dot(row, x);
+/// A square matrix by its entries that matter, row by row: the Galerkin matrices are mostly
+/// zeros by the orthogonality of the sines (M, M⁻¹, G₁ of the sines and twist, much of C), which
+/// their quadrature leaves as noise of ~1e-17 of the diagonal. Entries within 1e-13 of the
+/// geometric mean of their row's and column's diagonal entries are dropped: a product changes by
+/// less than rounding and costs its nonzeros instead of n².
+#[derive(Debug, Clone)]
+struct SparseRows {
+    /// Row i's entries are `entries[starts[i]..starts[i + 1]]`, (column, value).
+    starts: Vec<usize>,
+    entries: Vec<(usize, f64)>,
+}
+
+impl SparseRows {
+    fn new(m: &DMatrix<f64>) -> Self {
+        let mut starts = vec![0];
+        let mut entries = Vec::new();
+        for i in 0..m.nrows() {
+            for j in 0..m.ncols() {
+                let (v, scale) = (m[(i, j)], (m[(i, i)] * m[(j, j)]).abs().sqrt());
+                if v != 0.0 && (i == j || v.abs() > 1e-13 * scale) {
+                    entries.push((j, v));
+                }
+            }
+            starts.push(entries.len());
+        }
+        Self { starts, entries }
+    }
+
+    /// `out = m x` (`out.len()` rows).
+    fn mul(&self, x: &[f64], out: &mut [f64]) {
+        for (i, o) in out.iter_mut().enumerate() {
+            *o = self.entries[self.starts[i]..self.starts[i + 1]]
+                .iter()
+                .map(|&(j, v)| v * x[j])
+                .sum();
+        }
     }
 }
 
@@ -737,11 +805,10 @@ impl SpanSystem {
         let damping = &mv * modal * mv.transpose();
 
         // Load stations.
-        let n_max = p.modes.iter().copied().max().unwrap_or(1);
         let n_g = if p.gauss_points > 0 {
             p.gauss_points
         } else {
-            4 * n_max + 8
+            default_gauss_points(p.modes)
         };
         let (gx, gw) = gauss_legendre(n_g, 0.0, 1.0);
         let gauss_s: Vec<f64> = gx.iter().map(|xi| xi * l).collect();
@@ -768,7 +835,7 @@ impl SpanSystem {
             .collect::<Result<Vec<_>, _>>()?;
         // The shape functions at the stations, one contiguous row per point.
         let station_width = 3 + n_in + 2 + n_out + n_tw;
-        let stations = gx
+        let stations: Vec<f64> = gx
             .iter()
             .flat_map(|&xi| {
                 let y = (0..3 + n_in).map(move |i| basis_y(xi, i).0);
@@ -776,7 +843,16 @@ impl SpanSystem {
                 y.chain(x).chain((0..n_tw).map(move |i| sine(i + 1, xi).0))
             })
             .collect();
-        let mass_inverse = rows(&mass_chol.inverse());
+        let shape_rows: Vec<f64> = (0..station_width)
+            .flat_map(|i| (0..n_g).map(move |g| (g, i)))
+            .map(|(g, i)| stations[g * station_width + i])
+            .collect();
+        let weighted_rows = shape_rows
+            .iter()
+            .enumerate()
+            .map(|(k, v)| v * gauss_w[k % n_g])
+            .collect();
+        let mass_inverse = SparseRows::new(&mass_chol.inverse());
         let gravity_coefficient =
             p.section.mass * p.gravity * p.chord_angle.cos() * p.section.eccentricity;
 
@@ -790,13 +866,13 @@ impl SpanSystem {
             n,
             twist_stiffness,
             offsets,
-            g1_y_rows: rows(&g1_y),
-            g1_x_rows: rows(&g1_x),
+            g1_y_rows: SparseRows::new(&g1_y),
+            g1_x_rows: SparseRows::new(&g1_x),
             g_y_row: g_y.as_slice().to_vec(),
-            g1_t_rows: rows(&g1_t),
-            mass_rows: rows(&mass),
+            g1_t_rows: SparseRows::new(&g1_t),
+            mass_rows: SparseRows::new(&mass),
             mass_inverse,
-            damping_rows: rows(&damping),
+            damping_rows: SparseRows::new(&damping),
             coupling_rows: rows(&qs_coupling),
             qs_mass_rows: rows(&qs_mass),
             gravity_coefficient,
@@ -812,6 +888,12 @@ impl SpanSystem {
             wind_factor,
             stations,
             station_width,
+            shape_rows,
+            weighted_rows,
+            frame: {
+                let (s, c) = p.chord_angle.sin_cos();
+                [[c, 0.0, s], [-s, 0.0, c], [0.0, 1.0, 0.0]]
+            },
         })
     }
 
@@ -822,8 +904,7 @@ impl SpanSystem {
 
     /// Chord-frame basis (e_1, e_y, e_x) in global coordinates.
     pub fn chord_frame(&self) -> [[f64; 3]; 3] {
-        let (s, c) = self.params.chord_angle.sin_cos();
-        [[c, 0.0, s], [-s, 0.0, c], [0.0, 1.0, 0.0]]
+        self.frame
     }
 
     /// The quasi-static part for the given end motion.
@@ -898,7 +979,7 @@ impl SpanSystem {
             *m = p[i] - dot(&self.coupling_rows[5 * i..5 * i + 5], &v_qs);
         }
         let mut rates = [0.0; NQ];
-        mat_vec(&self.mass_inverse, &momentum[..n], &mut rates[..n]);
+        self.mass_inverse.mul(&momentum[..n], &mut rates[..n]);
         let (cy, cx) = self.field_coefficients(&qs, q);
         let (mut vy, mut vx) = ([0.0; NY], [0.0; NX]);
         vy[..3].copy_from_slice(&qs.y_rate);
@@ -906,8 +987,8 @@ impl SpanSystem {
         vx[..2].copy_from_slice(&qs.x_rate);
         vx[2..nx].copy_from_slice(&rates[o_out..o_out + n_out]);
         let (mut gy, mut gx) = ([0.0; NY], [0.0; NX]);
-        mat_vec(&self.g1_y_rows, &cy[..ny], &mut gy[..ny]);
-        mat_vec(&self.g1_x_rows, &cx[..nx], &mut gx[..nx]);
+        self.g1_y_rows.mul(&cy[..ny], &mut gy[..ny]);
+        self.g1_x_rows.mul(&cx[..nx], &mut gx[..nx]);
         let strain = dot(&self.g_y_row, &cy[..ny])
             + 0.5 * (dot(&cy[..ny], &gy[..ny]) + dot(&cx[..nx], &gx[..nx]))
             + qs.chord_stretch;
@@ -957,7 +1038,7 @@ impl SpanSystem {
         for i in 0..n_out {
             forces.translation[o_out + i] = -(t + h) * k.gx[2 + i];
         }
-        mat_vec(&self.g1_t_rows, twist, &mut forces.twist[..n_tw]);
+        self.g1_t_rows.mul(twist, &mut forces.twist[..n_tw]);
         for f in &mut forces.twist[..n_tw] {
             *f *= -self.params.torsional_stiffness;
         }
@@ -967,33 +1048,68 @@ impl SpanSystem {
                 wind.speed,
             )
         });
+        // Without twist modes the moment does no work, and the twist is zero.
+        let torque = n_tw > 0;
+        let gravity = torque && self.gravity_coefficient != 0.0;
+        let n_g = self.gauss_w.len();
         let mut work = [0.0; STATION];
-        for g in 0..self.gauss_w.len() {
-            let station = self.station(g);
-            let theta = dot(station.twist, twist);
-            let velocity = [
-                dot(station.x, &k.vx[..nx]),
-                dot(station.y, &k.vy[..ny]),
-                dot(station.twist, twist_rates),
-            ];
-            let mut load = extra_load;
-            if let Some((context, speed)) = &context {
-                let a = context.loads(
-                    speed * self.wind_factor[g],
-                    self.params.reference_rotation + theta,
-                    velocity,
-                );
-                for (l, a) in load.iter_mut().zip(a.load) {
-                    *l += a;
+        for start in (0..n_g).step_by(CHUNK) {
+            let len = CHUNK.min(n_g - start);
+            // The velocities (ẋ, ẏ), the twist and its rate at the chunk's points.
+            let [mut vx, mut vy, mut theta, mut omega] = [[0.0; CHUNK]; 4];
+            self.field_at(ny, &k.vx[..nx], start, &mut vx[..len]);
+            self.field_at(0, &k.vy[..ny], start, &mut vy[..len]);
+            if torque {
+                self.field_at(ny + nx, twist, start, &mut theta[..len]);
+                self.field_at(ny + nx, twist_rates, start, &mut omega[..len]);
+            }
+            let mut load = [[0.0; CHUNK]; 3];
+            for j in 0..len {
+                let mut f = extra_load;
+                if let Some((context, speed)) = &context {
+                    let a = context.load(
+                        speed * self.wind_factor[start + j],
+                        self.params.reference_rotation + theta[j],
+                        [vx[j], vy[j], omega[j]],
+                    );
+                    for (f, a) in f.iter_mut().zip(a) {
+                        *f += a;
+                    }
+                }
+                if gravity {
+                    f[THETA] += self.gravity_torque(theta[j]);
+                }
+                for (l, f) in load.iter_mut().zip(f) {
+                    l[j] = f;
                 }
             }
-            if self.gravity_coefficient != 0.0 {
-                load[THETA] += self.gravity_torque(theta);
+            // ∫ ψ F_y over the y basis, ∫ ψ F_x over the x basis, ∫ φ M_θ over the twist sines.
+            let rows = [
+                (0, ny, Y),
+                (ny, nx, X),
+                (ny + nx, if torque { n_tw } else { 0 }, THETA),
+            ];
+            for (first, count, dof) in rows {
+                for (i, w) in work[first..first + count].iter_mut().enumerate() {
+                    let row = &self.weighted_rows[(first + i) * n_g + start..][..len];
+                    *w += dot(row, &load[dof][..len]);
+                }
             }
-            station.add_load(self.gauss_w[g], load, &mut work);
         }
         self.add_work(&work, &mut forces);
         forces
+    }
+
+    /// Adds Σ_i c_i ψ_i at the Gauss points start.. (as many as `out` holds) to `out`, for the
+    /// basis functions from row `first` of the station order (y basis, x basis, twist sines).
+    fn field_at(&self, first: usize, coefficients: &[f64], start: usize, out: &mut [f64]) {
+        let n_g = self.gauss_w.len();
+        for (i, c) in coefficients.iter().enumerate() {
+            let row = &self.shape_rows[(first + i) * n_g + start..][..out.len()];
+            for (o, r) in out.iter_mut().zip(row) {
+                *o += c * r;
+            }
+        }
     }
 
     /// Adds the loads' work over the whole basis, `work` (as [`SpanSystem::station`] orders
@@ -1103,7 +1219,7 @@ impl SpanSystem {
         out[..translations].copy_from_slice(&forces.translation[..translations]);
         out[translations..n].copy_from_slice(&forces.twist[..n - translations]);
         let mut damping = [0.0; NQ];
-        mat_vec(&self.damping_rows, &rates[..n], &mut damping[..n]);
+        self.damping_rows.mul(&rates[..n], &mut damping[..n]);
         for (o, d) in out[..n].iter_mut().zip(&damping) {
             *o -= d;
         }
@@ -1159,15 +1275,11 @@ impl SpanSystem {
     ) -> [f64; 3] {
         let [n_in, n_out, _] = self.params.modes;
         let (cy, cx) = self.field_coefficients(&self.quasi_static(ends), &state[..self.n]);
-        let field = |c: &[f64], n_qs: usize| -> f64 {
-            c.iter()
-                .enumerate()
-                .map(|(i, c)| c * basis(n_qs, i, xi).0)
-                .sum()
-        };
-        let (y, x) = (field(&cy[..3 + n_in], 3), field(&cx[..2 + n_out], 2));
-        let theta: f64 = (0..twist.len()).map(|i| twist[i] * sine(i + 1, xi).0).sum();
-        [x, y, theta]
+        let sines = sines(xi);
+        let shapes = [end_shape(0, xi).0, end_shape(1, xi).0, end_shape(2, xi).0];
+        let y = dot(&cy[..3], &shapes) + dot(&cy[3..3 + n_in], &sines);
+        let x = dot(&cx[..2], &shapes) + dot(&cx[2..2 + n_out], &sines);
+        [x, y, dot(twist.as_slice(), &sines)]
     }
 
     /// The static reactions of the reference configuration on the supports, in the chord frame:
@@ -1200,7 +1312,7 @@ impl SpanSystem {
             *r = momentum_rate[i] - dot(&self.coupling_rows[5 * i..5 * i + 5], &a_qs);
         }
         let mut acceleration = [0.0; NQ];
-        mat_vec(&self.mass_inverse, &rhs[..n], &mut acceleration[..n]);
+        self.mass_inverse.mul(&rhs[..n], &mut acceleration[..n]);
         std::array::from_fn(|j| {
             (0..n)
                 .map(|i| self.coupling_rows[5 * i + j] * acceleration[i])
@@ -1290,7 +1402,7 @@ impl SpanSystem {
         let (rates, twist) = (&k.rates[..n], &twist[..n_tw]);
         let v_qs = k.qs.rates();
         let mut m_rates = [0.0; NQ];
-        mat_vec(&self.mass_rows, rates, &mut m_rates[..n]);
+        self.mass_rows.mul(rates, &mut m_rates[..n]);
         let coupled: f64 = (0..n)
             .map(|i| rates[i] * dot(&self.coupling_rows[5 * i..5 * i + 5], &v_qs))
             .sum();
@@ -1308,7 +1420,7 @@ impl SpanSystem {
             })
             .sum();
         let mut g_twist = [0.0; MAX_MODES];
-        mat_vec(&self.g1_t_rows, twist, &mut g_twist[..n_tw]);
+        self.g1_t_rows.mul(twist, &mut g_twist[..n_tw]);
         let potential = 0.5 * t * (dot(&k.cy[..ny], &k.gy[..ny]) + dot(&k.cx[..nx], &k.gx[..nx]))
             + stretching_energy(t, k.h_elastic) / self.stretch_stiffness
             + 0.5 * self.params.torsional_stiffness * dot(twist, &g_twist[..n_tw])
@@ -1408,7 +1520,7 @@ impl SpanSystem {
         for i in 0..n_out {
             d_forces.translation[o_out + i] = -dh * at.gx[2 + i] - (t + h) * dk.gx[2 + i];
         }
-        mat_vec(&self.g1_t_rows, d_twist, &mut d_forces.twist[..n_tw]);
+        self.g1_t_rows.mul(d_twist, &mut d_forces.twist[..n_tw]);
         for f in &mut d_forces.twist[..n_tw] {
             *f *= -self.params.torsional_stiffness;
         }
@@ -1522,7 +1634,7 @@ impl SpanSystem {
         let (rates, d_rates) = (&at.rates[..n], &dk.rates[..n]);
         let (v_qs, dv_qs) = (at.qs.rates(), dk.qs.rates());
         let mut m_d_rates = [0.0; NQ];
-        mat_vec(&self.mass_rows, d_rates, &mut m_d_rates[..n]);
+        self.mass_rows.mul(d_rates, &mut m_d_rates[..n]);
         let coupling = |i: usize| &self.coupling_rows[5 * i..5 * i + 5];
         let kinetic = dot(rates, &m_d_rates[..n])
             + (0..n)
@@ -1543,7 +1655,7 @@ impl SpanSystem {
             })
             .sum();
         let mut g_d_twist = [0.0; MAX_MODES];
-        mat_vec(&self.g1_t_rows, &d_twist, &mut g_d_twist[..n_tw]);
+        self.g1_t_rows.mul(&d_twist, &mut g_d_twist[..n_tw]);
         let potential = t * (dot(&at.cy[..ny], &dk.gy[..ny]) + dot(&at.cx[..nx], &dk.gx[..nx]))
             + h * dh_elastic / self.stretch_stiffness
             + self.params.torsional_stiffness * dot(twist, &g_d_twist[..n_tw])
