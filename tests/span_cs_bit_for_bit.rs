@@ -11,7 +11,11 @@
 //!
 //! Rewritten since at rounding level only: by the right-hand side's reordered sums and the
 //! station loads' square roots and direction cosines (issue 19, speed; every number within
-//! 1e-12 relative of the record before, the Gauss-point count held at that code's).
+//! 1e-12 relative of the record before, the Gauss-point count held at that code's). Rewritten
+//! again for the stretch parabola's generalised force in the chord-wise end forces (docs/span.md,
+//! "End forces"): F_A_X, F_B_X (and F_A_Z, F_B_Z of the inclined case) alone changed, by at most
+//! 6.8e-4 relative (16.7 N of 22.4 kN, the case with chord-wise end motion); every other output
+//! bit for bit.
 
 #[path = "common/bits.rs"]
 mod bits;

@@ -437,3 +437,203 @@ fn end_force_directional_derivatives_equal_central_differences() {
     }
     println!("end forces: largest |exact − central difference| = {worst:.1e} of the direction's largest entry");
 }
+
+#[test]
+fn the_end_forces_power_is_the_rate_of_the_span_energy_under_end_motion_in_every_direction() {
+    // Lagrange's equations with prescribed end coordinates: without loads and damping the power
+    // the supports put into the span, −Σ F_end · v_end (F_end the force ON each support), is the
+    // rate of its mechanical energy E_mech = T + V along the motion. The static reactions are
+    // constant forces whose potential, linear in the end displacements (T Δu_1 and the weight's
+    // qL/2 (y_A + y_B), [Irvine1981] eq. 4.3), E_mech leaves out, so their power is taken off:
+    // dE/dt = −Σ (F_end − F_static) · v_end. Every mode excited, both ends moving and accelerating
+    // along, across and out of the chord; dE/dt by Richardson-extrapolated central differences
+    // of `evaluate`'s energy along the right-hand side and the end motion.
+    let mut worst = 0.0f64;
+    for modes in [[1, 1, 1], [5, 3, 1], [10, 10, 10]] {
+        for chord_angle in [0.0, 0.3] {
+            let s = span(modes, |p| {
+                p.damping_ratio = [0.0; 3];
+                p.chord_angle = chord_angle;
+                p.section.eccentricity = 0.004;
+            });
+            let n = s.n;
+            let ends = EndMotion {
+                displacement: [[0.02, -0.01, 0.015], [-0.01, 0.03, -0.02]],
+                velocity: [[0.03, 0.02, -0.04], [-0.05, 0.01, 0.03]],
+                acceleration: [[0.2, -0.1, 0.15], [-0.3, 0.25, 0.1]],
+            };
+            // Centimetres and centiradians, decreasing with the mode number; rates likewise.
+            let q: Vec<f64> = (0..n)
+                .map(|i| 0.02 * (1.3 * i as f64 + 0.4).sin() / (1.0 + 0.3 * i as f64))
+                .collect();
+            let q_rate: Vec<f64> = (0..n)
+                .map(|i| 0.05 * (0.7 * i as f64 + 1.1).cos() / (1.0 + 0.2 * i as f64))
+                .collect();
+            let state = s.state_from(&ends, &q, &q_rate);
+            let rhs = s.derivative_with(None, [0.0; 3], &ends, &state).unwrap();
+            let energy = |eps: f64| {
+                let mut e = ends;
+                for end in 0..2 {
+                    for i in 0..3 {
+                        e.displacement[end][i] += eps * ends.velocity[end][i];
+                        e.velocity[end][i] += eps * ends.acceleration[end][i];
+                    }
+                }
+                let x: Vec<f64> = state.iter().zip(&rhs).map(|(x, d)| x + eps * d).collect();
+                s.evaluate(None, &e, &x).unwrap().energy
+            };
+            let difference = |eps: f64| (energy(eps) - energy(-eps)) / (2.0 * eps);
+            let eps = 1e-5;
+            let rate = (4.0 * difference(eps) - difference(2.0 * eps)) / 3.0;
+            let st = s.evaluate(None, &ends, &state).unwrap();
+            let f = st.end_force;
+            let f_static = s
+                .evaluate(None, &EndMotion::default(), &vec![0.0; 2 * n])
+                .unwrap()
+                .end_force;
+            let terms: Vec<f64> = (0..2)
+                .flat_map(|e| (0..3).map(move |i| (e, i)))
+                .map(|(e, i)| -(f[e][i] - f_static[e][i]) * ends.velocity[e][i])
+                .collect();
+            let power: f64 = terms.iter().sum();
+            let largest = terms.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+            let residual = (rate - power).abs() / largest;
+            // Without the stretch parabola's share (the end forces before it was added).
+            let e1 = s.chord_frame()[0];
+            let share = stretch_shape_share(&s, f, st.tension_increment);
+            let without: f64 = power
+                + (0..2)
+                    .map(|e| share[e] * (0..3).map(|i| e1[i] * ends.velocity[e][i]).sum::<f64>())
+                    .sum::<f64>();
+            println!(
+                "{modes:?}, chord {chord_angle}: dE/dt = {rate:.6e} W, -sum F v = {power:.6e} W, \
+                 residual {residual:.1e} of the largest term {largest:.3e} W (without the \
+                 stretch shape's share {:.1e})",
+                (rate - without).abs() / largest
+            );
+            assert!(largest > 1.0, "{largest}");
+            worst = worst.max(residual);
+        }
+    }
+    assert!(worst < 1e-7, "largest residual {worst:.1e}");
+}
+
+/// The stretch parabola's share of the chord-wise end forces (`SpanSystem::end_forces_chord_frame`):
+/// what F · e_1 holds beyond the static reaction and ±h, at A and at B.
+fn stretch_shape_share(s: &SpanSystem, f: [[f64; 3]; 2], h: f64) -> [f64; 2] {
+    let f_static = s
+        .evaluate(None, &EndMotion::default(), &vec![0.0; s.state_len()])
+        .unwrap()
+        .end_force;
+    let e1 = s.chord_frame()[0];
+    let along = |e: usize| {
+        (0..3)
+            .map(|i| (f[e][i] - f_static[e][i]) * e1[i])
+            .sum::<f64>()
+    };
+    [along(0) - h, along(1) + h]
+}
+
+/// The static equilibrium amplitudes under displaced ends at rest, still air: Newton on the
+/// momentum rate with central-difference columns.
+fn static_equilibrium_with_ends(s: &SpanSystem, ends: &EndMotion) -> Vec<f64> {
+    let n = s.n;
+    let rate = |q: &[f64]| -> Vec<f64> {
+        let x = s.static_state(q);
+        s.derivative_with(None, [0.0; 3], ends, &x).unwrap()[n..].to_vec()
+    };
+    let mut q = vec![0.0; n];
+    for _ in 0..30 {
+        let r = rate(&q);
+        let mut jac = nalgebra::DMatrix::zeros(n, n);
+        for j in 0..n {
+            let (mut qp, mut qm) = (q.clone(), q.clone());
+            qp[j] += 1e-7;
+            qm[j] -= 1e-7;
+            let (rp, rm) = (rate(&qp), rate(&qm));
+            for i in 0..n {
+                jac[(i, j)] = (rp[i] - rm[i]) / 2e-7;
+            }
+        }
+        let dq = jac.lu().solve(&(-nalgebra::DVector::from_vec(r))).unwrap();
+        q.iter_mut().zip(dq.iter()).for_each(|(a, d)| *a += d);
+        if dq.amax() < 1e-14 {
+            break;
+        }
+    }
+    q
+}
+
+#[test]
+fn the_stretch_shapes_end_force_vanishes_at_rest_and_converges_in_statics() {
+    // At the reference Q_P = 0 exactly. Under a chord-wise end displacement Δu_1 the parabola is
+    // the exact linear static response ([Irvine1981] §4.3: T y'' = −h q/T, y = c_P ξ(1−ξ)), so
+    // ∂V/∂c_P = (T + h) c_P ∫φ_P'² + h ∫Y0' φ_P' cancels to first order (measured: 9e-5 N, 4e-9 T,
+    // at the tower_line example's span, n_in = 3, with its towers' static offsets,
+    // examples/tower_line/tower_*.ssv: x0 = ±4.86 mm, z0 = −2.49 mm, and twice those); under a
+    // uniform load it is the truncated series' residual on ξ(1−ξ), which shrinks with the modes.
+    let s = span([3, 3, 1], |_| {});
+    let t = s.tension;
+    let at_rest = s
+        .evaluate(None, &EndMotion::default(), &vec![0.0; s.state_len()])
+        .unwrap();
+    let share = stretch_shape_share(&s, at_rest.end_force, at_rest.tension_increment);
+    assert!(share.iter().all(|v| v.abs() < 1e-12 * t), "{share:?}");
+    for scale in [1.0, 2.0] {
+        let mut ends = EndMotion::default();
+        let (x0, z0) = (scale * 0.004_863_1, scale * -0.002_485);
+        ends.displacement = [[x0, 0.0, z0], [-x0, 0.0, z0]];
+        let q = static_equilibrium_with_ends(&s, &ends);
+        let st = s.evaluate(None, &ends, &s.static_state(&q)).unwrap();
+        let share = stretch_shape_share(&s, st.end_force, st.tension_increment);
+        println!(
+            "tower_line's static ends x {scale}: h = {:.3} N, F_A_X = {:.3} N, F_B_X = {:.3} N; \
+             the stretch shape's share ({:.3e}, {:.3e}) N",
+            st.tension_increment, st.end_force[0][0], st.end_force[1][0], share[0], share[1]
+        );
+        assert!((share[0] + share[1]).abs() < 1e-9 * t, "{share:?}");
+        assert!(share[1].abs() < 1e-7 * t, "{share:?}");
+    }
+    // In motion (a measure, not a closed form): the example's galloping perturbation
+    // q_in1 = 0.05 m, the towers swinging along the line at their f_x = 8 Hz by ±2.8 mm (the
+    // 14 kN swing of F_A_X over 40-60 s of the example, docs/span.md "In a co-simulation", on
+    // k_x = M (2π f_x)² = 5.05 MN/m), at the phase of largest velocity and of largest acceleration.
+    let w = 2.0 * PI * 8.0;
+    for (what, v, a) in [
+        ("velocity", 0.0028 * w, 0.0),
+        ("acceleration", 0.0, 0.0028 * w * w),
+    ] {
+        let mut ends = EndMotion::default();
+        ends.velocity = [[v, 0.0, 0.0], [-v, 0.0, 0.0]];
+        ends.acceleration = [[a, 0.0, 0.0], [-a, 0.0, 0.0]];
+        let mut q = vec![0.0; s.n];
+        q[0] = 0.05;
+        let x = s.state_from(&ends, &q, &vec![0.0; s.n]);
+        let st = s.evaluate(None, &ends, &x).unwrap();
+        let share = stretch_shape_share(&s, st.end_force, st.tension_increment);
+        println!(
+            "tower_line's span, largest end {what}: h = {:.1} N, F_A_X = {:.1} N, the stretch \
+             shape's share {share:.2?} N",
+            st.tension_increment, st.end_force[0][0]
+        );
+        assert!((share[0] + share[1]).abs() < 1e-9 * t, "{share:?}");
+    }
+    // Uniform in-plane loads: the residual's share against the number of modes.
+    let mut previous = f64::INFINITY;
+    for modes in [1, 3, 10] {
+        let s = span([modes, 1, 0], |_| {});
+        let load = [0.0, -8.0, 0.0];
+        let q = s.static_equilibrium(load).unwrap();
+        let st = s
+            .evaluate_with(None, load, &EndMotion::default(), &s.static_state(&q))
+            .unwrap();
+        let share = stretch_shape_share(&s, st.end_force, st.tension_increment);
+        println!(
+            "{modes} in-plane modes, uniform load 8 N/m: h = {:.3} N, the stretch shape's share \
+             ({:.3e}, {:.3e}) N of F_A_X = {:.1} N",
+            st.tension_increment, share[0], share[1], st.end_force[0][0]
+        );
+        assert!(share[0].abs() <= previous, "{modes}: {share:?}");
+        previous = share[0].abs();
+    }
+}

@@ -583,12 +583,15 @@ struct PointLoadDerivatives {
 
 /// Generalised forces without damping: on the translation amplitudes (in-plane, then
 /// out-of-plane), on the twist amplitudes, and the loads' work ∫ ψ F ds on the end shapes
-/// (y: 1−ξ, ξ, ξ(1−ξ); x: 1−ξ, ξ), which the end forces need.
+/// (y: 1−ξ, ξ, ξ(1−ξ); x: 1−ξ, ξ), which the end forces need; `stretch_shape` the generalised
+/// force on the stretch parabola's coefficient c_P without its inertia, ∫ ξ(1−ξ) F_y ds − ∂V/∂c_P
+/// (the chord-wise end forces', [`SpanSystem::end_forces_chord_frame`]).
 #[derive(Debug, Clone, Copy, Default)]
 struct GeneralisedForces {
     translation: [f64; 2 * MAX_MODES],
     twist: [f64; MAX_MODES],
     end_shapes: [f64; 5],
+    stretch_shape: f64,
 }
 
 impl SpanSystem {
@@ -870,14 +873,20 @@ impl SpanSystem {
         [[c, 0.0, s], [-s, 0.0, c], [0.0, 1.0, 0.0]]
     }
 
+    /// ∂c_P/∂Δu_1: the stretch parabola's coefficient per unit chord-wise relative end
+    /// displacement, κ q L²/(2T²) with [Irvine1981]'s quasi-static response to a chord-wise
+    /// stretch, h_qs = κ Δu_1, κ = (EA/L_e)/(1 + λ²/12).
+    fn stretch_parabola(&self) -> f64 {
+        let (l, t, q) = (self.params.length, self.tension, self.normal_load);
+        let kappa = self.stretch_stiffness / (1.0 + self.lambda2 / 12.0);
+        kappa * q * l * l / (2.0 * t * t)
+    }
+
     /// The quasi-static part for the given end motion.
     pub fn quasi_static(&self, ends: &EndMotion) -> QuasiStatic {
         let [e1, ey, ex] = self.chord_frame();
         let dot = |a: &[f64; 3], b: &[f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-        let (l, t, q) = (self.params.length, self.tension, self.normal_load);
-        // [Irvine1981]'s quasi-static response to a chord-wise stretch: h_qs (1 + λ²/12) = (EA/L_e) Δu_1.
-        let kappa = self.stretch_stiffness / (1.0 + self.lambda2 / 12.0);
-        let parabola = kappa * q * l * l / (2.0 * t * t);
+        let parabola = self.stretch_parabola();
         // The end shapes' coefficients of one kind of end vector (displacement, velocity,
         // acceleration): y on e_y, the parabola from the chord-wise stretch, x on e_x.
         let shapes = |[a, b]: [[f64; 3]; 2]| {
@@ -1060,6 +1069,8 @@ impl SpanSystem {
             }
         }
         self.add_work(&work, &mut forces);
+        // −∂V/∂c_P as for the in-plane sines: the parabola is a y basis function like them.
+        forces.stretch_shape = forces.end_shapes[2] - (t + h) * k.gy[2] - h * self.g_y_row[2];
         forces
     }
 
@@ -1289,10 +1300,19 @@ impl SpanSystem {
     /// displacement, F = Q_ψ − ∂V/∂u_end − d/dt ∂T/∂u̇_end, with Q_ψ = ∫ ψ F ds the work of the
     /// distributed loads on the end shape ψ (1 − ξ at A, ξ at B), −∂V/∂u_end = ±N Δu/L the
     /// stretched chord's share (N = T + h) and the inertia of the modes and of the quasi-static
-    /// part ([`SpanSystem::end_shape_inertia`]). This is the mode-acceleration form of the
-    /// reactions (the static response of the distributed and inertial loads): the inertia
-    /// converges with the accelerations, i.e. at the rate of the displacements, and the static
-    /// reactions are exact for any number of modes. `static_part` adds the reference
+    /// part ([`SpanSystem::end_shape_inertia`]). Along the chord u_B·e_1 − u_A·e_1 = Δu_1 enters
+    /// V directly (−∂V/∂Δu_1 = −h) and through the stretch parabola's coefficient
+    /// c_P = (∂c_P/∂Δu_1) Δu_1 ([Irvine1981]'s quasi-static shape, [`SpanSystem::quasi_static`]),
+    /// so by the chain rule of Lagrange's equations for the prescribed end coordinates the
+    /// parabola's generalised force Q_P = ∫ ξ(1−ξ) F_y ds − ∂V/∂c_P − d/dt ∂T/∂ċ_P adds
+    /// ±(∂c_P/∂Δu_1) Q_P (+ at B, − at A): without it the end forces' power is not the rate of
+    /// E_mech under chord-wise end motion (docs/span.md, "End forces"). Q_P vanishes at the
+    /// reference and converges to zero with the modes in any static equilibrium (the residual
+    /// of the equilibrium left by the truncated series, projected on ξ(1−ξ)). This is the
+    /// mode-acceleration form of the reactions (the static response of the distributed and
+    /// inertial loads): the inertia converges with the accelerations, i.e. at the rate of the
+    /// displacements, and the static reactions across the chord are exact for any number of
+    /// modes. `static_part` adds the reference
     /// configuration's reactions; without it the result is linear in its arguments (the
     /// tangent). [along e_1, along e_y, along e_x] at A and at B.
     fn end_forces_chord_frame(
@@ -1301,18 +1321,20 @@ impl SpanSystem {
         h: f64,
         stretch: [f64; 2],
         end_loads: &[f64; 5],
+        stretch_shape: f64,
         inertia: &[f64; 5],
     ) -> [[f64; 3]; 2] {
         let [[t_a, n_a], [t_b, n_b]] = static_part.unwrap_or_default();
         let [dy, dx] = stretch;
+        let parabola = self.stretch_parabola() * (stretch_shape - inertia[2]);
         [
             [
-                t_a + h,
+                t_a + h - parabola,
                 n_a + end_loads[0] + dy - inertia[0],
                 end_loads[3] + dx - inertia[3],
             ],
             [
-                t_b - h,
+                t_b - h + parabola,
                 n_b + end_loads[1] - dy - inertia[1],
                 end_loads[4] - dx - inertia[4],
             ],
@@ -1359,6 +1381,7 @@ impl SpanSystem {
             h,
             self.chord_stretch_forces(&k.qs, t + h),
             &forces.end_shapes,
+            forces.stretch_shape,
             &inertia,
         ));
         // Energy: kinetic with the quasi-static rates, potential V of the module doc.
@@ -1505,6 +1528,8 @@ impl SpanSystem {
             station.add_load(self.gauss_w[g], d_load, &mut work);
         }
         self.add_work(&work, &mut d_forces);
+        d_forces.stretch_shape =
+            d_forces.end_shapes[2] - dh * at.gy[2] - (t + h) * dk.gy[2] - dh * self.g_y_row[2];
         d_forces
     }
 
@@ -1592,6 +1617,7 @@ impl SpanSystem {
             dh,
             [stretch[0] + d_stretch[0], stretch[1] + d_stretch[1]],
             &df.end_shapes,
+            df.stretch_shape,
             &d_inertia,
         ));
         let (rates, d_rates) = (&at.rates[..n], &dk.rates[..n]);
