@@ -580,9 +580,11 @@ fn the_stretch_shapes_end_force_vanishes_at_rest_and_converges_in_statics() {
     let share = stretch_shape_share(&s, at_rest.end_force, at_rest.tension_increment);
     assert!(share.iter().all(|v| v.abs() < 1e-12 * t), "{share:?}");
     for scale in [1.0, 2.0] {
-        let mut ends = EndMotion::default();
         let (x0, z0) = (scale * 0.004_863_1, scale * -0.002_485);
-        ends.displacement = [[x0, 0.0, z0], [-x0, 0.0, z0]];
+        let ends = EndMotion {
+            displacement: [[x0, 0.0, z0], [-x0, 0.0, z0]],
+            ..EndMotion::default()
+        };
         let q = static_equilibrium_with_ends(&s, &ends);
         let st = s.evaluate(None, &ends, &s.static_state(&q)).unwrap();
         let share = stretch_shape_share(&s, st.end_force, st.tension_increment);
@@ -603,9 +605,11 @@ fn the_stretch_shapes_end_force_vanishes_at_rest_and_converges_in_statics() {
         ("velocity", 0.0028 * w, 0.0),
         ("acceleration", 0.0, 0.0028 * w * w),
     ] {
-        let mut ends = EndMotion::default();
-        ends.velocity = [[v, 0.0, 0.0], [-v, 0.0, 0.0]];
-        ends.acceleration = [[a, 0.0, 0.0], [-a, 0.0, 0.0]];
+        let ends = EndMotion {
+            velocity: [[v, 0.0, 0.0], [-v, 0.0, 0.0]],
+            acceleration: [[a, 0.0, 0.0], [-a, 0.0, 0.0]],
+            ..EndMotion::default()
+        };
         let mut q = vec![0.0; s.n];
         q[0] = 0.05;
         let x = s.state_from(&ends, &q, &vec![0.0; s.n]);
