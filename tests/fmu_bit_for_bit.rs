@@ -20,6 +20,11 @@
 //! before; in the Model Exchange directional derivatives, entries that are rounding noise of the
 //! Galerkin matrices' quadrature (e.g. 3.5e-13 beside 1605, 1e-32 beside 0.3) changed or became
 //! exact zeros, which shifts the sparse record after them.
+//! Rewritten again for the stretch parabola's generalised force in CableSpan's chord-wise end
+//! forces (docs/span.md, "End forces": F_X changed by at most 6.8e-4 relative and depends on more
+//! knowns, so its directional derivatives have more entries), and SupportTower.txt for its new
+//! `E_mech` output (issue 20's coupling study): its co-simulation numbers before the new output are
+//! unchanged, and the sparse Model Exchange record's indices shift past it.
 
 #[path = "common/bits.rs"]
 mod bits;
