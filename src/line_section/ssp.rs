@@ -172,8 +172,13 @@ pub fn ssv<'a>(parameters: impl IntoIterator<Item = (String, &'a Value)>) -> Str
     s
 }
 
+/// A span's wind-profile parameters, which the SSP sets from its wind station and LineSection
+/// from its wind field.
+const SPAN_PROFILE: [&str; 2] = ["z_ref", "alpha_profile"];
+
 /// The case as one parameter set of the monolithic LineSection FMU: `spanj.P`, `supportk.P`,
-/// `wind.P` (not the station positions and heights, which LineSection derives the same way) and
+/// `wind.P` (not the station positions and heights, nor the spans' z_ref and α, which
+/// LineSection derives the same way) and
 /// `n_spans`. A suspension point's elastic crossarm, which the generator chooses, is
 /// LineSection's only kind and not written.
 pub fn line_section_parameters(case: &Case) -> Vec<(String, Value)> {
@@ -184,8 +189,10 @@ pub fn line_section_parameters(case: &Case) -> Vec<(String, Value)> {
     for c in case.components() {
         for (name, value) in &c.params.0 {
             let derived_wind = c.model == "windfield" && DERIVED_WIND.contains(&name.as_str());
+            // LineSection takes each span's wind profile from its wind field's z_ref and α
+            let profile = c.model == "span" && SPAN_PROFILE.contains(&name.as_str());
             let elastic = name == CROSSARM && matches!(value, Value::Integer(1, _));
-            if !(derived_wind || elastic) {
+            if !(derived_wind || profile || elastic) {
                 out.push((format!("{}.{name}", c.name), value.clone()));
             }
         }

@@ -122,6 +122,18 @@ fn the_line_section_parameter_set_names_every_value_by_component_and_variable() 
     // LineSection derives the stations itself and has only the elastic crossarm.
     assert!(!set.contains_key("wind.positions") && !set.contains_key("wind.heights"));
     assert!(!set.keys().any(|k| k.ends_with(CROSSARM)));
+    // ... and every name is one of LineSection's parameters.
+    let line = icedsection_models::registry::models()
+        .into_iter()
+        .find(|m| m.key == "line")
+        .unwrap();
+    let declared: Vec<&str> = line.variables().iter().map(|v| v.name.as_ref()).collect();
+    for name in set.keys() {
+        assert!(
+            declared.contains(&name.as_str()),
+            "LineSection has no {name}"
+        );
+    }
     // Every name is `component.variable` with a component of the section, and the SSV writes
     // each once.
     let components: Vec<String> = case.components().map(|c| c.name.clone()).collect();

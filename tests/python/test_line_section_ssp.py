@@ -16,7 +16,8 @@ sys.path.insert(0, str(ROOT / "examples"))
 import cosim  # noqa: E402
 
 TOOL = ROOT / "target" / "release" / "line-section"
-FMUS = ["WindField.fmu", "CableSpan.fmu", "SupportTower.fmu", "SuspensionPoint.fmu"]
+FMUS = ["WindField.fmu", "CableSpan.fmu", "SupportTower.fmu", "SuspensionPoint.fmu",
+        "LineSection.fmu"]
 G = 9.81
 
 
@@ -88,7 +89,7 @@ zeta_out = 0.3
 {span_tension}
 
 [run]
-step = 0.002
+step = 0.0005
 stop = 4.0
 
 [wind]
@@ -155,6 +156,29 @@ def test_unequal_spans_swing_the_insulators_towards_the_longer_span(fmu_dir, tmp
     h1 = 1.8 * G * 300.0**2 / (8 * 4.0)
     h2 = 1.8 * G * 200.0**2 / (8 * 4.0)
     assert abs(dh) < 0.05 * (h1 - h2), (dh, h1 - h2)
+    # The same case as one LineSection FMU (`line-section parameters`), which starts at its
+    # still-air equilibrium: the co-simulation settles to the monolithic model's swing and loads.
+    mono = monolithic(ex.folder.parent / "unequal.toml", tmp_path, fmu_dir, stop=0.5)
+    assert abs(mono["support1.phi_x"][-1] - phi1) < 5e-3 * abs(phi1), \
+        (mono["support1.phi_x"][-1], phi1)
+    assert abs(mono["support2.phi_x"][-1] - phi2) < 5e-3 * abs(phi2)
+    for name in ("span1.F_B_X", "span2.F_A_Z", "support1.F_z"):
+        assert abs(mono[name][-1] - mean(name)) < 3e-3 * abs(mean(name)), \
+            (name, mono[name][-1], mean(name))
+
+
+def monolithic(case, tmp, fmu_dir, stop):
+    """The case run as the monolithic LineSection FMU with the parameter set `line-section
+    parameters` writes (fmpy, co-simulation)."""
+    from fmpy import simulate_fmu
+
+    ssv = tmp / f"{case.stem}_line.ssv"
+    subprocess.run([str(TOOL), "parameters", str(case), "--out", str(ssv)], check=True,
+                   capture_output=True)
+    start = {name: value for name, _, value in cosim.read_ssv(ssv)}
+    outputs = ["support1.phi_x", "support2.phi_x", "span1.F_B_X", "span2.F_A_Z", "support1.F_z"]
+    return simulate_fmu(str(fmu_dir / "LineSection.fmu"), stop_time=stop, output_interval=0.05,
+                        start_values=start, output=outputs)
 
 
 def test_fmpy_ssp_runs_the_generated_ssp_as_the_reference_master_does(fmu_dir, tmp_path):

@@ -582,3 +582,30 @@ def test_a_name_pattern_sets_every_matching_parameter_to_the_same_value(fmu_path
             ("'zeta_*' = -0.5", "fixed.zeta_\\*: value -0.5 is below the minimum 0 of zeta_\\*")):
         with pytest.raises(StudyError, match=message):
             load(write_study(tmp_path, fmu_path, f"[fixed]\n{body}\n"))
+
+
+def test_the_line_section_study_varies_every_span_and_its_inner_wind(tmp_path):
+    """examples/studies/line_wind.toml on LineSection.fmu: `wind.*` are the FMU's own wind-field
+    parameters and 'span*.L_e' sets the ice of all three spans (the outer spans answer to it)."""
+    from conftest import fmu_from_env
+
+    line = fmu_from_env("LINESECTION_FMU", "LineSection.fmu")
+    example = ROOT / "examples" / "studies" / "line_wind.toml"
+    s = load(example, fmu=line, results=tmp_path / "res")
+    assert len(s.runs) == 4 * 2 * 2 * 2
+    assert len(s.variables["span*.L_e"].vr) == 6   # span1.L_e ... span6.L_e
+    assert s.variables["wind.U_mean"].fmu == "section"
+    short = example.read_text().replace("stop_time = 200.0", "stop_time = 4.0").replace(
+        '"wind.U_mean" = { grid = [6.0, 18.0, 4] }', '"wind.U_mean" = { values = [14.0] }')
+    short = short.replace('"wind.psi_mean" = { values = [0.0, 20.0], unit = "deg" }', "")
+    short = short.replace('"wind.turbulence_intensity" = { values = [0.0, 0.1] }', "")
+    short = short.replace('amplitude(span2.out_of_plane_2)', 'amplitude(span1.in_plane_2)')
+    path = tmp_path / "line_short.toml"
+    path.write_text(short)
+    s = load(path, fmu=line, results=tmp_path / "short")
+    assert [r.params["span*.L_e"] for r in s.runs] == [0.0, 0.008]
+    cfg = execute.config(s)
+    rows = [runner.run_one(cfg, r.params) for r in s.runs]
+    for metric in ("amplitude_span1.in_plane_2", "amplitude_span2.in_plane_2"):
+        a, b = (r[metric] for r in rows)
+        assert math.isfinite(a) and math.isfinite(b) and a != b, (metric, a, b)

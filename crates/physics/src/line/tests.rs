@@ -65,7 +65,6 @@ fn the_energy_rate_is_zero_without_wind_and_damping_when_the_ends_do_not_move_al
 /// motion the span's end-force power and its E_mech do not balance (dE/dt ≈ 1 % of the end-force
 /// power at this state). Run with --ignored to see it.
 #[test]
-#[ignore = "span.rs: the chord-wise end force omits the stretch shape's generalised force"]
 fn the_energy_rate_is_zero_with_chordwise_end_motion() {
     energy_rate(false);
 }
@@ -149,7 +148,6 @@ fn integrate(
 }
 
 #[test]
-#[ignore = "span.rs: the chord-wise end force omits the stretch shape's generalised force (4 % drift)"]
 fn without_wind_and_damping_the_section_conserves_its_energy_over_100_periods() {
     let sys = line(
         vec![
