@@ -11,7 +11,7 @@ examples/cosim.py (fmpy's FMU2Slave) at communication steps 20, 10, 5, 2.5 and 1
   step.
 
 Measured: the drift of the system's mechanical energy (span E_mech + both towers' E_mech) over
-the run, and the error of the mid-span displacement y_2 and the end force F_A_Z against a
+the run, and the error of the mid-span displacement in_plane_2 and the end force F_A_Z against a
 fine-step reference (0.1 ms, extrapolated), with the convergence order fitted over the three
 finest steps.
 
@@ -38,7 +38,7 @@ COMMON = 0.02
 TOWERS = {"tower_A": "A", "tower_B": "B"}
 AXES = ("x", "y", "z")
 ENERGY = [("span", "E_mech")] + [(t, "E_mech") for t in TOWERS]
-COMPARED = [("span", "y_2"), ("span", "F_A_Z")]
+COMPARED = [("span", "in_plane_2"), ("span", "F_A_Z")]
 RECORD = ENERGY + COMPARED + [(t, a) for t in TOWERS for a in AXES]
 METHODS = {"jacobi": False, "extrapolated": True}
 
@@ -193,12 +193,12 @@ def write(result, out):
 def print_table(result):
     print(f"reference (0.1 ms, extrapolated): energy {result['reference_energy']:.6g} J, "
           f"drift {result['reference_drift']:.3g} J over {result['stop']:g} s")
-    print("method        step [ms]  energy drift [J]  vs reference [J]  max err y_2 [m]  "
+    print("method        step [ms]  energy drift [J]  vs reference [J]  max err in_plane_2 [m]  "
           "max err F_A_Z [N]")
     for r in result["rows"]:
         print(f"{r['method']:13s} {r['step'] * 1e3:9.2f}  {r['energy_drift']:16.4g}  "
               f"{r['drift_vs_reference']:16.4g}  "
-              f"{r['error_span.y_2']:15.3e}  {r['error_span.F_A_Z']:17.3e}")
+              f"{r['error_span.in_plane_2']:15.3e}  {r['error_span.F_A_Z']:17.3e}")
     for method, orders in result["orders"].items():
         print(f"order {method}: " + ", ".join(f"{n} {o:.2f}" for n, o in orders.items()))
 

@@ -177,7 +177,14 @@ fn moving_span() -> CoSim<Span> {
 fn span_output_derivatives_match_central_differences_in_time() {
     let mut m = moving_span();
     let names = [
-        "x_2", "y_2", "theta_2", "h", "E_mech", "F_A_Z", "F_B_Z", "F_A_X",
+        "out_of_plane_2",
+        "in_plane_2",
+        "twist_2",
+        "h",
+        "E_mech",
+        "F_A_Z",
+        "F_B_Z",
+        "F_A_X",
     ];
     let vrs: Vec<u32> = names
         .iter()
@@ -223,7 +230,7 @@ fn an_input_derivative_on_a_held_displacement_replaces_the_hold_rate() {
         run(&mut m, &mut t, 40, 0.01);
         m
     };
-    let y2 = Span::table().by_name("y_2").unwrap().vr;
+    let y2 = Span::table().by_name("in_plane_2").unwrap().vr;
     let fz = Span::table().by_name("F_A_Z").unwrap().vr;
     let (hold, same, faster) = (build(None), build(Some(0.05)), build(Some(0.1)));
     for r in [y2, fz] {

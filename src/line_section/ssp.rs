@@ -20,19 +20,14 @@ pub struct Connection {
 }
 
 /// A CableSpan station output of the kind `in_plane`, `out_of_plane` or `twist` at station k,
-/// by the name the CableSpan table has. The fallback to the old names (y_k, x_k, theta_k) is
-/// for the FMUs before the rename; delete it when the rename has landed.
+/// checked against the CableSpan table (a rename there fails the tests, not a run).
 pub fn station_output(span: &Registered, kind: &str, k: usize) -> String {
     let name = format!("{kind}_{k}");
-    if span.variables().iter().any(|v| v.name == name) {
-        return name;
-    }
-    let old = match kind {
-        "in_plane" => "y",
-        "out_of_plane" => "x",
-        _ => "theta",
-    };
-    format!("{old}_{k}")
+    debug_assert!(
+        span.variables().iter().any(|v| v.name == name),
+        "CableSpan has no {name}"
+    );
+    name
 }
 
 /// The members of terminal `terminal` of a component's model, as (variable, member).

@@ -43,7 +43,7 @@ def test_input_extrapolation_converges_at_second_order(result):
     # and is the more accurate at every step.
     plain, extrapolated = rows(result, "jacobi"), rows(result, "extrapolated")
     for h in STEPS:
-        for name in ("error_span.y_2", "error_span.F_A_Z"):
+        for name in ("error_span.in_plane_2", "error_span.F_A_Z"):
             assert extrapolated[h][name] < plain[h][name], (h, name)
 
 

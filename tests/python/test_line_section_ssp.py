@@ -188,6 +188,6 @@ def test_fmpy_ssp_runs_the_generated_ssp_as_the_reference_master_does(fmu_dir, t
                      tmp_path, "one_span", fmu_dir)
     fmpy_run = ex.run_fmpy_ssp(ex.folder / "one_span.ssp", stop=2.0)
     reference = ex.run_reference(fmu_dir, stop=2.0, init="zero")
-    for signal in ["span1.in_plane_2" if "span1.in_plane_2" in reference else "span1.y_2",
+    for signal in ["span1.in_plane_2",
                    "span1.F_A_Z", "span1.T_total", "support0.z", "support1.x", "wind.U_1"]:
         assert cosim.max_difference(reference, fmpy_run, signal) < 1e-9, signal

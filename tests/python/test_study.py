@@ -451,7 +451,9 @@ def test_every_string_parameter_that_names_a_file_is_a_data_file():
 
     fmus = [f for f in sorted((ROOT / "out").glob("*.fmu")) if not f.stem.endswith("-fmi3")]
     assert fmus
-    named = {v.name for f in fmus for v in read_model_description(str(f)).modelVariables
+    # by their own names: a composed model's `span1.coefficient_table` is CableSpan's
+    named = {v.name.rsplit(".", 1)[-1] for f in fmus
+             for v in read_model_description(str(f)).modelVariables
              if v.type == "String" and v.causality == "parameter" and "path" in v.description}
     assert named == set(DATA_FILES)
 

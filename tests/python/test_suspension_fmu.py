@@ -138,13 +138,18 @@ def test_fmi3_gives_the_fmi2_results_bit_for_bit(suspension_fmu):
     assert np.max(np.abs(a["phi_y"])) > 0.01
 
 
+# The Jacobi loop's step: since the spans' chord-wise end forces carry the stretch parabola's
+# generalised force (docs/span.md, "End forces") this explicit loop diverges at 1 ms.
+STEP = 5e-4
+
+
 def test_between_two_cable_spans_it_hangs_vertical_for_equal_spans_and_swings_by_the_closed_form(
         suspension_fmu, tmp_path):
     """Span k (its end B) -- SuspensionPoint -- span k+1 (its end A), name to name, a Jacobi
-    loop at 1 ms. Equal spans in still air: the string stays vertical. Span k+1 at a higher static
+    loop at 0.5 ms. Equal spans in still air: the string stays vertical. Span k+1 at a higher static
     tension: the string swings towards it until the spans' own end forces (which change as the
     clamp moves) satisfy tan φ = ΔH / (W_s/2 + W_t + V). The hinge damper is high (3000 N m s):
-    with 300 N m s or less this explicit loop diverges at 1 ms (docs/suspension.md)."""
+    with 300 N m s or less this explicit loop diverged at 1 ms even before (docs/suspension.md)."""
     from fmpy.fmi2 import FMU2Slave
 
     span_fmu = fmu_from_env("CABLESPAN_FMU", "CableSpan.fmu")
@@ -175,7 +180,7 @@ def test_between_two_cable_spans_it_hangs_vertical_for_equal_spans_and_swings_by
         to_a = [f"{q}_A" for q in PORT]
         force_b = [f"F_B_{a}" for a in "XYZ"]
         force_a = [f"F_A_{a}" for a in "XYZ"]
-        h = 1e-3
+        h = STEP
         for i in range(n):
             # Jacobi: every output at t, then every input, then every step.
             clamp_b = sus.getReal([sv[q] for q in to_b])
@@ -199,13 +204,12 @@ def test_between_two_cable_spans_it_hangs_vertical_for_equal_spans_and_swings_by
             f.freeInstance()
         return result
 
-    equal = run(25_000.0, 25_000.0, 500)
+    equal = run(25_000.0, 25_000.0, round(0.5 / STEP))
     assert equal["phi_x"] == 0.0 and equal["phi_y"] == 0.0
     assert equal["F"][0] == 0.0 and equal["F"][2] < 0.0
-    # The coupled system settles slowly (a ~3.5 s mode of the spans, damped by the hinge); at
-    # 15 s what is left of the motion (ω ~ 1e-6 rad/s, hinge torque c ω ~ 1e-5 of l ΔH) is
-    # within the tolerance.
-    unequal = run(25_000.0, 27_000.0, 15_000)
+    # The coupled system settles slowly (a slow mode of the spans, damped by the hinge); at
+    # 40 s what is left of the motion (|ω| < 1e-5 rad/s) is within the tolerance.
+    unequal = run(25_000.0, 27_000.0, round(40.0 / STEP))
     dh, v = unequal["F"][0], -unequal["F"][2]
     assert unequal["phi_x"] > 0.0 and dh > 0.0 and abs(unequal["omega_x"]) < 1e-5
     assert unequal["phi_x"] == pytest.approx(math.atan(dh / (G * (M_S / 2 + M_T) + v)), rel=1e-3)
