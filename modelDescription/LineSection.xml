@@ -239,7 +239,7 @@
     <ScalarVariable name="span1.n_twist" valueReference="1023" description="Number of twist sine modes (0..10)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="0" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="span1.n_gauss" valueReference="1024" description="Gauss-Legendre points for the wind loads along the span (0: 4 n_max + 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="span1.n_gauss" valueReference="1024" description="Gauss-Legendre points for the wind loads along the span (0: 2 n_max + 12, which integrates every product of two shape functions exactly)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="400"/>
     </ScalarVariable>
     <ScalarVariable name="span1.twist_quasi_static" valueReference="1025" description="Quasi-static twist: no twist inertia, the twist follows the torque balance at every instant; false = dynamic twist modes" causality="parameter" variability="fixed" initial="exact">
@@ -344,7 +344,7 @@
     <ScalarVariable name="span2.n_twist" valueReference="1223" description="Number of twist sine modes (0..10)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="0" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="span2.n_gauss" valueReference="1224" description="Gauss-Legendre points for the wind loads along the span (0: 4 n_max + 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="span2.n_gauss" valueReference="1224" description="Gauss-Legendre points for the wind loads along the span (0: 2 n_max + 12, which integrates every product of two shape functions exactly)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="400"/>
     </ScalarVariable>
     <ScalarVariable name="span2.twist_quasi_static" valueReference="1225" description="Quasi-static twist: no twist inertia, the twist follows the torque balance at every instant; false = dynamic twist modes" causality="parameter" variability="fixed" initial="exact">
@@ -449,7 +449,7 @@
     <ScalarVariable name="span3.n_twist" valueReference="1423" description="Number of twist sine modes (0..10)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="0" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="span3.n_gauss" valueReference="1424" description="Gauss-Legendre points for the wind loads along the span (0: 4 n_max + 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="span3.n_gauss" valueReference="1424" description="Gauss-Legendre points for the wind loads along the span (0: 2 n_max + 12, which integrates every product of two shape functions exactly)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="400"/>
     </ScalarVariable>
     <ScalarVariable name="span3.twist_quasi_static" valueReference="1425" description="Quasi-static twist: no twist inertia, the twist follows the torque balance at every instant; false = dynamic twist modes" causality="parameter" variability="fixed" initial="exact">
@@ -554,7 +554,7 @@
     <ScalarVariable name="span4.n_twist" valueReference="1623" description="Number of twist sine modes (0..10)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="0" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="span4.n_gauss" valueReference="1624" description="Gauss-Legendre points for the wind loads along the span (0: 4 n_max + 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="span4.n_gauss" valueReference="1624" description="Gauss-Legendre points for the wind loads along the span (0: 2 n_max + 12, which integrates every product of two shape functions exactly)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="400"/>
     </ScalarVariable>
     <ScalarVariable name="span4.twist_quasi_static" valueReference="1625" description="Quasi-static twist: no twist inertia, the twist follows the torque balance at every instant; false = dynamic twist modes" causality="parameter" variability="fixed" initial="exact">
@@ -659,7 +659,7 @@
     <ScalarVariable name="span5.n_twist" valueReference="1823" description="Number of twist sine modes (0..10)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="0" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="span5.n_gauss" valueReference="1824" description="Gauss-Legendre points for the wind loads along the span (0: 4 n_max + 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="span5.n_gauss" valueReference="1824" description="Gauss-Legendre points for the wind loads along the span (0: 2 n_max + 12, which integrates every product of two shape functions exactly)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="400"/>
     </ScalarVariable>
     <ScalarVariable name="span5.twist_quasi_static" valueReference="1825" description="Quasi-static twist: no twist inertia, the twist follows the torque balance at every instant; false = dynamic twist modes" causality="parameter" variability="fixed" initial="exact">
@@ -764,7 +764,7 @@
     <ScalarVariable name="span6.n_twist" valueReference="2023" description="Number of twist sine modes (0..10)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="1" min="0" max="10"/>
     </ScalarVariable>
-    <ScalarVariable name="span6.n_gauss" valueReference="2024" description="Gauss-Legendre points for the wind loads along the span (0: 4 n_max + 8)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="span6.n_gauss" valueReference="2024" description="Gauss-Legendre points for the wind loads along the span (0: 2 n_max + 12, which integrates every product of two shape functions exactly)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="0" min="0" max="400"/>
     </ScalarVariable>
     <ScalarVariable name="span6.twist_quasi_static" valueReference="2025" description="Quasi-static twist: no twist inertia, the twist follows the torque balance at every instant; false = dynamic twist modes" causality="parameter" variability="fixed" initial="exact">
@@ -1122,82 +1122,82 @@
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="support0.M" valueReference="4000" description="Modal mass of the support (tower top)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="500.0" min="0.0"/>
+      <Real unit="kg" start="500.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support0.f_x" valueReference="4001" description="Natural frequency of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support0.f_y" valueReference="4002" description="Natural frequency of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support0.zeta_x" valueReference="4003" description="Damping ratio of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support0.zeta_y" valueReference="4004" description="Damping ratio of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support0.f_z" valueReference="4005" description="Natural frequency of the support along z (vertical)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support0.zeta_z" valueReference="4006" description="Damping ratio of the support along z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support0.x0" valueReference="4007" description="Initial x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support0.y0" valueReference="4008" description="Initial y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support0.vx0" valueReference="4009" description="Initial dx/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support0.vy0" valueReference="4010" description="Initial dy/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support0.z0" valueReference="4011" description="Initial z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support0.vz0" valueReference="4012" description="Initial dz/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support1.M" valueReference="4100" description="Modal mass of the support (tower top)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="500.0" min="0.0"/>
+      <Real unit="kg" start="500.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support1.f_x" valueReference="4101" description="Natural frequency of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support1.f_y" valueReference="4102" description="Natural frequency of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support1.zeta_x" valueReference="4103" description="Damping ratio of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support1.zeta_y" valueReference="4104" description="Damping ratio of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support1.f_z" valueReference="4105" description="Natural frequency of the support along z (vertical)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support1.zeta_z" valueReference="4106" description="Damping ratio of the support along z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support1.x0" valueReference="4107" description="Initial x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support1.y0" valueReference="4108" description="Initial y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support1.vx0" valueReference="4109" description="Initial dx/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support1.vy0" valueReference="4110" description="Initial dy/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support1.z0" valueReference="4111" description="Initial z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support1.vz0" valueReference="4112" description="Initial dz/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support1.l" valueReference="4113" description="Length of the insulator string from the crossarm hinge to the clamp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="3.0" min="0.0" max="100.0"/>
@@ -1227,43 +1227,43 @@
       <Real unit="rad/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support2.M" valueReference="4200" description="Modal mass of the support (tower top)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="500.0" min="0.0"/>
+      <Real unit="kg" start="500.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support2.f_x" valueReference="4201" description="Natural frequency of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support2.f_y" valueReference="4202" description="Natural frequency of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support2.zeta_x" valueReference="4203" description="Damping ratio of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support2.zeta_y" valueReference="4204" description="Damping ratio of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support2.f_z" valueReference="4205" description="Natural frequency of the support along z (vertical)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support2.zeta_z" valueReference="4206" description="Damping ratio of the support along z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support2.x0" valueReference="4207" description="Initial x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support2.y0" valueReference="4208" description="Initial y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support2.vx0" valueReference="4209" description="Initial dx/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support2.vy0" valueReference="4210" description="Initial dy/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support2.z0" valueReference="4211" description="Initial z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support2.vz0" valueReference="4212" description="Initial dz/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support2.l" valueReference="4213" description="Length of the insulator string from the crossarm hinge to the clamp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="3.0" min="0.0" max="100.0"/>
@@ -1293,43 +1293,43 @@
       <Real unit="rad/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support3.M" valueReference="4300" description="Modal mass of the support (tower top)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="500.0" min="0.0"/>
+      <Real unit="kg" start="500.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support3.f_x" valueReference="4301" description="Natural frequency of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support3.f_y" valueReference="4302" description="Natural frequency of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support3.zeta_x" valueReference="4303" description="Damping ratio of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support3.zeta_y" valueReference="4304" description="Damping ratio of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support3.f_z" valueReference="4305" description="Natural frequency of the support along z (vertical)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support3.zeta_z" valueReference="4306" description="Damping ratio of the support along z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support3.x0" valueReference="4307" description="Initial x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support3.y0" valueReference="4308" description="Initial y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support3.vx0" valueReference="4309" description="Initial dx/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support3.vy0" valueReference="4310" description="Initial dy/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support3.z0" valueReference="4311" description="Initial z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support3.vz0" valueReference="4312" description="Initial dz/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support3.l" valueReference="4313" description="Length of the insulator string from the crossarm hinge to the clamp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="3.0" min="0.0" max="100.0"/>
@@ -1359,43 +1359,43 @@
       <Real unit="rad/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support4.M" valueReference="4400" description="Modal mass of the support (tower top)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="500.0" min="0.0"/>
+      <Real unit="kg" start="500.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support4.f_x" valueReference="4401" description="Natural frequency of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support4.f_y" valueReference="4402" description="Natural frequency of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support4.zeta_x" valueReference="4403" description="Damping ratio of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support4.zeta_y" valueReference="4404" description="Damping ratio of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support4.f_z" valueReference="4405" description="Natural frequency of the support along z (vertical)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support4.zeta_z" valueReference="4406" description="Damping ratio of the support along z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support4.x0" valueReference="4407" description="Initial x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support4.y0" valueReference="4408" description="Initial y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support4.vx0" valueReference="4409" description="Initial dx/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support4.vy0" valueReference="4410" description="Initial dy/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support4.z0" valueReference="4411" description="Initial z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support4.vz0" valueReference="4412" description="Initial dz/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support4.l" valueReference="4413" description="Length of the insulator string from the crossarm hinge to the clamp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="3.0" min="0.0" max="100.0"/>
@@ -1425,43 +1425,43 @@
       <Real unit="rad/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support5.M" valueReference="4500" description="Modal mass of the support (tower top)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="500.0" min="0.0"/>
+      <Real unit="kg" start="500.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support5.f_x" valueReference="4501" description="Natural frequency of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support5.f_y" valueReference="4502" description="Natural frequency of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support5.zeta_x" valueReference="4503" description="Damping ratio of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support5.zeta_y" valueReference="4504" description="Damping ratio of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support5.f_z" valueReference="4505" description="Natural frequency of the support along z (vertical)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support5.zeta_z" valueReference="4506" description="Damping ratio of the support along z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support5.x0" valueReference="4507" description="Initial x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support5.y0" valueReference="4508" description="Initial y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support5.vx0" valueReference="4509" description="Initial dx/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support5.vy0" valueReference="4510" description="Initial dy/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support5.z0" valueReference="4511" description="Initial z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support5.vz0" valueReference="4512" description="Initial dz/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support5.l" valueReference="4513" description="Length of the insulator string from the crossarm hinge to the clamp" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="3.0" min="0.0" max="100.0"/>
@@ -1491,43 +1491,43 @@
       <Real unit="rad/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support6.M" valueReference="4600" description="Modal mass of the support (tower top)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="kg" start="500.0" min="0.0"/>
+      <Real unit="kg" start="500.0" min="0.0" max="1000000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support6.f_x" valueReference="4601" description="Natural frequency of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support6.f_y" valueReference="4602" description="Natural frequency of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support6.zeta_x" valueReference="4603" description="Damping ratio of the support along x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support6.zeta_y" valueReference="4604" description="Damping ratio of the support along y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support6.f_z" valueReference="4605" description="Natural frequency of the support along z (vertical)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="Hz" start="2.0" min="0.0"/>
+      <Real unit="Hz" start="2.0" min="0.0" max="1000.0"/>
     </ScalarVariable>
     <ScalarVariable name="support6.zeta_z" valueReference="4606" description="Damping ratio of the support along z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="1" start="0.02" min="0.0"/>
+      <Real unit="1" start="0.02" min="0.0" max="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="support6.x0" valueReference="4607" description="Initial x" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support6.y0" valueReference="4608" description="Initial y" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support6.vx0" valueReference="4609" description="Initial dx/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support6.vy0" valueReference="4610" description="Initial dy/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support6.z0" valueReference="4611" description="Initial z" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support6.vz0" valueReference="4612" description="Initial dz/dt" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+      <Real unit="m/s" start="0.0" min="-100.0" max="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="support0.F_x" valueReference="5000" description="Force on the tower top along X: a string&apos;s reaction on its crossarm, a dead end&apos;s span end force" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>

@@ -704,6 +704,8 @@ impl Continuous for Line {
     }
 
     /// 1: the first layout.
+    // Its wind field is a function of time: no output derivatives along (ẋ, u̇) alone.
+    const EXPLICIT_TIME: bool = true;
     const STATE_VERSION: u32 = 1;
 
     fn save(&self, w: &mut ByteWriter) {
