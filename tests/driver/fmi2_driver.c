@@ -33,7 +33,7 @@ static lib_t lib_open(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LO
 static void *lib_sym(lib_t lib, const char *name) { return dlsym(lib, name); }
 #endif
 
-#define MAX_VARS 64
+#define MAX_VARS 1024  /* LineSection declares 430 continuous states */
 
 static void logger(fmi2ComponentEnvironment env, fmi2String instance, fmi2Status status,
                    fmi2String category, fmi2String message, ...) {
