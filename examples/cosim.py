@@ -172,7 +172,7 @@ class Example:
         return to_record(rows, self.record)
 
     def run_reference(self, fmu_dir, stop=None, init="libcosim", without=(), overrides=None,
-                      step=None, extrapolate=False, record=None):
+                      step=None, extrapolate=False, record=None, after_exchange=None):
         """A plain Jacobi master on fmpy's FMU2Slave with the SSD's wiring and the SSV parameters:
         every component steps, then every connected output is read and then written to its input
         (outputs are recorded right after the steps, as libcosim and fmpy.ssp do). `without`
@@ -184,7 +184,12 @@ class Example:
         first time derivative of every connected output whose FMU declares
         maxOutputDerivativeOrder >= 1 (fmi2GetRealOutputDerivatives) and sets it on the input
         (fmi2SetRealInputDerivatives, where canInterpolateInputs), so that each input moves
-        linearly over the next step instead of being held: u(t) = u + du/dt (t - t_k)."""
+        linearly over the next step instead of being held: u(t) = u + du/dt (t - t_k).
+
+        `after_exchange(fmus, vr_of)`: called after initialisation and after every exchange, with
+        the FMU2Slave per component and vr_of(component, variable) -> value reference, for a
+        master's own coupling on top of the wiring (examples/coupling_study.py solves the span's
+        end accelerations with it)."""
         from fmpy import extract, read_model_description
         from fmpy.fmi2 import FMU2Slave
 
@@ -258,6 +263,8 @@ class Example:
             fmus_stepping[0] = True
             if extrapolate:  # the derivatives at the start (output derivatives need Step Mode)
                 transfer()
+            if after_exchange:
+                after_exchange(fmus, vr_of)
             rows = []
             record_vrs = [(c, vr_of(c, v)) for c, v in signals]
             for k in range(int(round(stop / step))):
@@ -265,6 +272,8 @@ class Example:
                     fmu.doStep(k * step, step)
                 rows.append([(k + 1) * step] + [fmus[c].getReal([vr])[0] for c, vr in record_vrs])
                 transfer()
+                if after_exchange:
+                    after_exchange(fmus, vr_of)
             for fmu in fmus.values():
                 fmu.terminate()
                 fmu.freeInstance()
