@@ -371,8 +371,8 @@ def write(result, out):
         ax.minorticks_off()
         ax.grid(True, which="both", alpha=0.3)
         ax.legend(fontsize=6.5)
-    fig.suptitle("Tower-line coupling at tower f_x = 3 Hz, no wind, no air, no damping: Jacobi, input "
-                 "extrapolation, the end-acceleration loop, and the monolithic LineSection")
+    fig.suptitle("Tower-line coupling at tower f_x = 3 Hz, no wind, no air, no damping: Jacobi, "
+                 "input extrapolation, the end-acceleration loop, and the monolithic LineSection")
     fig.tight_layout()
     fig.savefig(out / "coupling_study.png", dpi=110)
     plt.close(fig)
