@@ -81,30 +81,42 @@ def component_values(component):
     return values
 
 
-def static_end_forces(fmu_dir):
-    """{tower: (F_x, F_y, F_z)}: the span's end forces in its reference configuration (ends at
-    rest at 0, no motion), read from the CableSpan FMU alone."""
+def open_slave(path, values, instance):
+    """An initialised FMU2Slave of the FMU at `path` with the start values `values` ({name:
+    value}, set by the variables' types); returns (slave, {name: value reference})."""
     from fmpy import extract, read_model_description
     from fmpy.fmi2 import FMU2Slave
 
-    ex = Example(EXAMPLES / "tower_line")
-    path = str(pathlib.Path(fmu_dir) / ex.components["span"][0])
-    md = read_model_description(path)
-    vr = {v.name: v.valueReference for v in md.modelVariables}
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path),
-                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="span")
+    md = read_model_description(str(path))
+    vrs = {v.name: (v.valueReference, v.type) for v in md.modelVariables}
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(str(path)),
+                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName=instance)
     fmu.instantiate()
     fmu.setupExperiment(startTime=0.0)
-    values = component_values("span")
-    values.update({"q_in1_0": 0.0})
     for name, value in values.items():
-        (fmu.setInteger if isinstance(value, int) else fmu.setReal)([vr[name]], [value])
+        vr, kind = vrs[name]
+        {"Real": fmu.setReal, "Integer": fmu.setInteger, "Enumeration": fmu.setInteger,
+         "Boolean": fmu.setBoolean}[kind]([vr], [value])
     fmu.enterInitializationMode()
     fmu.exitInitializationMode()
-    forces = {t: fmu.getReal([vr[f"F_{end}_{a.upper()}"] for a in AXES])
-              for t, end in TOWERS.items()}
+    return fmu, {name: vr for name, (vr, _) in vrs.items()}
+
+
+def close(fmu):
     fmu.terminate()
     fmu.freeInstance()
+
+
+def static_end_forces(fmu_dir):
+    """{tower: (F_x, F_y, F_z)}: the span's end forces in its reference configuration (ends at
+    rest at 0, no motion), read from the CableSpan FMU alone."""
+    ex = Example(EXAMPLES / "tower_line")
+    values = component_values("span")
+    values.update({"q_in1_0": 0.0})
+    fmu, vr = open_slave(pathlib.Path(fmu_dir) / ex.components["span"][0], values, "span")
+    forces = {t: fmu.getReal([vr[f"F_{end}_{a.upper()}"] for a in AXES])
+              for t, end in TOWERS.items()}
+    close(fmu)
     return forces
 
 
@@ -146,33 +158,17 @@ def run_monolithic(fmu_dir, step, stop, rel_tol):
     """The record of LineSection.fmu (fmpy's FMU2Slave, communication step `step`) under the
     study's names: span.*, tower_A.* and tower_B.* (x, y, z and E_mech, SupportTower's
     sum of M (v^2 + (2 pi f)^2 u^2) / 2 from the tower tops' motion), and line.E_total."""
-    from fmpy import extract, read_model_description
-    from fmpy.fmi2 import FMU2Slave
-
-    path = str(pathlib.Path(fmu_dir) / "LineSection.fmu")
-    md = read_model_description(path)
-    vrs = {v.name: (v.valueReference, v.type) for v in md.modelVariables}
-    fmu = FMU2Slave(guid=md.guid, unzipDirectory=extract(path),
-                    modelIdentifier=md.coSimulation.modelIdentifier, instanceName="line")
-    fmu.instantiate()
-    fmu.setupExperiment(startTime=0.0)
     values = monolithic_parameters()
     values["rel_tol"] = rel_tol
-    for name, value in values.items():
-        vr, kind = vrs[name]
-        {"Real": fmu.setReal, "Integer": fmu.setInteger,
-         "Boolean": fmu.setBoolean}[kind]([vr], [value])
-    fmu.enterInitializationMode()
-    fmu.exitInitializationMode()
+    fmu, vrs = open_slave(pathlib.Path(fmu_dir) / "LineSection.fmu", values, "line")
     names = ["E_total", "span1.E_mech"] + [f"span1.{v}" for _, v in COMPARED] + [
         f"{LINE[t]}.{q}" for t in TOWERS for q in ("x", "y", "z", "vx", "vy", "vz")]
-    refs = [vrs[n][0] for n in names]
+    refs = [vrs[n] for n in names]
     rows = []
     for k in range(int(round(stop / step))):
         fmu.doStep(k * step, step)
         rows.append([(k + 1) * step] + fmu.getReal(refs))
-    fmu.terminate()
-    fmu.freeInstance()
+    close(fmu)
     a = np.array(rows)
     got = {n: a[:, j + 1] for j, n in enumerate(names)}
     record = {"time": a[:, 0], "line.E_total": got["E_total"], "span.E_mech": got["span1.E_mech"]}

@@ -28,10 +28,15 @@ COMPARED = ("span.in_plane_2", "span.F_A_Z")
 
 
 @pytest.fixture(scope="module")
-def result():
+def fmu_dir():
     folders = {pathlib.Path(fmu_from_env(env, name)).parent for env, name in FMUS}
     assert len(folders) == 1, f"the example's FMUs in one folder, not {folders}"
-    return coupling_study.study(folders.pop(), stop=STOP, steps=STEPS)
+    return folders.pop()
+
+
+@pytest.fixture(scope="module")
+def result(fmu_dir):
+    return coupling_study.study(fmu_dir, stop=STOP, steps=STEPS)
 
 
 def rows(result, method):
@@ -103,3 +108,26 @@ def test_without_the_end_accelerations_it_converges_to_another_system(result):
     solved = rows(result, "extrapolated+accel")[STEPS[-1]]["error_span.F_A_Z"]
     assert abs(plain / limit - 1.0) < 0.1, (plain, limit)
     assert solved < 0.1 * limit, (solved, limit)
+
+
+def test_the_monolithic_case_starts_in_the_co_simulation_s_state(fmu_dir):
+    # CableSpan with its ends where the towers start (x0, z0) and LineSection with the mapped
+    # parameters, both just initialised: the same span state (its mid-span displacement, energy,
+    # tension); the end force differs by the end accelerations' inertia only, which the plain
+    # co-simulation sets to 0 (the towers start off their 3 Hz equilibrium, so they accelerate).
+    towers = {t: coupling_study.component_values(t) for t in coupling_study.TOWERS}
+    inputs = {f"{a.upper()}_{end}": towers[t][f"{a}0"]
+              for t, end in coupling_study.TOWERS.items() for a in ("x", "z")}
+    span, span_vr = coupling_study.open_slave(
+        fmu_dir / "CableSpan.fmu", {**coupling_study.component_values("span"), **inputs}, "span")
+    line, line_vr = coupling_study.open_slave(
+        fmu_dir / "LineSection.fmu", coupling_study.monolithic_parameters(), "line")
+    for name in ("in_plane_2", "in_plane_1", "E_mech", "h", "T_total"):
+        a = span.getReal([span_vr[name]])[0]
+        b = line.getReal([line_vr[f"span1.{name}"]])[0]
+        assert abs(a - b) <= 1e-12 * abs(b), (name, a, b)
+    a = span.getReal([span_vr["F_A_Z"]])[0]
+    b = line.getReal([line_vr["span1.F_A_Z"]])[0]
+    assert abs(a - b) > 10.0, (a, b)
+    coupling_study.close(span)
+    coupling_study.close(line)
