@@ -594,11 +594,12 @@ def test_the_line_section_study_varies_every_span_and_its_inner_wind(tmp_path):
     line = fmu_from_env("LINESECTION_FMU", "LineSection.fmu")
     example = ROOT / "examples" / "studies" / "line_wind.toml"
     s = load(example, fmu=line, results=tmp_path / "res")
-    assert len(s.runs) == 4 * 2 * 2 * 2
+    assert len(s.runs) == 7 * 2 * 2 * 2
     assert len(s.variables["span*.L_e"].vr) == 6   # span1.L_e ... span6.L_e
     assert s.variables["wind.U_mean"].fmu == "section"
     short = example.read_text().replace("stop_time = 200.0", "stop_time = 4.0").replace(
-        '"wind.U_mean" = { grid = [6.0, 18.0, 4] }', '"wind.U_mean" = { values = [14.0] }')
+        '"wind.U_mean" = { values = [1.0, 2.0, 4.0, 6.0, 10.0, 14.0, 18.0] }',
+        '"wind.U_mean" = { values = [14.0] }')
     short = short.replace('"wind.psi_mean" = { values = [0.0, 20.0], unit = "deg" }', "")
     short = short.replace('"wind.turbulence_intensity" = { values = [0.0, 0.1] }', "")
     short = short.replace('amplitude(span2.out_of_plane_2)', 'amplitude(span1.in_plane_2)')
