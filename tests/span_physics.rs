@@ -794,3 +794,57 @@ fn aerodynamic_generalised_forces_converge_with_the_gauss_points() {
     assert!(default < 2e-6, "default count: relative error {default:e}");
     assert!(errors.windows(2).all(|w| w[1] <= w[0]), "{errors:?}");
 }
+
+#[test]
+fn one_pass_of_the_loads_gives_the_rates_and_the_outputs_bit_for_bit() {
+    // derivative_and_work + evaluate_from (the FMU's outputs at a step's last stage, the line
+    // section's spans) against derivative_with and evaluate_with, which each make their own pass:
+    // galloping states with moving ends, a stretched and a slack span, dynamic and quasi-static
+    // twist.
+    let table =
+        AeroTable::from_file(&common::resources().join("iced_conductor_illustrative.csv")).unwrap();
+    let wind = Wind {
+        speed: 15.0,
+        psi: 0.3,
+        phi: 1.4,
+    };
+    let ends = EndMotion {
+        displacement: [[0.02, -0.01, 0.03], [-0.04, 0.05, 0.01]],
+        velocity: [[0.1, 0.2, -0.1], [0.05, -0.3, 0.2]],
+        acceleration: [[0.5, -0.2, 1.0], [0.0, 0.3, -0.7]],
+    };
+    for (modes, quasi_static_twist, scale) in [
+        ([1, 1, 1], false, 0.05),
+        ([10, 10, 10], false, 0.05),
+        ([5, 3, 2], true, 0.05),
+        ([3, 3, 0], false, -4.0),
+    ] {
+        let s = span(modes, |p| {
+            p.section.eccentricity = 0.004;
+            p.quasi_static_twist = quasi_static_twist;
+        });
+        let state: Vec<f64> = (0..s.state_len())
+            .map(|i| scale * ((i as f64 * 1.7).sin() + 0.3))
+            .collect();
+        let loads = Some((&table, &wind));
+        let (d, work) = s
+            .derivative_and_work(loads, [0.0; 3], &ends, &state)
+            .unwrap();
+        assert_eq!(
+            d,
+            s.derivative_with(loads, [0.0; 3], &ends, &state).unwrap()
+        );
+        let once = s.evaluate_from(&ends, &state, &d, &work);
+        let twice = s.evaluate_with(loads, [0.0; 3], &ends, &state).unwrap();
+        assert_eq!(once, twice, "{modes:?}");
+        // The end accelerations enter the end forces: the check is not vacuous.
+        let at_rest = EndMotion {
+            acceleration: [[0.0; 3]; 2],
+            ..ends
+        };
+        assert_ne!(
+            s.evaluate_from(&at_rest, &state, &d, &work).end_force,
+            twice.end_force
+        );
+    }
+}

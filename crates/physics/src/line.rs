@@ -431,9 +431,10 @@ impl LineSystem {
             let ends = Self::ends(&points, j);
             let state = self.span_state(x, j);
             let s = &self.spans[j];
-            let d = s.derivative_with(loads[j], [0.0; 3], &ends, state)?;
+            // One pass of the span's loads for its rates and its end forces.
+            let (d, work) = s.derivative_and_work(loads[j], [0.0; 3], &ends, state)?;
             derivative[self.span_offsets[j]..self.span_offsets[j] + d.len()].copy_from_slice(&d);
-            base.push(s.evaluate_with(loads[j], [0.0; 3], &ends, state)?);
+            base.push(s.evaluate_from(&ends, state, &d, &work));
         }
         let mut f0 = DVector::zeros(3 * (n + 1));
         for (j, st) in base.iter().enumerate() {

@@ -628,6 +628,16 @@ struct GeneralisedForces {
     stretch_shape: f64,
 }
 
+/// What the outputs need of a pass of the loads besides the right-hand side
+/// ([`SpanSystem::derivative_and_work`]): the loads' work on the end shapes and the stretch
+/// parabola's generalised force, and the twist amplitudes.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EndWork {
+    end_shapes: [f64; 5],
+    stretch_shape: f64,
+    twist: [f64; MAX_MODES],
+}
+
 impl SpanSystem {
     pub fn new(params: SpanParams) -> Result<Self, SpanError> {
         params.validate()?;
@@ -1256,15 +1266,47 @@ impl SpanSystem {
         ends: &EndMotion,
         state: &[f64],
     ) -> Option<Vec<f64>> {
-        let (k, _, forces) = self.forces_at(aero, extra_load, ends, state)?;
+        self.derivative_and_work(aero, extra_load, ends, state)
+            .map(|(d, _)| d)
+    }
+
+    /// The right-hand side and, from the same pass of the loads, what
+    /// [`SpanSystem::evaluate_from`] needs for the outputs at this point: a caller that needs
+    /// both (the outputs at the end of a step, where the integrator's last stage was; a line
+    /// section) evaluates the loads once.
+    pub fn derivative_and_work(
+        &self,
+        aero: Loads,
+        extra_load: [f64; 3],
+        ends: &EndMotion,
+        state: &[f64],
+    ) -> Option<(Vec<f64>, EndWork)> {
+        let (k, momentum_rate, work) = self.pass(aero, extra_load, ends, state)?;
         let n = self.n;
-        let momentum_rate = self.momentum_rate(&forces, &k.rates);
         let out: Vec<f64> = k.rates[..n]
             .iter()
             .chain(&momentum_rate[..n])
             .copied()
             .collect();
-        out.iter().all(|v| v.is_finite()).then_some(out)
+        out.iter().all(|v| v.is_finite()).then_some((out, work))
+    }
+
+    /// One pass of the loads: the kinematics, the momentum rate and the end work.
+    fn pass(
+        &self,
+        aero: Loads,
+        extra_load: [f64; 3],
+        ends: &EndMotion,
+        state: &[f64],
+    ) -> Option<(Kinematics, [f64; NQ], EndWork)> {
+        let (k, twist, forces) = self.forces_at(aero, extra_load, ends, state)?;
+        let momentum_rate = self.momentum_rate(&forces, &k.rates);
+        let work = EndWork {
+            end_shapes: forces.end_shapes,
+            stretch_shape: forces.stretch_shape,
+            twist,
+        };
+        Some((k, momentum_rate, work))
     }
 
     /// The first-order state (q, p) for amplitudes q and rates q̇ at the given end motion.
@@ -1407,22 +1449,41 @@ impl SpanSystem {
         ends: &EndMotion,
         state: &[f64],
     ) -> Option<SpanState> {
-        let (k, twist, forces) = self.forces_at(aero, extra_load, ends, state)?;
+        let (k, momentum_rate, work) = self.pass(aero, extra_load, ends, state)?;
+        Some(self.outputs(&k, &momentum_rate[..self.n], &work))
+    }
+
+    /// [`SpanSystem::evaluate_with`] from the right-hand side `derivative` and the `work` that
+    /// [`SpanSystem::derivative_and_work`] gave at the same end motion and state, without a
+    /// second pass of the loads (equal to it bit for bit). The end accelerations of `ends` may
+    /// differ from those of that call: they enter the end forces alone.
+    pub fn evaluate_from(
+        &self,
+        ends: &EndMotion,
+        state: &[f64],
+        derivative: &[f64],
+        work: &EndWork,
+    ) -> SpanState {
+        let k = self.kinematics(ends, state);
+        self.outputs(&k, &derivative[self.n..2 * self.n], work)
+    }
+
+    /// The outputs at kinematics `k` with momentum rate ṗ and the loads' end work.
+    fn outputs(&self, k: &Kinematics, momentum_rate: &[f64], work: &EndWork) -> SpanState {
         let [n_in, n_out, n_tw] = self.params.modes;
         let (ny, nx, n) = (3 + n_in, 2 + n_out, self.n);
         let (t, h) = (self.tension, k.h);
-        let momentum_rate = self.momentum_rate(&forces, &k.rates);
-        let inertia = self.end_shape_inertia(&k.qs, &momentum_rate[..n]);
+        let inertia = self.end_shape_inertia(&k.qs, momentum_rate);
         let end_force = self.to_global(self.end_forces_chord_frame(
             Some(self.static_reactions()),
             h,
             self.chord_stretch_forces(&k.qs, t + h),
-            &forces.end_shapes,
-            forces.stretch_shape,
+            &work.end_shapes,
+            work.stretch_shape,
             &inertia,
         ));
         // Energy: kinetic with the quasi-static rates, potential V of the module doc.
-        let (rates, twist) = (&k.rates[..n], &twist[..n_tw]);
+        let (rates, twist) = (&k.rates[..n], &work.twist[..n_tw]);
         let v_qs = k.qs.rates();
         let mut m_rates = [0.0; NQ];
         self.mass_rows.mul(rates, &mut m_rates[..n]);
@@ -1434,7 +1495,9 @@ impl SpanSystem {
             .sum();
         let kinetic = 0.5 * dot(rates, &m_rates[..n]) + coupled + 0.5 * qs_kinetic;
         let s = &self.params.section;
-        let gravity: f64 = (0..self.gauss_w.len())
+        // Without twist the offset mass does no work (each term is 0 exactly).
+        let points = if n_tw > 0 { self.gauss_w.len() } else { 0 };
+        let gravity: f64 = (0..points)
             .map(|g| {
                 let th = dot(self.station(g).twist, twist);
                 self.gauss_w[g]
@@ -1448,12 +1511,12 @@ impl SpanSystem {
             + stretching_energy(t, k.h_elastic) / self.stretch_stiffness
             + 0.5 * self.params.torsional_stiffness * dot(twist, &g_twist[..n_tw])
             + gravity;
-        Some(SpanState {
+        SpanState {
             tension_increment: h,
             end_force,
             energy: kinetic + potential,
             twist: DVector::from_column_slice(twist),
-        })
+        }
     }
 
     /// Load derivatives at every Gauss point at the kinematics `k` (the translations' rates) with
@@ -1670,7 +1733,9 @@ impl SpanSystem {
                 .map(|j| v_qs[j] * dot(&self.qs_mass_rows[5 * j..5 * j + 5], &dv_qs))
                 .sum::<f64>();
         let s = &self.params.section;
-        let gravity: f64 = (0..self.gauss_w.len())
+        // Without twist the offset mass does no work (each term is 0 exactly).
+        let points = if n_tw > 0 { self.gauss_w.len() } else { 0 };
+        let gravity: f64 = (0..points)
             .map(|g| {
                 let station = self.station(g);
                 let (th, d_th) = (dot(station.twist, twist), dot(station.twist, &d_twist));

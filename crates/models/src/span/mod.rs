@@ -16,7 +16,7 @@ use icedsection_fmi::bytes::{ByteReader, ByteWriter};
 use icedsection_fmi::hold::FirstOrderHold;
 use icedsection_fmi::{Clock, CoSim, Continuous, ModelError};
 use icedsection_physics::span::{
-    Direction, EndMotion, SpanParams, SpanSystem, IN_PLANE, MAX_MODES, OUT_OF_PLANE, TWIST,
+    Direction, EndMotion, EndWork, SpanParams, SpanSystem, IN_PLANE, MAX_MODES, OUT_OF_PLANE, TWIST,
 };
 use icedsection_physics::{check_wind, SectionParams, Wind};
 
@@ -59,6 +59,46 @@ pub struct Span {
     /// (q, p) of the active modes ([`SpanSystem`]'s state): amplitudes and generalised momenta.
     state: Vec<f64>,
     outputs: Outputs,
+    last_pass: std::cell::RefCell<LastPass>,
+}
+
+/// The last right-hand side's knowns and what its pass of the loads gave. A step's outputs are
+/// evaluated where its last stage was (Dormand–Prince's first-same-as-last point, at the same
+/// end motion, wind and state to the bit), so they take that pass instead of a second one.
+#[derive(Debug, Clone, Default)]
+struct LastPass {
+    system: Option<Arc<SpanSystem>>,
+    ends: EndMotion,
+    wind: [f64; 3],
+    state: Vec<f64>,
+    derivative: Vec<f64>,
+    work: Option<EndWork>,
+}
+
+impl LastPass {
+    /// The derivative and work of the last pass if it was at exactly these knowns.
+    fn at(
+        &self,
+        system: &Arc<SpanSystem>,
+        ends: &EndMotion,
+        wind: &Wind,
+        state: &[f64],
+    ) -> Option<(&[f64], &EndWork)> {
+        let same = |a: &[f64], b: &[f64]| {
+            a.len() == b.len() && a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits())
+        };
+        let motion = |e: &EndMotion| -> [f64; 12] {
+            let [a, b] = e.displacement;
+            let [va, vb] = e.velocity;
+            [a, b, va, vb].concat().try_into().unwrap()
+        };
+        let hit = self.system.as_ref().is_some_and(|s| Arc::ptr_eq(s, system))
+            && same(&motion(&self.ends), &motion(ends))
+            && same(&self.wind, &[wind.speed, wind.psi, wind.phi])
+            && same(&self.state, state);
+        hit.then_some(())
+            .and_then(|_| self.work.as_ref().map(|w| (&self.derivative[..], w)))
+    }
 }
 
 /// A direction of the knowns: the wind, the end motion and the 60 declared states.
@@ -210,9 +250,14 @@ impl Span {
         let system = self.system.as_ref().ok_or("span equations not built")?;
         let ends = self.end_motion(0.0);
         let table = self.table.data()?;
-        let st = system
-            .evaluate(Some((table, &self.wind)), &ends, &self.state)
-            .ok_or("quasi-static twist: no torque balance found (torsional divergence)")?;
+        let last = self.last_pass.borrow();
+        let st = match last.at(system, &ends, &self.wind, &self.state) {
+            Some((derivative, work)) => system.evaluate_from(&ends, &self.state, derivative, work),
+            None => system
+                .evaluate(Some((table, &self.wind)), &ends, &self.state)
+                .ok_or("quasi-static twist: no torque balance found (torsional divergence)")?,
+        };
+        drop(last);
         let mut stations = [[0.0; 3]; 3];
         for (out, &xi) in stations.iter_mut().zip(&self.stations) {
             *out = system.displacement_at(&ends, &self.state, &st.twist, xi);
@@ -289,6 +334,7 @@ impl Continuous for Span {
             clock: Clock::default(),
             state: Vec::new(),
             outputs: Outputs::default(),
+            last_pass: Default::default(),
         }
     }
 
@@ -373,11 +419,7 @@ impl Continuous for Span {
     /// The end motion is extrapolated with its velocities from the current time (the inputs as
     /// set at `t = time`).
     fn derivatives_at(&self, t: f64, x: &[f64]) -> Option<Vec<f64>> {
-        let system = self.system.as_ref()?;
-        let table = self.table.data().ok()?;
-        let ends = self.end_motion(t - self.clock.time);
-        let d = system.derivative(table, &self.wind, &ends, &self.gather(x))?;
-        Some(self.scatter(&d))
+        Some(self.scatter(&self.active_derivatives_at(t, &self.gather(x))?))
     }
 
     /// The span's equations are those of its active states: no spreading to the declared ones.
@@ -385,7 +427,17 @@ impl Continuous for Span {
         let system = self.system.as_ref()?;
         let table = self.table.data().ok()?;
         let ends = self.end_motion(t - self.clock.time);
-        system.derivative(table, &self.wind, &ends, xa)
+        let (d, work) =
+            system.derivative_and_work(Some((table, &self.wind)), [0.0; 3], &ends, xa)?;
+        let mut last = self.last_pass.borrow_mut();
+        last.system = Some(system.clone());
+        (last.ends, last.wind) = (ends, [self.wind.speed, self.wind.psi, self.wind.phi]);
+        last.state.clear();
+        last.state.extend_from_slice(xa);
+        last.derivative.clear();
+        last.derivative.extend_from_slice(&d);
+        last.work = Some(work);
+        Some(d)
     }
 
     fn set_point(&mut self, t: f64, x: &[f64], advance_inputs: bool) {
