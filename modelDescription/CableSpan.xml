@@ -74,6 +74,21 @@
     <ScalarVariable name="phi" valueReference="2" description="Cable-wind angle phi between the wind and the chord (90 deg: normal to the cable)" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="1.5707963267948966" min="0.0" max="3.141592653589793"/>
     </ScalarVariable>
+    <ScalarVariable name="U_w_1" valueReference="3" description="Wind speed at wind station 1 when wind_stations = m &gt;= 2: at xi = 0/(m-1) of the chord from end A, i.e. xi = 0 (m = 2), 0 (m = 3), 0 (m = 4), 0 (m = 5); linear in xi between stations; U is then not used for the speed (psi, phi still are)" causality="input" variability="continuous">
+      <Real unit="m/s" start="10.0" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="U_w_2" valueReference="4" description="Wind speed at wind station 2 when wind_stations = m &gt;= 2: at xi = 1/(m-1) of the chord from end A, i.e. xi = 1 (m = 2), 1/2 (m = 3), 1/3 (m = 4), 1/4 (m = 5); linear in xi between stations; U is then not used for the speed (psi, phi still are)" causality="input" variability="continuous">
+      <Real unit="m/s" start="10.0" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="U_w_3" valueReference="5" description="Wind speed at wind station 3 when wind_stations = m &gt;= 3: at xi = 2/(m-1) of the chord from end A, i.e. xi = 1 (m = 3), 2/3 (m = 4), 1/2 (m = 5); linear in xi between stations; U is then not used for the speed (psi, phi still are)" causality="input" variability="continuous">
+      <Real unit="m/s" start="10.0" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="U_w_4" valueReference="6" description="Wind speed at wind station 4 when wind_stations = m &gt;= 4: at xi = 3/(m-1) of the chord from end A, i.e. xi = 1 (m = 4), 3/4 (m = 5); linear in xi between stations; U is then not used for the speed (psi, phi still are)" causality="input" variability="continuous">
+      <Real unit="m/s" start="10.0" min="0.0" max="100.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="U_w_5" valueReference="7" description="Wind speed at wind station 5 when wind_stations = m &gt;= 5: at xi = 4/(m-1) of the chord from end A, i.e. xi = 1 (m = 5); linear in xi between stations; U is then not used for the speed (psi, phi still are)" causality="input" variability="continuous">
+      <Real unit="m/s" start="10.0" min="0.0" max="100.0"/>
+    </ScalarVariable>
     <ScalarVariable name="X_A" valueReference="10" description="Displacement of end A along X (horizontal, along the line towards B); extrapolated with vX_A in a step" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
@@ -453,184 +468,184 @@
       <Real unit="N.m.s"/>
     </ScalarVariable>
     <ScalarVariable name="der(a_in_1)" valueReference="400" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="70"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(a_in_2)" valueReference="401" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="71"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(a_in_3)" valueReference="402" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="72"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(a_in_4)" valueReference="403" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="73"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(a_in_5)" valueReference="404" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="m/s" derivative="74"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(a_in_6)" valueReference="405" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="75"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_in_7)" valueReference="406" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_in_2)" valueReference="401" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="76"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_in_8)" valueReference="407" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_in_3)" valueReference="402" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="77"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_in_9)" valueReference="408" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_in_4)" valueReference="403" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="78"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_in_10)" valueReference="409" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_in_5)" valueReference="404" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="79"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_out_1)" valueReference="410" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_in_6)" valueReference="405" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="80"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_out_2)" valueReference="411" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_in_7)" valueReference="406" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="81"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_out_3)" valueReference="412" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_in_8)" valueReference="407" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="82"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_out_4)" valueReference="413" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_in_9)" valueReference="408" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="83"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_out_5)" valueReference="414" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_in_10)" valueReference="409" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="84"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_out_6)" valueReference="415" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_out_1)" valueReference="410" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="85"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_out_7)" valueReference="416" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_out_2)" valueReference="411" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="86"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_out_8)" valueReference="417" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_out_3)" valueReference="412" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="87"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_out_9)" valueReference="418" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_out_4)" valueReference="413" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="88"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_out_10)" valueReference="419" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_out_5)" valueReference="414" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="m/s" derivative="89"/>
     </ScalarVariable>
+    <ScalarVariable name="der(a_out_6)" valueReference="415" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="90"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_out_7)" valueReference="416" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="91"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_out_8)" valueReference="417" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="92"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_out_9)" valueReference="418" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="93"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_out_10)" valueReference="419" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="m/s" derivative="94"/>
+    </ScalarVariable>
     <ScalarVariable name="der(a_tw_1)" valueReference="420" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="90"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(a_tw_2)" valueReference="421" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="91"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(a_tw_3)" valueReference="422" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="92"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(a_tw_4)" valueReference="423" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="93"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(a_tw_5)" valueReference="424" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="rad/s" derivative="94"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(a_tw_6)" valueReference="425" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="95"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_tw_7)" valueReference="426" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_tw_2)" valueReference="421" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="96"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_tw_8)" valueReference="427" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_tw_3)" valueReference="422" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="97"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_tw_9)" valueReference="428" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_tw_4)" valueReference="423" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="98"/>
     </ScalarVariable>
-    <ScalarVariable name="der(a_tw_10)" valueReference="429" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(a_tw_5)" valueReference="424" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="rad/s" derivative="99"/>
     </ScalarVariable>
+    <ScalarVariable name="der(a_tw_6)" valueReference="425" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_tw_7)" valueReference="426" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="101"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_tw_8)" valueReference="427" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="102"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_tw_9)" valueReference="428" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="103"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(a_tw_10)" valueReference="429" description="d(a)/dt = (M^-1 (p - B v_qs))_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="rad/s" derivative="104"/>
+    </ScalarVariable>
     <ScalarVariable name="der(p_in_1)" valueReference="430" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" derivative="100"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(p_in_2)" valueReference="431" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" derivative="101"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(p_in_3)" valueReference="432" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" derivative="102"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(p_in_4)" valueReference="433" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" derivative="103"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(p_in_5)" valueReference="434" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N" derivative="104"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(p_in_6)" valueReference="435" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="105"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_in_7)" valueReference="436" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_in_2)" valueReference="431" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="106"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_in_8)" valueReference="437" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_in_3)" valueReference="432" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="107"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_in_9)" valueReference="438" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_in_4)" valueReference="433" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="108"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_in_10)" valueReference="439" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_in_5)" valueReference="434" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="109"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_out_1)" valueReference="440" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_in_6)" valueReference="435" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="110"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_out_2)" valueReference="441" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_in_7)" valueReference="436" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="111"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_out_3)" valueReference="442" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_in_8)" valueReference="437" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="112"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_out_4)" valueReference="443" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_in_9)" valueReference="438" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="113"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_out_5)" valueReference="444" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_in_10)" valueReference="439" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="114"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_out_6)" valueReference="445" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_out_1)" valueReference="440" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="115"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_out_7)" valueReference="446" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_out_2)" valueReference="441" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="116"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_out_8)" valueReference="447" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_out_3)" valueReference="442" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="117"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_out_9)" valueReference="448" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_out_4)" valueReference="443" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="118"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_out_10)" valueReference="449" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_out_5)" valueReference="444" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N" derivative="119"/>
     </ScalarVariable>
+    <ScalarVariable name="der(p_out_6)" valueReference="445" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="120"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_out_7)" valueReference="446" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="121"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_out_8)" valueReference="447" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="122"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_out_9)" valueReference="448" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="123"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_out_10)" valueReference="449" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N" derivative="124"/>
+    </ScalarVariable>
     <ScalarVariable name="der(p_tw_1)" valueReference="450" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N.m" derivative="120"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(p_tw_2)" valueReference="451" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N.m" derivative="121"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(p_tw_3)" valueReference="452" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N.m" derivative="122"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(p_tw_4)" valueReference="453" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N.m" derivative="123"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(p_tw_5)" valueReference="454" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
-      <Real unit="N.m" derivative="124"/>
-    </ScalarVariable>
-    <ScalarVariable name="der(p_tw_6)" valueReference="455" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m" derivative="125"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_tw_7)" valueReference="456" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_tw_2)" valueReference="451" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m" derivative="126"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_tw_8)" valueReference="457" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_tw_3)" valueReference="452" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m" derivative="127"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_tw_9)" valueReference="458" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_tw_4)" valueReference="453" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m" derivative="128"/>
     </ScalarVariable>
-    <ScalarVariable name="der(p_tw_10)" valueReference="459" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+    <ScalarVariable name="der(p_tw_5)" valueReference="454" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
       <Real unit="N.m" derivative="129"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_tw_6)" valueReference="455" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="130"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_tw_7)" valueReference="456" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="131"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_tw_8)" valueReference="457" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="132"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_tw_9)" valueReference="458" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="133"/>
+    </ScalarVariable>
+    <ScalarVariable name="der(p_tw_10)" valueReference="459" description="d(p)/dt = (-dV/dq - C q_dot + int Phi^T F ds)_k" causality="local" variability="continuous" initial="calculated">
+      <Real unit="N.m" derivative="134"/>
     </ScalarVariable>
     <ScalarVariable name="L" valueReference="200" description="Chord length between the supports" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="200.0" min="0.0"/>
@@ -719,6 +734,9 @@
     <ScalarVariable name="alpha_profile" valueReference="242" description="Power-law exponent of the wind profile U (z/z_ref)^alpha (0: uniform)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.0" min="0.0" max="1.0"/>
     </ScalarVariable>
+    <ScalarVariable name="wind_stations" valueReference="243" description="Wind speed stations along the chord: 0 = the speed is U (z/z_ref)^alpha_profile; m = 2..5 = the inputs U_w_1..U_w_m at xi_i = (i-1)/(m-1) from end A (both ends included), linear in xi between them, U not used for the speed (psi, phi still are) (docs/span.md, Wind along the span)" causality="parameter" variability="fixed" initial="exact">
+      <Integer start="0" min="0" max="5"/>
+    </ScalarVariable>
     <ScalarVariable name="s_1" valueReference="250" description="Station 1 as a fraction of the chord from end A" causality="parameter" variability="fixed" initial="exact">
       <Real unit="1" start="0.25" min="0.0" max="1.0"/>
     </ScalarVariable>
@@ -752,29 +770,24 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="22" dependencies="4 5 6 10 11 12 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
-      <Unknown index="23" dependencies="4 5 6 10 11 12 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
-      <Unknown index="24" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="25" dependencies="4 5 6 10 11 12 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
-      <Unknown index="26" dependencies="4 5 6 10 11 12 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
-      <Unknown index="27" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="28" dependencies="4 5 6 10 11 12 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
-      <Unknown index="29" dependencies="4 5 6 10 11 12 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
-      <Unknown index="30" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="31" dependencies="4 5 6 10 11 12 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
-      <Unknown index="32" dependencies="4 5 6 10 11 12 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89"/>
-      <Unknown index="33" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="34" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="36" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="37" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="40" dependencies="70"/>
-      <Unknown index="41" dependencies="71"/>
-      <Unknown index="42" dependencies="72"/>
-      <Unknown index="43" dependencies="73"/>
-      <Unknown index="44" dependencies="74"/>
+      <Unknown index="27" dependencies="9 10 11 15 16 17 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94"/>
+      <Unknown index="28" dependencies="9 10 11 15 16 17 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94"/>
+      <Unknown index="29" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="30" dependencies="9 10 11 15 16 17 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94"/>
+      <Unknown index="31" dependencies="9 10 11 15 16 17 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94"/>
+      <Unknown index="32" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="33" dependencies="9 10 11 15 16 17 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94"/>
+      <Unknown index="34" dependencies="9 10 11 15 16 17 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94"/>
+      <Unknown index="35" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="36" dependencies="9 10 11 15 16 17 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94"/>
+      <Unknown index="37" dependencies="9 10 11 15 16 17 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94"/>
+      <Unknown index="38" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="39" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="40" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="41" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="42" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="43" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="44" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
       <Unknown index="45" dependencies="75"/>
       <Unknown index="46" dependencies="76"/>
       <Unknown index="47" dependencies="77"/>
@@ -790,85 +803,85 @@
       <Unknown index="57" dependencies="87"/>
       <Unknown index="58" dependencies="88"/>
       <Unknown index="59" dependencies="89"/>
-      <Unknown index="60" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="61" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="62" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="63" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="64" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
+      <Unknown index="60" dependencies="90"/>
+      <Unknown index="61" dependencies="91"/>
+      <Unknown index="62" dependencies="92"/>
+      <Unknown index="63" dependencies="93"/>
+      <Unknown index="64" dependencies="94"/>
+      <Unknown index="65" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="66" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="67" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="68" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="69" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="70" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="71" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="72" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="73" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="74" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="130" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="131" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="132" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="133" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="134" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="135" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="136" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="137" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="138" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="139" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="140" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="141" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="142" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="143" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="144" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="145" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="146" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="147" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="148" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="149" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="150" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="151" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="152" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="153" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="154" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="155" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="156" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="157" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="158" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="159" dependencies="7 8 9 13 14 15 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="160" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="161" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="162" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="163" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="164" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="165" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="166" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="167" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="168" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="169" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="171" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="173" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="175" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="177" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="178" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="179" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="181" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="183" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="184" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="185" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="187" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="188" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
-      <Unknown index="189" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 70 71 72 73 74 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129"/>
+      <Unknown index="135" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="136" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="137" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="138" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="139" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="140" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="141" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="142" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="143" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="144" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="145" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="146" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="147" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="148" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="149" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="150" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="151" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="152" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="153" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="154" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="155" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="156" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="157" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="158" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="159" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="160" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="161" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="162" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="163" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="164" dependencies="12 13 14 18 19 20 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="165" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="166" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="167" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="168" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="169" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="170" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="171" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="172" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="173" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="174" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="175" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="176" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="177" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="178" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="179" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="180" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="181" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="182" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="183" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="184" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="185" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="186" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="187" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="188" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="189" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="190" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="191" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="192" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="193" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
+      <Unknown index="194" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 75 76 77 78 79 80 81 82 83 84 85 86 87 88 89 90 91 92 93 94 95 96 97 98 99 100 101 102 103 104 105 106 107 108 109 110 111 112 113 114 115 116 117 118 119 120 121 122 123 124 125 126 127 128 129 130 131 132 133 134"/>
     </Derivatives>
     <InitialUnknowns>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
       <Unknown index="27"/>
       <Unknown index="28"/>
       <Unknown index="29"/>
@@ -1032,6 +1045,11 @@
       <Unknown index="187"/>
       <Unknown index="188"/>
       <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -328,7 +328,7 @@ fn end_force_directional_derivatives_equal_central_differences() {
     // displacement, velocity, acceleration) against central differences of `evaluate`, to 1e-6
     // of the direction's largest entry beyond the differences' rounding 4 ε |F| / step (the end
     // forces carry the 25 kN tension, their sensitivity to a twist momentum is 2e-3 N/(N m s)).
-    use icedsection::physics::span::Direction;
+    use icedsection::physics::span::{Direction, MAX_WIND_STATIONS};
     use icedsection::physics::{AeroTable, Wind};
     let table = AeroTable::from_file(
         &std::path::PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -368,7 +368,7 @@ fn end_force_directional_derivatives_equal_central_differences() {
             let [speed, psi, phi] = k.wind;
             let wind = Wind { speed, psi, phi };
             let f = s
-                .evaluate(Some((&table, &wind)), &k.ends, &k.state)
+                .evaluate(Some((&table, &wind, &[])), &k.ends, &k.state)
                 .unwrap();
             f.end_force.iter().flatten().copied().collect()
         };
@@ -405,12 +405,13 @@ fn end_force_directional_derivatives_equal_central_differences() {
             let [speed, psi, phi] = at.wind;
             let direction = Direction {
                 wind: d.wind,
+                stations: [0.0; MAX_WIND_STATIONS],
                 ends: d.ends,
                 state: &d.state,
             };
             let exact = s
                 .tangent(
-                    (&table, &Wind { speed, psi, phi }),
+                    (&table, &Wind { speed, psi, phi }, &[]),
                     &at.ends,
                     &at.state,
                     &direction,

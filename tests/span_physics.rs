@@ -260,7 +260,7 @@ fn onset_with_a_wind_profile_weights_the_load_by_the_mode_shape() {
 /// Integrates the span with analytic end motion to `t_end`, sampling `out` every `dt`.
 fn simulate(
     s: &SpanSystem,
-    aero: Option<(&AeroTable, &Wind)>,
+    aero: icedsection::physics::span::Loads,
     ends: impl Fn(f64) -> EndMotion,
     x0: Vec<f64>,
     (t_end, dt): (f64, f64),
@@ -473,7 +473,7 @@ fn one_in_plane_mode_in_uniform_wind_is_the_section_with_the_modal_frequency() {
     let x0 = s.state_from(&EndMotion::default(), &[a0], &[0.0]);
     let (_, span_y) = simulate(
         &s,
-        Some((&table, &wind)),
+        Some((&table, &wind, &[])),
         |_| EndMotion::default(),
         x0,
         (20.0 * period, period / 8.0),
@@ -570,7 +570,7 @@ fn quasi_static_twist_conserves_energy_and_follows_the_light_section_limit() {
         let period = TAU / s.frequencies[0];
         let (_, y) = simulate(
             &s,
-            Some((&table_m, &wind)),
+            Some((&table_m, &wind, &[])),
             |_| rest,
             x0,
             (10.0 * period, period / 8.0),

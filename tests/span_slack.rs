@@ -10,7 +10,7 @@ use std::f64::consts::TAU;
 
 use icedsection::models::span::variables::vr;
 use icedsection::models::span::SpanModel;
-use icedsection::physics::span::{Direction, EndMotion, SpanParams, SpanSystem};
+use icedsection::physics::span::{Direction, EndMotion, SpanParams, SpanSystem, MAX_WIND_STATIONS};
 use icedsection::physics::{AeroTable, Wind};
 
 /// A taut horizontal span (T = 60 kN on the default 200 m conductor, λ² ≈ 1.7), whose
@@ -143,10 +143,10 @@ fn slack_state_derivatives_equal_central_differences() {
     let n = s.n;
     let ends = chord_wise(-1.0);
     let state: Vec<f64> = (0..2 * n).map(|i| if i < n { 1e-3 } else { 0.5 }).collect();
-    let at = s.evaluate(Some((&table, &wind)), &ends, &state).unwrap();
+    let at = s.evaluate(Some((&table, &wind, &[])), &ends, &state).unwrap();
     assert_eq!(s.tension + at.tension_increment, 0.0, "the state is slack");
     let value = |x: &[f64]| {
-        let st = s.evaluate(Some((&table, &wind)), &ends, x).unwrap();
+        let st = s.evaluate(Some((&table, &wind, &[])), &ends, x).unwrap();
         let mut v: Vec<f64> = st.end_force.iter().flatten().copied().collect();
         v.push(st.energy);
         v.push(st.tension_increment);
@@ -158,11 +158,12 @@ fn slack_state_derivatives_equal_central_differences() {
         d[i] = 1.0;
         let tangent = s
             .tangent(
-                (&table, &wind),
+                (&table, &wind, &[]),
                 &ends,
                 &state,
                 &Direction {
                     wind: [0.0; 3],
+                    stations: [0.0; MAX_WIND_STATIONS],
                     ends: EndMotion::default(),
                     state: &d,
                 },

@@ -33,8 +33,9 @@
 
 use nalgebra::{DMatrix, DVector};
 
-use crate::section::{AeroTable, Wind};
-use crate::span::{Direction, EndMotion, Loads, SpanError, SpanParams, SpanSystem};
+use crate::span::{
+    Direction, EndMotion, Loads, SpanAero, SpanError, SpanParams, SpanSystem, MAX_WIND_STATIONS,
+};
 use crate::suspension::{Dual, Evaluation, Scalar, SuspensionParams, MAX_ACROSS_SWING};
 use crate::tower::TowerParams;
 
@@ -414,8 +415,8 @@ impl LineSystem {
 
     /// The whole section at state `x` with span j's loads `loads[j]` (None: still air).
     ///
-    /// The wind seam: each span takes one [`Loads`] (one wind, uniform over the span); per-station
-    /// wind along a span enters here, span by span, when the span takes it.
+    /// The wind seam: each span takes one [`Loads`]: one wind direction, and its speed uniform
+    /// (times the profile) or interpolated between stations along the span ([`SpanAero`]).
     pub fn evaluate(&self, loads: &[Loads], x: &[f64]) -> Option<LineEvaluation> {
         let n = self.n_spans();
         let mut points: Vec<[[f64; 3]; 3]> = (0..=n)
@@ -527,12 +528,12 @@ impl LineSystem {
     /// numbers along (dx, dF).
     pub fn tangent(
         &self,
-        aero: &[(&AeroTable, &Wind)],
+        aero: &[SpanAero],
         x: &[f64],
         dx: &[f64],
     ) -> Result<LineTangent, LineError> {
         let n = self.n_spans();
-        let loads: Vec<Loads> = aero.iter().map(|&(t, w)| Some((t, w))).collect();
+        let loads: Vec<Loads> = aero.iter().copied().map(Some).collect();
         let ev = self
             .evaluate(&loads, x)
             .ok_or_else(|| LineError("the section cannot be evaluated at this state".into()))?;
@@ -555,6 +556,7 @@ impl LineSystem {
             d_ends.acceleration = [[0.0; 3]; 2];
             let direction = Direction {
                 wind: [0.0; 3],
+                stations: [0.0; MAX_WIND_STATIONS],
                 ends: d_ends,
                 state: self.span_state(dx, j),
             };

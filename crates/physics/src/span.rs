@@ -253,8 +253,28 @@ impl SpanParams {
     }
 }
 
-/// Optional quasi-steady aerodynamics: the coefficient table and the wind.
-pub type Loads<'a> = Option<(&'a AeroTable, &'a Wind)>;
+/// Most wind-speed stations along a span ([`SpanAero`]).
+pub const MAX_WIND_STATIONS: usize = 5;
+
+/// Quasi-steady aerodynamics: the coefficient table, the wind, and the wind speeds at m
+/// stations along the chord (docs/span.md, "Wind along the span"). Empty (m = 0): the speed at
+/// s is U (z(s)/z_ref)^α ([`WindProfile`]). 2 ≤ m ≤ [`MAX_WIND_STATIONS`]: the stations lie at
+/// ξ_i = i/(m−1), i = 0..m−1 (both ends included), the speed between two of them is linear in
+/// ξ, and U of the wind is not used (its ψ and ϕ are, span-wide).
+pub type SpanAero<'a> = (&'a AeroTable, &'a Wind, &'a [f64]);
+
+/// Optional quasi-steady aerodynamics ([`SpanAero`]; None: still air).
+pub type Loads<'a> = Option<SpanAero<'a>>;
+
+/// Checks a station count m of [`SpanAero`]: 0 or 2..=[`MAX_WIND_STATIONS`].
+pub fn check_wind_stations(m: usize) -> Result<(), SpanError> {
+    if m == 1 || m > MAX_WIND_STATIONS {
+        return Err(SpanError(format!(
+            "wind_stations = {m} is invalid: 0 (U with the power-law profile) or 2..={MAX_WIND_STATIONS}"
+        )));
+    }
+    Ok(())
+}
 
 /// Displacements, velocities and accelerations of the two ends in the global frame (X, Y, Z);
 /// index 0 = A, 1 = B. The motion of the span needs only the displacements and velocities (the
@@ -419,6 +439,9 @@ pub struct SpanSystem {
     gauss_s: Vec<f64>,
     gauss_w: Vec<f64>,
     wind_factor: Vec<f64>,
+    /// The linear interpolation between wind stations at each Gauss point, for every station
+    /// count m = 2..=MAX_WIND_STATIONS (row m − 2): (i, w) with U(ξ_g) = U_i + w (U_{i+1} − U_i).
+    station_weights: Vec<(usize, f64)>,
     stations: Vec<f64>,
     station_width: usize,
     /// The same shape functions transposed, one contiguous row per basis function over all the
@@ -524,6 +547,14 @@ fn rows(m: &DMatrix<f64>) -> Vec<f64> {
     m.transpose().as_slice().to_vec()
 }
 
+/// The interval and weight of the linear interpolation at ξ between m wind stations at
+/// ξ_i = i/(m−1): (i, w) with U(ξ) = U_i + w (U_{i+1} − U_i), w ∈ [0, 1].
+fn station_weight(m: usize, xi: f64) -> (usize, f64) {
+    let t = xi * (m - 1) as f64;
+    let i = (t.floor() as usize).min(m - 2);
+    (i, t - i as f64)
+}
+
 /// The shape functions at one Gauss point ([`SpanSystem::station`]).
 struct Station<'a> {
     y: &'a [f64],
@@ -584,11 +615,13 @@ pub struct SpanState {
     pub twist: DVector<f64>,
 }
 
-/// A direction in the span's knowns: wind (dU, dψ, dϕ), end motion (displacements and
-/// velocities) and state (dq, dp).
+/// A direction in the span's knowns: wind (dU, dψ, dϕ), the station speeds' changes (the first m
+/// of a [`SpanAero`] with m stations count), end motion (displacements and velocities) and state
+/// (dq, dp).
 #[derive(Debug, Clone, Copy)]
 pub struct Direction<'a> {
     pub wind: [f64; 3],
+    pub stations: [f64; MAX_WIND_STATIONS],
     pub ends: EndMotion,
     pub state: &'a [f64],
 }
@@ -836,6 +869,9 @@ impl SpanSystem {
                 Ok((z / pr.reference_height).powf(pr.exponent))
             })
             .collect::<Result<Vec<_>, _>>()?;
+        let station_weights = (2..=MAX_WIND_STATIONS)
+            .flat_map(|m| gx.iter().map(move |&xi| station_weight(m, xi)))
+            .collect();
         // The shape functions at the stations, one contiguous row per point.
         let station_width = 3 + n_in + 2 + n_out + n_tw;
         let stations: Vec<f64> = gx
@@ -889,6 +925,7 @@ impl SpanSystem {
             gauss_s,
             gauss_w,
             wind_factor,
+            station_weights,
             stations,
             station_width,
             shape_rows,
@@ -1051,10 +1088,11 @@ impl SpanSystem {
         for f in &mut forces.twist[..n_tw] {
             *f *= -self.params.torsional_stiffness;
         }
-        let context = aero.map(|(table, wind)| {
+        let context = aero.map(|(table, wind, stations)| {
             (
                 LoadContext::new(&self.params.section, table, wind),
                 wind.speed,
+                stations,
             )
         });
         // Without twist modes the moment does no work, and the twist is zero.
@@ -1075,9 +1113,9 @@ impl SpanSystem {
             let mut load = [[0.0; CHUNK]; 3];
             for j in 0..len {
                 let mut f = extra_load;
-                if let Some((context, speed)) = &context {
+                if let Some((context, speed, stations)) = &context {
                     let a = context.load(
-                        speed * self.wind_factor[start + j],
+                        self.point_speed(*speed, stations, start + j),
                         self.params.reference_rotation + theta[j],
                         [vx[j], vy[j], omega[j]],
                     );
@@ -1109,6 +1147,20 @@ impl SpanSystem {
         // −∂V/∂c_P as for the in-plane sines: the parabola is a y basis function like them.
         forces.stretch_shape = forces.end_shapes[2] - (t + h) * k.gy[2] - h * self.g_y_row[2];
         forces
+    }
+
+    /// The wind speed at Gauss point `g` for the speed U and the station speeds of a
+    /// [`SpanAero`]: U times the profile factor without stations, else the stations' linear
+    /// interpolation. Linear in (U, stations), so it maps a direction's changes too.
+    #[inline]
+    fn point_speed(&self, speed: f64, stations: &[f64], g: usize) -> f64 {
+        match stations.len() {
+            0 => speed * self.wind_factor[g],
+            m => {
+                let (i, w) = self.station_weights[(m - 2) * self.gauss_w.len() + g];
+                stations[i] + w * (stations[i + 1] - stations[i])
+            }
+        }
     }
 
     /// Adds Σ_i c_i ψ_i at the Gauss points start.. (as many as `out` holds) to `out`, for the
@@ -1207,6 +1259,9 @@ impl SpanSystem {
         ends: &EndMotion,
         state: &[f64],
     ) -> Option<(Kinematics, [f64; MAX_MODES], GeneralisedForces)> {
+        if let Some((_, _, stations)) = aero {
+            check_wind_stations(stations.len()).ok()?;
+        }
         let k = self.kinematics(ends, state);
         let twist = self.twist_of(aero, extra_load, &k, &state[..self.n])?;
         let n_tw = self.params.modes[TWIST];
@@ -1245,7 +1300,7 @@ impl SpanSystem {
         ends: &EndMotion,
         state: &[f64],
     ) -> Option<Vec<f64>> {
-        self.derivative_with(Some((table, wind)), [0.0; 3], ends, state)
+        self.derivative_with(Some((table, wind, &[])), [0.0; 3], ends, state)
     }
 
     /// The right-hand side with optional aerodynamics and a uniform extra load.
@@ -1460,7 +1515,7 @@ impl SpanSystem {
     /// twist amplitudes `twist` and twist rates `twist_rates`.
     fn load_derivatives(
         &self,
-        (table, wind): (&AeroTable, &Wind),
+        (table, wind, stations): SpanAero,
         k: &Kinematics,
         twist: &[f64],
         twist_rates: &[f64],
@@ -1478,7 +1533,7 @@ impl SpanSystem {
                     dot(station.twist, twist_rates),
                 ];
                 let local = Wind {
-                    speed: wind.speed * self.wind_factor[g],
+                    speed: self.point_speed(wind.speed, stations, g),
                     ..*wind
                 };
                 let a = aero_derivatives(
@@ -1494,10 +1549,13 @@ impl SpanSystem {
                     d_theta: a.d_theta,
                     d_wind: a.d_wind,
                 };
-                // U(s) = U · wind factor; the gravity torque −K (cos(γ0+θ) − cos γ0) has
-                // derivative K sin(γ0+θ).
-                for row in d.d_wind.iter_mut() {
-                    row[0] *= self.wind_factor[g];
+                // Without stations U(s) = U · wind factor (with them the rows stay per unit of the
+                // local speed, [`SpanSystem::point_wind_direction`]); the gravity torque
+                // −K (cos(γ0+θ) − cos γ0) has derivative K sin(γ0+θ).
+                if stations.is_empty() {
+                    for row in d.d_wind.iter_mut() {
+                        row[0] *= self.wind_factor[g];
+                    }
                 }
                 d.d_theta[THETA] += self.gravity_coefficient * (s.gamma0 + theta).sin();
                 Ok(d)
@@ -1519,13 +1577,13 @@ impl SpanSystem {
 
     /// The change of the generalised forces ([`SpanSystem::generalised_forces`]) at `at` for the
     /// direction's kinematics `dk` (its tension change `dh`), twist `d_twist`, twist rates
-    /// `d_twist_rates` and wind `d_wind`.
+    /// `d_twist_rates` and wind `d_wind` (its station speeds `d_stations`).
     #[allow(clippy::too_many_arguments)]
     fn force_tangent(
         &self,
         at: &Kinematics,
         loads: &[PointLoadDerivatives],
-        d_wind: [f64; 3],
+        (d_wind, d_stations): ([f64; 3], &[f64]),
         dk: &Kinematics,
         dh: f64,
         d_twist: &[f64],
@@ -1556,6 +1614,7 @@ impl SpanSystem {
                 dot(station.y, &dk.vy[..ny]),
                 dot(station.twist, d_twist_rates),
             ];
+            let d_wind = self.point_wind_direction(d_wind, d_stations, g);
             let d_load: [f64; 3] = std::array::from_fn(|i| {
                 (0..3)
                     .map(|j| d.d_velocity[i][j] * d_velocity[j] + d.d_wind[i][j] * d_wind[j])
@@ -1570,6 +1629,17 @@ impl SpanSystem {
         d_forces
     }
 
+    /// A wind direction (dU, dψ, dϕ) with station-speed changes `d_stations` at Gauss point `g`,
+    /// as [`SpanSystem::load_derivatives`]' rows take it: unchanged without stations (the rows
+    /// carry the profile factor), else with the local speed's change in place of dU.
+    fn point_wind_direction(&self, d_wind: [f64; 3], d_stations: &[f64], g: usize) -> [f64; 3] {
+        if d_stations.is_empty() {
+            d_wind
+        } else {
+            [self.point_speed(0.0, d_stations, g), d_wind[1], d_wind[2]]
+        }
+    }
+
     /// The exact directional derivative of the right-hand side ([`SpanSystem::derivative`]) and
     /// of [`SpanSystem::evaluate`] at (wind, ends, state) along `d`: the chain rule through the
     /// quasi-static part and the rates (linear), the stretching (quadratic and cubic), the twist
@@ -1578,11 +1648,14 @@ impl SpanSystem {
     /// theorem dc = −(∂g/∂c)⁻¹ (∂g/∂z) dz, with ∂g/∂c from the same exact derivatives.
     pub fn tangent(
         &self,
-        (table, wind): (&AeroTable, &Wind),
+        aero: SpanAero,
         ends: &EndMotion,
         state: &[f64],
         d: &Direction,
     ) -> Result<SpanTangent, SpanError> {
+        let m = aero.2.len();
+        check_wind_stations(m)?;
+        let d_stations = &d.stations[..m];
         let n = self.n;
         let [n_in, n_out, n_tw] = self.params.modes;
         let (ny, nx) = (3 + n_in, 2 + n_out);
@@ -1594,7 +1667,7 @@ impl SpanSystem {
             SpanError("quasi-static twist: no torque balance found (torsional divergence)".into())
         };
         let twist = self
-            .twist_of(Some((table, wind)), [0.0; 3], &at, &state[..n])
+            .twist_of(Some(aero), [0.0; 3], &at, &state[..n])
             .ok_or_else(balance_failed)?;
         let twist = &twist[..n_tw];
         let quasi_static_twist = self.twist_stiffness.is_some();
@@ -1604,7 +1677,7 @@ impl SpanSystem {
         } else {
             (&at.rates[o_tw..n], &dk.rates[o_tw..n])
         };
-        let loads = self.load_derivatives((table, wind), &at, twist, twist_rates)?;
+        let loads = self.load_derivatives(aero, &at, twist, twist_rates)?;
         // Slack (h held at −T): the tension does not change, the stretching energy's derivative
         // dW/dh_elastic = h/EA·L_e still does.
         let dh_elastic = self.tension_increment_tangent(&at, &dk);
@@ -1613,18 +1686,18 @@ impl SpanSystem {
         } else {
             dh_elastic
         };
-        let tangent = |dk: &Kinematics, dh: f64, dw: [f64; 3], dc: &[f64]| {
+        let tangent = |dk: &Kinematics, dh: f64, dw: ([f64; 3], &[f64]), dc: &[f64]| {
             self.force_tangent(&at, &loads, dw, dk, dh, dc, d_twist_rates)
         };
         let d_twist: Vec<f64> = if quasi_static_twist {
             // ∂g/∂z dz with the twist held, then ∂g/∂c column by column.
-            let b = tangent(&dk, dh, d.wind, &zero[..n_tw]).twist;
+            let b = tangent(&dk, dh, (d.wind, d_stations), &zero[..n_tw]).twist;
             let still = Kinematics::default();
             let mut jac = DMatrix::zeros(n_tw, n_tw);
             for c in 0..n_tw {
                 let mut e = [0.0; MAX_MODES];
                 e[c] = 1.0;
-                let column = tangent(&still, 0.0, [0.0; 3], &e[..n_tw]).twist;
+                let column = tangent(&still, 0.0, ([0.0; 3], &[]), &e[..n_tw]).twist;
                 jac.set_column(c, &DVector::from_column_slice(&column[..n_tw]));
             }
             let rhs = -DVector::from_column_slice(&b[..n_tw]);
@@ -1636,7 +1709,7 @@ impl SpanSystem {
         } else {
             d.state[o_tw..n].to_vec()
         };
-        let df = tangent(&dk, dh, d.wind, &d_twist);
+        let df = tangent(&dk, dh, (d.wind, d_stations), &d_twist);
         let d_momenta = self.momentum_rate(&df, &dk.rates);
         let derivative = dk.rates[..n]
             .iter()

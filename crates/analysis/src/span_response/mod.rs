@@ -152,7 +152,7 @@ pub fn run_case(
         if k + 1 >= first_sample {
             let e = ends(t1);
             let st = system
-                .evaluate(Some((table, &wind)), &e, &state)
+                .evaluate(Some((table, &wind, &[])), &e, &state)
                 .ok_or_else(|| format!("U = {} m/s: no quasi-static twist balance", case.speed))?;
             let [x, y, th] = system.displacement_at(&e, &state, &st.twist, 0.5);
             xs.push(x);

@@ -21,7 +21,9 @@ use std::sync::Arc;
 use icedsection_fmi::bytes::{ByteReader, ByteWriter};
 use icedsection_fmi::{Clock, CoSim, Continuous, ModelError, Variables};
 use icedsection_physics::line::{LineEvaluation, LineParams, LineSystem, Support, MAX_SPANS};
-use icedsection_physics::span::{EndMotion, Loads, SpanParams, IN_PLANE, OUT_OF_PLANE, TWIST};
+use icedsection_physics::span::{
+    EndMotion, Loads, SpanAero, SpanParams, IN_PLANE, OUT_OF_PLANE, TWIST,
+};
 use icedsection_physics::suspension::SuspensionParams;
 use icedsection_physics::tower::TowerParams;
 use icedsection_physics::wind::field::{
@@ -78,7 +80,10 @@ fn string_params(s: &Suspension) -> SuspensionParams {
 struct Prepared {
     system: LineSystem,
     field: FieldSynthesis,
-    /// Each span's mean wind speed, angles ψ and ϕ at its station.
+    /// Field stations per span: 1 (at its chord midpoint) or 3 (at A, midpoint, B; shared at
+    /// the supports), [`station_positions`].
+    stations_per_span: usize,
+    /// Each field station's mean wind speed; each span's angles ψ and ϕ.
     means: Vec<f64>,
     psi: Vec<f64>,
     phi: Vec<f64>,
@@ -97,6 +102,30 @@ struct Outputs {
     winds: Vec<Wind>,
 }
 
+/// Each span's wind at one instant: the wind (its speed the field's at the span's midpoint
+/// station) and, with three stations per span, the speeds at A, the midpoint and B.
+#[derive(Debug, Clone, Default)]
+struct SpanWinds {
+    winds: Vec<Wind>,
+    speeds: Vec<[f64; 3]>,
+    stations_per_span: usize,
+}
+
+impl SpanWinds {
+    /// Span j's aerodynamics with coefficient table `table` ([`SpanAero`]): the speed uniform
+    /// over the span (one station), or linear between its three stations.
+    fn aero<'a>(&'a self, table: &'a icedsection_physics::AeroTable, j: usize) -> SpanAero<'a> {
+        let m = if self.stations_per_span == 3 { 3 } else { 0 };
+        (table, &self.winds[j], &self.speeds[j][..m])
+    }
+
+    fn loads<'a>(&'a self, tables: &[&'a icedsection_physics::AeroTable]) -> Vec<Loads<'a>> {
+        (0..self.winds.len())
+            .map(|j| Some(self.aero(tables[j], j)))
+            .collect()
+    }
+}
+
 #[derive(Debug, Clone)]
 pub struct Line {
     resources: Option<PathBuf>,
@@ -106,6 +135,8 @@ pub struct Line {
     towers: Vec<Tower>,
     strings: Vec<Suspension>,
     wind: WindField,
+    /// `wind.stations_per_span`: 1 or 3 ([`Prepared::stations_per_span`]).
+    stations_per_span: usize,
     prepared: Option<Arc<Prepared>>,
     clock: Clock,
     /// The physics state (spans' (q, p), then supports').
@@ -133,18 +164,36 @@ pub struct LineTangent {
     energy: f64,
 }
 
-/// Station `j`'s position along the line and its height: the chord midpoint of span j.
-pub fn station_positions(spans: &[SpanParams]) -> (Vec<f64>, Vec<f64>) {
+/// The field stations' positions along the line and their heights on the chords: with one
+/// station per span, station j at the chord midpoint of span j; with three, stations 2j, 2j + 1,
+/// 2j + 2 at end A, the midpoint and end B of span j (2n + 1 stations, shared at the supports).
+pub fn station_positions(spans: &[SpanParams], per_span: usize) -> (Vec<f64>, Vec<f64>) {
+    let fractions: &[f64] = if per_span == 3 { &[0.0, 0.5] } else { &[0.5] };
     let mut s0 = 0.0;
-    let mut positions = Vec::with_capacity(spans.len());
-    let mut heights = Vec::with_capacity(spans.len());
+    let mut positions = Vec::with_capacity(spans.len() * per_span + 1);
+    let mut heights = Vec::with_capacity(positions.capacity());
     for p in spans {
         let (sin, cos) = p.chord_angle.sin_cos();
-        positions.push(s0 + 0.5 * p.length * cos);
-        heights.push(p.profile.height_a + 0.5 * p.length * sin);
+        for xi in fractions {
+            positions.push(s0 + xi * p.length * cos);
+            heights.push(p.profile.height_a + xi * p.length * sin);
+        }
         s0 += p.length * cos;
     }
+    if let (3, Some(p)) = (per_span, spans.last()) {
+        positions.push(s0);
+        heights.push(p.profile.height_a + p.length * p.chord_angle.sin());
+    }
     (positions, heights)
+}
+
+/// The field station at span j's chord midpoint.
+fn midpoint_station(per_span: usize, j: usize) -> usize {
+    if per_span == 3 {
+        2 * j + 1
+    } else {
+        j
+    }
 }
 
 impl Line {
@@ -173,8 +222,9 @@ impl Line {
 
     fn field_params(&self, spans: &[SpanParams]) -> Result<(FieldParams, Vec<f64>), ModelError> {
         let w = &self.wind;
-        let (positions, heights) = station_positions(spans);
-        let n = positions.len();
+        let (positions, heights) = station_positions(spans, self.stations_per_span);
+        // ψ is span-wide: one offset per span.
+        let n = spans.len();
         let t = WindField::table();
         let int = |name: &str| t.get_integer(w, t.by_name(name).expect("declared").vr);
         let text = t.get_string(w, t.by_name("psi_offsets").expect("declared").vr)?;
@@ -221,11 +271,12 @@ impl Line {
         fp.validate()
             .map_err(|e| ModelError(format!("wind: {e}")))?;
         let field = FieldSynthesis::new(&fp).map_err(|e| ModelError(format!("wind: {e}")))?;
-        let means: Vec<f64> = (0..n).map(|k| fp.mean_speed(k)).collect();
+        let means: Vec<f64> = (0..fp.positions.len()).map(|k| fp.mean_speed(k)).collect();
+        let mid = |j| midpoint_station(self.stations_per_span, j);
         let phi: Vec<f64> = (0..n).map(|j| real(&self.spans[j], "phi")).collect();
         for j in 0..n {
             let wind = Wind {
-                speed: means[j],
+                speed: means[mid(j)],
                 psi: psi[j],
                 phi: phi[j],
             };
@@ -253,6 +304,7 @@ impl Line {
         let prepared = Arc::new(Prepared {
             system,
             field,
+            stations_per_span: self.stations_per_span,
             means,
             psi,
             phi,
@@ -264,16 +316,29 @@ impl Line {
     }
 
     /// Each span's wind at time t.
-    fn winds(p: &Prepared, t: f64) -> Vec<Wind> {
+    fn winds(p: &Prepared, t: f64) -> SpanWinds {
         let mut u = [0.0; MAX_STATIONS];
         p.field.eval_into(t, &mut u);
-        (0..p.means.len())
+        let speed = |k: usize| (p.means[k] + u[k]).max(0.0);
+        let n = p.psi.len();
+        let winds = (0..n)
             .map(|j| Wind {
-                speed: (p.means[j] + u[j]).max(0.0),
+                speed: speed(midpoint_station(p.stations_per_span, j)),
                 psi: p.psi[j],
                 phi: p.phi[j],
             })
-            .collect()
+            .collect();
+        let speeds = (0..n)
+            .map(|j| match p.stations_per_span {
+                3 => [speed(2 * j), speed(2 * j + 1), speed(2 * j + 2)],
+                _ => [0.0; 3],
+            })
+            .collect();
+        SpanWinds {
+            winds,
+            speeds,
+            stations_per_span: p.stations_per_span,
+        }
     }
 
     /// The initial state: the still-air static equilibrium (or the reference configuration),
@@ -290,7 +355,7 @@ impl Line {
                     phi: p.phi[j],
                 })
                 .collect();
-            let loads: Vec<Loads> = (0..n).map(|j| Some((tables[j], &winds[j]))).collect();
+            let loads: Vec<Loads> = (0..n).map(|j| Some((tables[j], &winds[j], &[][..]))).collect();
             sys.static_equilibrium(&loads)
                 .map_err(|e| ModelError(format!("start_at_rest: {e}")))?
         } else {
@@ -341,22 +406,16 @@ impl Line {
         let p = self.prepared.as_ref()?;
         let tables = self.tables().ok()?;
         let winds = Self::winds(p, t);
-        let loads: Vec<Loads> = (0..self.n_spans)
-            .map(|j| Some((tables[j], &winds[j])))
-            .collect();
-        p.system.derivative(&loads, x)
+        p.system.derivative(&winds.loads(&tables), x)
     }
 
     fn compute_outputs(&mut self) -> Result<(), ModelError> {
         let p = self.prepared.clone().ok_or("line equations not built")?;
         let tables = self.tables()?;
         let winds = Self::winds(&p, self.clock.time);
-        let loads: Vec<Loads> = (0..self.n_spans)
-            .map(|j| Some((tables[j], &winds[j])))
-            .collect();
         let ev = p
             .system
-            .evaluate(&loads, &self.state)
+            .evaluate(&winds.loads(&tables), &self.state)
             .ok_or("the line section cannot be evaluated at this state (slack or swing beyond 1.4 rad, or no twist balance)")?;
         let stations = (0..self.n_spans)
             .map(|j| {
@@ -374,7 +433,7 @@ impl Line {
         self.outputs = Outputs {
             evaluation: Some(ev),
             stations,
-            winds,
+            winds: winds.winds,
         };
         Ok(())
     }
@@ -545,6 +604,7 @@ impl Continuous for Line {
             towers: vec![tower; MAX_SPANS + 1],
             strings: vec![string; MAX_SPANS + 1],
             wind,
+            stations_per_span: 1,
             prepared: None,
             clock: Clock::default(),
             state: Vec::new(),
@@ -653,7 +713,7 @@ impl Continuous for Line {
         let n = self.n_spans;
         let tables = self.tables()?;
         let winds = Self::winds(p, self.clock.time);
-        let aero: Vec<_> = (0..n).map(|j| (tables[j], &winds[j])).collect();
+        let aero: Vec<_> = (0..n).map(|j| winds.aero(tables[j], j)).collect();
         let dx = self.gather(&d.state).ok_or("no equations")?;
         let t = sys
             .tangent(&aero, &self.state, &dx)

@@ -39,6 +39,15 @@ variables! {
     MAX_STEP_TIME = 4 => V::max_step_time(),
     E_TOTAL = 5 => V::output("E_total", "J", "Total mechanical energy: the spans' E_mech less their static end reactions' work on the end displacements, plus the towers' and strings' energies (conserved without wind and damping, docs/line-section.md)")
         .value(|m| m.total_energy()).depends_on(&all_states()).tangent(|t| t.energy),
+    STATIONS_PER_SPAN = 6 => V::parameter("wind.stations_per_span", "", "Wind field stations per span: 1 = one at each span's chord midpoint, its speed uniform over the span; 3 = at both ends and the midpoint of every span (2 n_spans + 1 stations, shared at the supports), each span's speed linear between its three (CableSpan's wind_stations = 3; docs/line-section.md, Wind)")
+        .start(1).min(1.0).max(3.0)
+        .integer(|m| m.stations_per_span as i32, |m, v| {
+            if v == 2 {
+                return Err("wind.stations_per_span = 2 is invalid: 1 or 3".into());
+            }
+            m.stations_per_span = v as usize;
+            Ok(())
+        }),
     WIND_P[wind_parameters().len()] = 100 => forward_wind,
     WIND_U[MAX_SPANS] = 150 => |j| wind_output(j, 0),
     WIND_PSI[MAX_SPANS] = 160 => |j| wind_output(j, 1),
@@ -67,10 +76,11 @@ variables! {
 type V = icedsection_fmi::Variable<Line>;
 
 /// CableSpan's parameters the line does not take: the wind profile (the field's) and the
-/// numerics (the line's own).
-const SPAN_EXCLUDED: [&str; 5] = [
+/// numerics (the line's own), and its wind stations (`wind.stations_per_span`).
+const SPAN_EXCLUDED: [&str; 6] = [
     "z_ref",
     "alpha_profile",
+    "wind_stations",
     "rel_tol",
     "max_steps",
     "max_step_time",

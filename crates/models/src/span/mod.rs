@@ -16,7 +16,8 @@ use icedsection_fmi::bytes::{ByteReader, ByteWriter};
 use icedsection_fmi::hold::FirstOrderHold;
 use icedsection_fmi::{Clock, CoSim, Continuous, ModelError};
 use icedsection_physics::span::{
-    Direction, EndMotion, SpanParams, SpanSystem, IN_PLANE, MAX_MODES, OUT_OF_PLANE, TWIST,
+    Direction, EndMotion, SpanAero, SpanParams, SpanSystem, IN_PLANE, MAX_MODES,
+    MAX_WIND_STATIONS, OUT_OF_PLANE, TWIST,
 };
 use icedsection_physics::{check_wind, SectionParams, Wind};
 
@@ -48,6 +49,10 @@ pub struct Span {
     /// Initial amplitude of the first mode of each family.
     initial: [f64; 3],
     wind: Wind,
+    /// Wind speed stations along the chord (`wind_stations`, 0: U with the profile) and the
+    /// speeds U_w_i there (docs/span.md, "Wind along the span").
+    wind_stations: usize,
+    station_speeds: [f64; MAX_WIND_STATIONS],
     /// End displacements (X, Y, Z of A, then of B) held with their velocities over a step.
     ends: FirstOrderHold<6>,
     /// End accelerations (X, Y, Z of A, then of B), held constant: used by the end forces only.
@@ -65,6 +70,7 @@ pub struct Span {
 #[derive(Debug, Clone)]
 pub struct SpanDirection {
     wind: [f64; 3],
+    stations: [f64; MAX_WIND_STATIONS],
     ends: EndMotion,
     state: Vec<f64>,
 }
@@ -127,6 +133,15 @@ impl Span {
             .collect();
         let p = (0..system.n).map(|k| q[k] * system.mass()[(k, k)] * w_max);
         q.iter().copied().chain(p).collect()
+    }
+
+    /// The coefficient table `table` and the wind the loads see ([`SpanAero`]).
+    fn aero<'a>(&'a self, table: &'a icedsection_physics::AeroTable) -> SpanAero<'a> {
+        (
+            table,
+            &self.wind,
+            &self.station_speeds[..self.wind_stations],
+        )
     }
 
     /// The span's parameters as set.
@@ -211,7 +226,7 @@ impl Span {
         let ends = self.end_motion(0.0);
         let table = self.table.data()?;
         let st = system
-            .evaluate(Some((table, &self.wind)), &ends, &self.state)
+            .evaluate(Some(self.aero(table)), &ends, &self.state)
             .ok_or("quasi-static twist: no torque balance found (torsional divergence)")?;
         let mut stations = [[0.0; 3]; 3];
         for (out, &xi) in stations.iter_mut().zip(&self.stations) {
@@ -282,6 +297,8 @@ impl Continuous for Span {
                 psi: 0.0,
                 phi: 0.0,
             },
+            wind_stations: 0,
+            station_speeds: [0.0; MAX_WIND_STATIONS],
             ends: FirstOrderHold::default(),
             end_accelerations: [0.0; 6],
             table: CoefficientTable::default(),
@@ -376,7 +393,7 @@ impl Continuous for Span {
         let system = self.system.as_ref()?;
         let table = self.table.data().ok()?;
         let ends = self.end_motion(t - self.clock.time);
-        let d = system.derivative(table, &self.wind, &ends, &self.gather(x))?;
+        let d = system.derivative_with(Some(self.aero(table)), [0.0; 3], &ends, &self.gather(x))?;
         Some(self.scatter(&d))
     }
 
@@ -385,7 +402,7 @@ impl Continuous for Span {
         let system = self.system.as_ref()?;
         let table = self.table.data().ok()?;
         let ends = self.end_motion(t - self.clock.time);
-        system.derivative(table, &self.wind, &ends, xa)
+        system.derivative_with(Some(self.aero(table)), [0.0; 3], &ends, xa)
     }
 
     fn set_point(&mut self, t: f64, x: &[f64], advance_inputs: bool) {
@@ -400,6 +417,7 @@ impl Continuous for Span {
     fn direction(&self) -> SpanDirection {
         SpanDirection {
             wind: [0.0; 3],
+            stations: [0.0; MAX_WIND_STATIONS],
             ends: EndMotion::default(),
             state: vec![0.0; DECLARED_STATES],
         }
@@ -414,12 +432,13 @@ impl Continuous for Span {
         let d_state = self.gather(&d.state);
         let direction = Direction {
             wind: d.wind,
+            stations: d.stations,
             ends: d.ends,
             state: &d_state,
         };
         let t = system
             .tangent(
-                (table, &self.wind),
+                self.aero(table),
                 &self.end_motion(0.0),
                 &self.state,
                 &direction,

@@ -1,7 +1,9 @@
 //! The cable span's variable table.
 
 use icedsection_fmi::{units, variables, ModelInfo, Terminal, UnitDef};
-use icedsection_physics::span::{DEFAULT_MODES, MAX_CHORD_ANGLE, MAX_MODES, TWIST};
+use icedsection_physics::span::{
+    check_wind_stations, DEFAULT_MODES, MAX_CHORD_ANGLE, MAX_MODES, MAX_WIND_STATIONS, TWIST,
+};
 
 use super::{Span, DECLARED_STATES};
 use crate::ports;
@@ -28,6 +30,8 @@ variables! {
     U = 0 => wind_speed("Wind speed U at the reference height z_ref (default 10 m/s: still air needs U = 0 set explicitly); its component U sin(phi) normal to the chord blows along (cos psi, sin psi) in the section plane"),
     PSI = 1 => wind_angle("In-plane wind angle psi, counter-clockwise from +x = horizontal across the line"),
     PHI = 2 => cable_wind_angle("Cable-wind angle phi between the wind and the chord (90 deg: normal to the cable)"),
+    // Wind speeds at stations along the chord (wind_stations = m >= 2).
+    U_W[MAX_WIND_STATIONS] = 3 => station_speed,
     X_A = 10 => end_displacement(0, "X_A", "Displacement of end A along X (horizontal, along the line towards B); extrapolated with vX_A in a step"),
     Y_A = 11 => end_displacement(1, "Y_A", "Displacement of end A along Y (horizontal, across the line)"),
     Z_A = 12 => end_displacement(2, "Z_A", "Displacement of end A along Z (up)"),
@@ -115,6 +119,13 @@ variables! {
         .real(|m| m.params.profile.reference_height, |m, v| m.params.profile.reference_height = v),
     ALPHA_PROFILE = 242 => V::parameter("alpha_profile", "1", "Power-law exponent of the wind profile U (z/z_ref)^alpha (0: uniform)")
         .start(0.0).min(0.0).max(1.0).real(|m| m.params.profile.exponent, |m, v| m.params.profile.exponent = v),
+    WIND_STATIONS = 243 => V::parameter("wind_stations", "", "Wind speed stations along the chord: 0 = the speed is U (z/z_ref)^alpha_profile; m = 2..5 = the inputs U_w_1..U_w_m at xi_i = (i-1)/(m-1) from end A (both ends included), linear in xi between them, U not used for the speed (psi, phi still are) (docs/span.md, Wind along the span)")
+        .start(0).min(0.0).max(MAX_WIND_STATIONS as f64)
+        .integer(|m| m.wind_stations as i32, |m, v| {
+            check_wind_stations(v as usize).map_err(|e| e.0)?;
+            m.wind_stations = v as usize;
+            Ok(())
+        }),
     // Stations and initial state.
     S_1 = 250 => station_position(0, "s_1", "Station 1 as a fraction of the chord from end A"),
     S_2 = 251 => station_position(1, "s_2", "Station 2 as a fraction of the chord"),
@@ -131,10 +142,15 @@ variables! {
 
 type V = icedsection_fmi::Variable<Span>;
 
-const INPUTS: [u32; 15] = [
+const INPUTS: [u32; 15 + MAX_WIND_STATIONS] = [
     vr::U,
     vr::PSI,
     vr::PHI,
+    vr::U_W,
+    vr::U_W + 1,
+    vr::U_W + 2,
+    vr::U_W + 3,
+    vr::U_W + 4,
     vr::X_A,
     vr::Y_A,
     vr::Z_A,
@@ -177,6 +193,38 @@ fn end_force_knowns() -> Vec<u32> {
 fn displacements_and_amplitudes() -> Vec<u32> {
     let amplitudes = (0..2 * MAX_MODES as u32).map(|i| vr::A_IN + i);
     DISPLACEMENTS.into_iter().chain(amplitudes).collect()
+}
+
+/// Wind speed input U_w_{i+1} at station i of m (`wind_stations`): ξ = i/(m−1).
+fn station_speed(i: usize) -> V {
+    let fraction = |m: usize| {
+        let (a, b) = (i, m - 1);
+        let g = (1..=b).rev().find(|g| a % g == 0 && b % g == 0).unwrap_or(1);
+        match (a / g, b / g) {
+            (0, _) => "0".to_string(),
+            (a, 1) => a.to_string(),
+            (a, b) => format!("{a}/{b}"),
+        }
+    };
+    let at: Vec<String> = ((i + 1).max(2)..=MAX_WIND_STATIONS)
+        .map(|m| format!("{} (m = {m})", fraction(m)))
+        .collect();
+    V::input(
+        format!("U_w_{}", i + 1),
+        "m/s",
+        format!(
+            "Wind speed at wind station {} when wind_stations = m >= {}: at xi = {}/(m-1) of the chord from end A, i.e. xi = {}; linear in xi between stations; U is then not used for the speed (psi, phi still are)",
+            i + 1,
+            (i + 1).max(2),
+            i,
+            at.join(", ")
+        ),
+    )
+    .start(10.0)
+    .min(0.0)
+    .max(100.0)
+    .real(move |m| m.station_speeds[i], move |m, v| m.station_speeds[i] = v)
+    .seed(move |d, s| d.stations[i] += s)
 }
 
 fn end_displacement(i: usize, name: &str, description: &str) -> V {

@@ -1,5 +1,6 @@
 use super::*;
 use icedsection_numerics::ode::Dopri5;
+use crate::section::Wind;
 
 const ILLUSTRATIVE: &str =
     include_str!("../../../../fmu/resources/iced_conductor_illustrative.csv");
@@ -354,8 +355,8 @@ fn the_directional_derivatives_equal_central_differences() {
             phi: std::f64::consts::FRAC_PI_2,
         },
     ];
-    let aero: Vec<(&AeroTable, &Wind)> = winds.iter().map(|w| (&table, w)).collect();
-    let loads: Vec<Loads> = aero.iter().map(|&(t, w)| Some((t, w))).collect();
+    let aero: Vec<SpanAero> = winds.iter().map(|w| (&table, w, &[][..])).collect();
+    let loads: Vec<Loads> = aero.iter().copied().map(Some).collect();
     let mut x = sys.static_equilibrium(&still(2)).unwrap();
     for (i, v) in x.iter_mut().enumerate() {
         *v += 0.003 * (i as f64 * 0.7).cos();
