@@ -77,14 +77,7 @@ fn archive(id: &str) -> Fmi2Import {
 /// Variables added after the record whose values are no result: max_step_time, the wall-clock
 /// budget of a step (issue 23); CableSpan's station wind speeds U_w_i, unused at the default
 /// wind_stations = 0 (issue 20).
-const NOT_RECORDED: [&str; 6] = [
-    "max_step_time",
-    "U_w_1",
-    "U_w_2",
-    "U_w_3",
-    "U_w_4",
-    "U_w_5",
-];
+const NOT_RECORDED: [&str; 6] = ["max_step_time", "U_w_1", "U_w_2", "U_w_3", "U_w_4", "U_w_5"];
 
 /// (name, value reference, causality) of every Real variable, in value-reference order.
 fn reals(imp: &Fmi2Import) -> Vec<(String, u32, Causality)> {

@@ -143,7 +143,9 @@ fn slack_state_derivatives_equal_central_differences() {
     let n = s.n;
     let ends = chord_wise(-1.0);
     let state: Vec<f64> = (0..2 * n).map(|i| if i < n { 1e-3 } else { 0.5 }).collect();
-    let at = s.evaluate(Some((&table, &wind, &[])), &ends, &state).unwrap();
+    let at = s
+        .evaluate(Some((&table, &wind, &[])), &ends, &state)
+        .unwrap();
     assert_eq!(s.tension + at.tension_increment, 0.0, "the state is slack");
     let value = |x: &[f64]| {
         let st = s.evaluate(Some((&table, &wind, &[])), &ends, x).unwrap();

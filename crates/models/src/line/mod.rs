@@ -355,7 +355,9 @@ impl Line {
                     phi: p.phi[j],
                 })
                 .collect();
-            let loads: Vec<Loads> = (0..n).map(|j| Some((tables[j], &winds[j], &[][..]))).collect();
+            let loads: Vec<Loads> = (0..n)
+                .map(|j| Some((tables[j], &winds[j], &[][..])))
+                .collect();
             sys.static_equilibrium(&loads)
                 .map_err(|e| ModelError(format!("start_at_rest: {e}")))?
         } else {

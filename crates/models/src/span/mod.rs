@@ -16,8 +16,8 @@ use icedsection_fmi::bytes::{ByteReader, ByteWriter};
 use icedsection_fmi::hold::FirstOrderHold;
 use icedsection_fmi::{Clock, CoSim, Continuous, ModelError};
 use icedsection_physics::span::{
-    Direction, EndMotion, SpanAero, SpanParams, SpanSystem, IN_PLANE, MAX_MODES,
-    MAX_WIND_STATIONS, OUT_OF_PLANE, TWIST,
+    Direction, EndMotion, SpanAero, SpanParams, SpanSystem, IN_PLANE, MAX_MODES, MAX_WIND_STATIONS,
+    OUT_OF_PLANE, TWIST,
 };
 use icedsection_physics::{check_wind, SectionParams, Wind};
 

@@ -199,7 +199,10 @@ fn displacements_and_amplitudes() -> Vec<u32> {
 fn station_speed(i: usize) -> V {
     let fraction = |m: usize| {
         let (a, b) = (i, m - 1);
-        let g = (1..=b).rev().find(|g| a % g == 0 && b % g == 0).unwrap_or(1);
+        let g = (1..=b)
+            .rev()
+            .find(|g| a % g == 0 && b % g == 0)
+            .unwrap_or(1);
         match (a / g, b / g) {
             (0, _) => "0".to_string(),
             (a, 1) => a.to_string(),

@@ -1,6 +1,6 @@
 use super::*;
-use icedsection_numerics::ode::Dopri5;
 use crate::section::Wind;
+use icedsection_numerics::ode::Dopri5;
 
 const ILLUSTRATIVE: &str =
     include_str!("../../../../fmu/resources/iced_conductor_illustrative.csv");
