@@ -141,6 +141,53 @@ fn a_turbulent_five_span_section_runs_and_its_stations_see_their_own_wind() {
     );
 }
 
+/// Three stations per span (docs/line-section.md, "Wind along the line"): equal speeds (no
+/// turbulence, equal heights) are the one-station run exactly; in turbulence the spans share the
+/// station at their common support, and a span's three stations differ.
+#[test]
+fn three_stations_per_span_share_the_supports_and_equal_ones_are_the_uniform_wind() {
+    let run = |per_span: i32, intensity: f64| {
+        let mut m = line(2, |m| {
+            m.set_integer(vr::STATIONS_PER_SPAN, per_span).unwrap();
+            m.set_real(at("wind.turbulence_intensity"), intensity)
+                .unwrap();
+            m.set_real(at("wind.length_scale"), 50.0).unwrap();
+            m.set_real(at("span1.q_in1_0"), 0.05).unwrap();
+        });
+        for t in 0..10 {
+            m.do_step(t as f64 * 0.05, 0.05).unwrap();
+        }
+        m
+    };
+    let (one, three) = (run(1, 0.0), run(3, 0.0));
+    for name in [
+        "span1.in_plane_2",
+        "span2.F_A_Y",
+        "support1.T_string",
+        "E_total",
+    ] {
+        assert_eq!(
+            one.get_real(at(name)).unwrap(),
+            three.get_real(at(name)).unwrap(),
+            "{name}"
+        );
+    }
+    let m = run(3, 0.2);
+    let p = m.inner().prepared.clone().unwrap();
+    assert_eq!(p.means.len(), 5, "2 n + 1 stations");
+    let w = Line::winds(&p, m.inner().clock.time);
+    assert_eq!(
+        w.speeds[0][2], w.speeds[1][0],
+        "the support's station is shared"
+    );
+    assert!(w.speeds[0][0] != w.speeds[0][2], "{:?}", w.speeds);
+    assert_eq!(m.get_real(at("wind.U_2")).unwrap(), w.speeds[1][1]);
+    let mut m = LineModel::new(Some(resources()));
+    let e = m.set_integer(vr::STATIONS_PER_SPAN, 2).unwrap_err();
+    assert!(e.0.starts_with("wind.stations_per_span = 2"), "{e}");
+    assert!(Line::table().by_name("span1.wind_stations").is_none());
+}
+
 /// The six end-force outputs of `span` (A, then B).
 fn end_forces(span: &mut SpanModel) -> [f64; 6] {
     span.update_outputs().unwrap();

@@ -1,7 +1,8 @@
 //! The line section's variable table. Its parameters are the components' own, forwarded under
 //! the co-simulation's `component.variable` names: every CableSpan parameter P as `span{j}.P`
 //! (j = 1..6; CableSpan's wind input `phi` too, as a parameter; not `z_ref`, `alpha_profile`,
-//! whose part the wind field takes, nor the numerics), every SupportTower parameter as
+//! whose part the wind field takes, nor `wind_stations`, `wind.stations_per_span`'s, nor the
+//! numerics), every SupportTower parameter as
 //! `support{k}.P` (k = 0..6; not `span_length`, nor the numerics), SuspensionPoint's string
 //! parameters as `support{k}.P` for the intermediate supports k = 1..5, and the wind field's as
 //! `wind.P` (not `positions`, `heights`: the stations are the spans' chord midpoints). Each
