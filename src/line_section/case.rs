@@ -19,7 +19,12 @@ const HEIGHT_DIFFERENCE: &str = "dz";
 
 /// CableSpan parameters the generator derives (from the chain of spans and the wind), refused
 /// in `[[span]]` (z_A also in `[line]`, where it is the height of span 1's end A).
-const DERIVED_SPAN: [&str; 3] = ["z_A", "z_ref", "alpha_profile"];
+const DERIVED_SPAN: [&str; 4] = ["z_A", "z_ref", "alpha_profile", "wind_stations"];
+
+/// The `[wind]` key that is LineSection's, not WindField's: the field's stations per span, 1 (at
+/// each chord midpoint) or 3 (at both ends and the midpoint, shared at the supports; each span's
+/// `U_w_1..U_w_3` wired to them), as LineSection's `wind.stations_per_span`.
+pub const STATIONS_PER_SPAN: &str = "stations_per_span";
 
 /// WindField parameters the generator derives from the spans.
 pub const DERIVED_WIND: [&str; 2] = ["positions", "heights"];
@@ -142,8 +147,12 @@ pub struct Case {
     pub spans: Vec<Component>,
     /// support0 … supportN: dead ends (SupportTower) at both ends, suspension points between.
     pub supports: Vec<Component>,
-    /// The wind station of each span: (position along the line, height above ground) [m].
+    /// The wind field's stations, (position along the line, height above ground) [m]: one per
+    /// span at its chord midpoint, or with `stations_per_span` = 3 at end A, the midpoint and
+    /// end B of every span, 2n + 1 in all (span j's are 2j, 2j + 1, 2j + 2).
     pub stations: Vec<[f64; 2]>,
+    /// 1 or 3 ([`STATIONS_PER_SPAN`]).
+    pub stations_per_span: usize,
     pub run: Run,
 }
 
@@ -157,7 +166,7 @@ impl Case {
 
     /// Parses and checks a case from its TOML text.
     pub fn parse(text: &str) -> Result<Case, String> {
-        let file: CaseFile = toml::from_str(text).map_err(|e| {
+        let mut file: CaseFile = toml::from_str(text).map_err(|e| {
             let line = e
                 .span()
                 .map(|s| format!("line {}: ", text[..s.start].lines().count().max(1)))
@@ -200,6 +209,23 @@ impl Case {
             ));
         }
         let wind_model = registry::find("windfield")?;
+        let stations_per_span = match file.wind.remove(STATIONS_PER_SPAN) {
+            None => 1,
+            Some(toml::Value::Integer(k @ (1 | 3))) => k as usize,
+            Some(v) => {
+                return Err(format!(
+                    "[wind] {STATIONS_PER_SPAN} = {v} is invalid: 1 (a station at each chord \
+                     midpoint) or 3 (at both ends and the midpoint of every span)"
+                ))
+            }
+        };
+        if stations_per_span * n + 1 > MAX_SPANS && stations_per_span > 1 {
+            return Err(format!(
+                "[wind] {STATIONS_PER_SPAN} = 3 needs 2 n_spans + 1 <= {MAX_SPANS} wind-field \
+                 stations: n_spans = {n} is too many (at most {})",
+                (MAX_SPANS - 1) / 2
+            ));
+        }
         if let Some(key) = DERIVED_WIND.iter().find(|k| file.wind.contains_key(**k)) {
             return Err(format!(
                 "[wind] {key} is derived from the spans (one station per span at its chord \
@@ -218,7 +244,7 @@ impl Case {
 
         let empty = toml::Table::new();
         let mut spans = Vec::with_capacity(n);
-        let mut stations = Vec::with_capacity(n);
+        let mut stations = Vec::with_capacity(n * stations_per_span + 1);
         let (mut x_a, mut z_a) = (0.0, first_height);
         for j in 0..n {
             let section = format!("[[span]] {}", j + 1);
@@ -272,6 +298,9 @@ impl Case {
             params.set("z_A", Value::Real(z_a));
             params.set("z_ref", Value::Real(station[1]));
             params.set("alpha_profile", Value::Real(alpha));
+            if stations_per_span == 3 {
+                params.set("wind_stations", Value::Integer(3, None));
+            }
             for (name, value) in &params.0 {
                 if let Value::Real(v) = value {
                     let spec = parameter(&span_model, name).expect("checked above");
@@ -284,9 +313,21 @@ impl Case {
                 model: "span",
                 params,
             });
+            if stations_per_span == 3 {
+                stations.push([x_a, z_a]);
+            }
             stations.push(station);
             x_a += dx;
             z_a += dz;
+        }
+        if stations_per_span == 3 {
+            if !(z_a.is_finite() && z_a > 0.0) {
+                return Err(format!(
+                    "[[span]] {n}: its end B is {z_a} m above ground, must be > 0 (a wind \
+                     station sits there; raise [line] z_A)"
+                ));
+            }
+            stations.push([x_a, z_a]);
         }
         let text_list = |values: Vec<f64>| {
             values
@@ -344,12 +385,18 @@ impl Case {
             spans,
             supports,
             stations,
+            stations_per_span,
             run: file.run,
         })
     }
 
     pub fn n_spans(&self) -> usize {
         self.spans.len()
+    }
+
+    /// The field station at span j's chord midpoint (0-based, as `stations`).
+    pub fn midpoint_station(&self, j: usize) -> usize {
+        icedsection_models::line::midpoint_station(self.stations_per_span, j)
     }
 
     /// Every component: wind, span1 … spanN, support0 … supportN.
@@ -363,7 +410,8 @@ impl Case {
 fn derived_span_error(section: &str, key: &str) -> String {
     format!(
         "{section}: {key} is derived (z_A from [line] z_A and the spans before, z_ref and \
-         alpha_profile from the wind station at the chord midpoint); remove it"
+         alpha_profile from the wind station at the chord midpoint, wind_stations from [wind] \
+         stations_per_span); remove it"
     )
 }
 

@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use icedsection_fmi::{Causality, UnitDef};
 use icedsection_models::registry::Registered;
 
-use super::case::{Case, Component, Value, CROSSARM, DERIVED_WIND};
+use super::case::{Case, Component, Value, CROSSARM, DERIVED_WIND, STATIONS_PER_SPAN};
 
 /// One SSD connection: (start component, start connector) → (end component, end connector).
 #[derive(Debug, Clone, PartialEq, Eq, PartialOrd, Ord)]
@@ -74,12 +74,21 @@ fn join(a: &Component, ta: &str, b: &Component, tb: &str, out: &mut Vec<Connecti
 pub fn connections(case: &Case) -> Vec<Connection> {
     let mut out = Vec::new();
     let n = case.n_spans();
+    let wire = |station: usize, field: &str, span: &Component, input: String| Connection {
+        from: (case.wind.name.clone(), format!("{field}_{}", station + 1)),
+        to: (span.name.clone(), input),
+    };
     for (j, span) in case.spans.iter().enumerate() {
+        let mid = case.midpoint_station(j);
         for (field, input) in [("U", "U"), ("psi", "psi")] {
-            out.push(Connection {
-                from: (case.wind.name.clone(), format!("{field}_{}", j + 1)),
-                to: (span.name.clone(), input.into()),
-            });
+            out.push(wire(mid, field, span, input.into()));
+        }
+        // Three stations per span: the speeds at A, the midpoint and B into U_w_1..U_w_3
+        // (CableSpan's wind_stations = 3), the supports' stations shared by their two spans.
+        if case.stations_per_span == 3 {
+            for i in 0..3 {
+                out.push(wire(2 * j + i, "U", span, format!("U_w_{}", i + 1)));
+            }
         }
         for (end, k) in [("end_A", j), ("end_B", j + 1)] {
             let support = &case.supports[k];
@@ -94,8 +103,9 @@ pub fn connections(case: &Case) -> Vec<Connection> {
 pub fn recorded(case: &Case) -> Vec<(String, String)> {
     let span_model = case.spans[0].registered();
     let mut out = Vec::new();
-    for j in 1..=case.n_spans() {
-        out.push(("wind".to_string(), format!("U_{j}")));
+    for j in 0..case.n_spans() {
+        let station = case.midpoint_station(j) + 1;
+        out.push(("wind".to_string(), format!("U_{station}")));
     }
     for span in &case.spans {
         let mut names: Vec<String> = ["in_plane", "out_of_plane", "twist"]
@@ -169,7 +179,7 @@ pub fn ssv<'a>(parameters: impl IntoIterator<Item = (String, &'a Value)>) -> Str
 
 /// A span's wind-profile parameters, which the SSP sets from its wind station and LineSection
 /// from its wind field.
-const SPAN_PROFILE: [&str; 2] = ["z_ref", "alpha_profile"];
+const SPAN_PROFILE: [&str; 3] = ["z_ref", "alpha_profile", "wind_stations"];
 
 /// The case as one parameter set of the monolithic LineSection FMU: `spanj.P`, `supportk.P`,
 /// `wind.P` (not the station positions and heights, nor the spans' z_ref and α, which
@@ -181,10 +191,17 @@ pub fn line_section_parameters(case: &Case) -> Vec<(String, Value)> {
         "n_spans".to_string(),
         Value::Integer(case.n_spans() as i32, None),
     )];
+    if case.stations_per_span != 1 {
+        out.push((
+            format!("wind.{STATIONS_PER_SPAN}"),
+            Value::Integer(case.stations_per_span as i32, None),
+        ));
+    }
     for c in case.components() {
         for (name, value) in &c.params.0 {
             let derived_wind = c.model == "windfield" && DERIVED_WIND.contains(&name.as_str());
             // LineSection takes each span's wind profile from its wind field's z_ref and α
+            // (and its wind stations from `wind.stations_per_span`).
             let profile = c.model == "span" && SPAN_PROFILE.contains(&name.as_str());
             let elastic = name == CROSSARM && matches!(value, Value::Integer(1, _));
             if !(derived_wind || profile || elastic) {

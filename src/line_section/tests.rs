@@ -406,3 +406,68 @@ fn one_span_is_the_tower_line_example_wired_and_valued_the_same() {
         }
     }
 }
+
+/// `[wind] stations_per_span = 3`: the field's 2n + 1 stations at every span's ends and
+/// midpoint (independently from the chain of chords), each span's U_w_1..U_w_3 wired to its
+/// three, the support's station shared by its two spans, U and psi from the midpoint;
+/// CableSpan's wind_stations = 3 in the SSP, LineSection's wind.stations_per_span = 3.
+#[test]
+fn three_stations_per_span_wire_every_span_s_station_speeds_shared_at_the_supports() {
+    let text = THREE.replace("seed = 3", "seed = 3\nstations_per_span = 3");
+    let case = Case::parse(&text).unwrap();
+    let (angles, lengths) = (
+        [0.0, (15.0_f64 / 300.0).asin(), -0.05],
+        [200.0, 300.0, 250.0],
+    );
+    let (mut x, mut z) = (0.0, 30.0);
+    let mut expected = vec![[x, z]];
+    for j in 0..3 {
+        let (dx, dz) = (lengths[j] * angles[j].cos(), lengths[j] * angles[j].sin());
+        expected.push([x + dx / 2.0, z + dz / 2.0]);
+        (x, z) = (x + dx, z + dz);
+        expected.push([x, z]);
+    }
+    assert_eq!(case.stations.len(), 7);
+    for (s, e) in case.stations.iter().zip(&expected) {
+        assert!(
+            (s[0] - e[0]).abs() < 1e-9 && (s[1] - e[1]).abs() < 1e-9,
+            "{s:?} vs {e:?}"
+        );
+    }
+    let all = connections(&case);
+    assert_eq!(all.len(), 3 * (2 + 3 + 2 * 9));
+    let source = |span: usize, input: &str| {
+        let to = (format!("span{span}"), input.to_string());
+        let c = all.iter().filter(|c| c.to == to).collect::<Vec<_>>();
+        assert_eq!(c.len(), 1, "{to:?} driven once");
+        assert_eq!(c[0].from.0, "wind");
+        c[0].from.1.clone()
+    };
+    for j in 1..=3 {
+        // Span j (from 1) takes stations 2j − 1, 2j, 2j + 1 (from 1).
+        for i in 1..=3 {
+            assert_eq!(
+                source(j, &format!("U_w_{i}")),
+                format!("U_{}", 2 * j - 2 + i)
+            );
+        }
+        assert_eq!(source(j, "U"), format!("U_{}", 2 * j));
+        assert_eq!(source(j, "psi"), format!("psi_{}", 2 * j));
+        assert_eq!(
+            case.spans[j - 1].params.get("wind_stations"),
+            Some(&Value::Integer(3, None))
+        );
+    }
+    assert_eq!(source(1, "U_w_3"), source(2, "U_w_1"), "shared at support1");
+    let set: BTreeMap<String, Value> = line_section_parameters(&case).into_iter().collect();
+    assert_eq!(set["wind.stations_per_span"], Value::Integer(3, None));
+    assert!(!set.contains_key("span1.wind_stations"));
+    assert!(recorded(&case).contains(&("wind".into(), "U_6".into())));
+    let e = Case::parse(&THREE.replace("seed = 3", "seed = 3\nstations_per_span = 2")).unwrap_err();
+    assert!(
+        e.starts_with("[wind] stations_per_span = 2 is invalid"),
+        "{e}"
+    );
+    let e = Case::parse(&THREE.replace("L = 200.0", "L = 200.0\nwind_stations = 3")).unwrap_err();
+    assert!(e.contains("wind_stations is derived"), "{e}");
+}

@@ -187,8 +187,8 @@ pub fn station_positions(spans: &[SpanParams], per_span: usize) -> (Vec<f64>, Ve
     (positions, heights)
 }
 
-/// The field station at span j's chord midpoint.
-fn midpoint_station(per_span: usize, j: usize) -> usize {
+/// The field station at span j's chord midpoint ([`station_positions`]).
+pub fn midpoint_station(per_span: usize, j: usize) -> usize {
     if per_span == 3 {
         2 * j + 1
     } else {
@@ -223,8 +223,7 @@ impl Line {
     fn field_params(&self, spans: &[SpanParams]) -> Result<(FieldParams, Vec<f64>), ModelError> {
         let w = &self.wind;
         let (positions, heights) = station_positions(spans, self.stations_per_span);
-        // ψ is span-wide: one offset per span.
-        let n = spans.len();
+        let n = positions.len();
         let t = WindField::table();
         let int = |name: &str| t.get_integer(w, t.by_name(name).expect("declared").vr);
         let text = t.get_string(w, t.by_name("psi_offsets").expect("declared").vr)?;
@@ -250,7 +249,10 @@ impl Line {
             period: real(w, "period"),
             decay: real(w, "coherence_decay"),
         };
-        let psi = offsets.iter().map(|d| psi_mean + d.to_radians()).collect();
+        // ψ is span-wide: the field's at the span's midpoint station.
+        let psi = (0..spans.len())
+            .map(|j| psi_mean + offsets[midpoint_station(self.stations_per_span, j)].to_radians())
+            .collect();
         Ok((p, psi))
     }
 
