@@ -46,11 +46,12 @@ def test_model_structure_declares_the_direct_dependencies(span_fmu):
     assert deps["h"] == displacements
     # The end forces come from the equilibrium of the whole span: the loads and the inertia
     # (every input and state, the end accelerations included).
-    assert len(deps["F_A_Z"]) == 81 and "aZ_B" in deps["F_A_Z"] and "p_tw_10" in deps["F_A_Z"]
+    assert len(deps["F_A_Z"]) == 86 and "aZ_B" in deps["F_A_Z"] and "p_tw_10" in deps["F_A_Z"]
     assert deps["q_in_1"] == ["a_in_1"] and deps["q_out_3"] == ["a_out_3"]
     # The twist may be quasi-static (a parameter), so it is declared to depend on every input
     # and state.
-    assert len(deps["twist_2"]) == 75 and len(deps["E_mech"]) == 75
+    # (20 inputs: U, psi, phi, U_w_1..U_w_5, the ends' displacements and velocities.)
+    assert len(deps["twist_2"]) == 80 and len(deps["E_mech"]) == 80
     assert md.coSimulation.canGetAndSetFMUstate and md.coSimulation.canSerializeFMUstate
 
 
