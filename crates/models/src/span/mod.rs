@@ -613,6 +613,66 @@ mod tests {
         assert_eq!(b.get_real(vr::Q_TW).unwrap(), m.get_real(vr::Q_TW).unwrap());
     }
 
+    /// The station speeds U_w_i are knowns of the directional derivatives (their seeds reach
+    /// the physics' tangent): central differences of the outputs over fresh instances, whose
+    /// initial state does not depend on the wind; without stations their columns are zero.
+    #[test]
+    fn station_speeds_are_knowns_of_the_directional_derivatives() {
+        let make = |stations: i32, speeds: [f64; 3]| {
+            let mut m = SpanModel::new(Some(resources()));
+            m.set_integer(vr::WIND_STATIONS, stations).unwrap();
+            for (i, u) in speeds.iter().enumerate() {
+                m.set_real(vr::U_W + i as u32, *u).unwrap();
+            }
+            m.set_real(vr::Q_IN1_0, 0.05).unwrap();
+            m.set_real(vr::L_E, 0.004).unwrap();
+            m.set_real(vr::PSI, 0.4).unwrap();
+            m.exit_initialization().unwrap();
+            m
+        };
+        let speeds = [10.0, 12.0, 15.0];
+        let unknowns = [
+            vr::F_A + 1,
+            vr::F_B + 1,
+            vr::ENERGY,
+            vr::DER_P_IN + 10,
+            vr::Q_TW,
+        ];
+        let m = make(3, speeds);
+        for k in 0..3 {
+            let exact = m
+                .directional_derivative(&[(vr::U_W + k as u32, 1.0)], &unknowns)
+                .unwrap();
+            let eps = 1e-5;
+            let at = |e: f64| {
+                let mut v = speeds;
+                v[k] += e;
+                let m = make(3, v);
+                unknowns.map(|u| m.get_real(u).unwrap())
+            };
+            let (p, q) = (at(eps), at(-eps));
+            for i in 0..unknowns.len() {
+                let fd = (p[i] - q[i]) / (2.0 * eps);
+                assert!(
+                    (exact[i] - fd).abs() <= 1e-6 * (1.0 + fd.abs()),
+                    "U_w_{}: unknown {}: {} vs {fd}",
+                    k + 1,
+                    unknowns[i],
+                    exact[i]
+                );
+            }
+            assert!(exact[0].abs() > 1e-3, "the station moves F_A_Y: {exact:?}");
+        }
+        let uniform = make(0, speeds);
+        let d = uniform
+            .directional_derivative(&[(vr::U_W + 1, 1.0)], &unknowns)
+            .unwrap();
+        assert!(d.iter().all(|v| *v == 0.0), "{d:?}");
+        let mut n = SpanModel::new(Some(resources()));
+        let e = n.set_integer(vr::WIND_STATIONS, 1).unwrap_err();
+        assert!(e.0.starts_with("wind_stations = 1"), "{e}");
+    }
+
     /// Issue 13, defect 2 in the span (same `aero_loads`): the seed formulation refuses ϕ = 0,
     /// the Macdonald & Larose one runs it.
     #[test]
