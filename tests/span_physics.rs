@@ -260,7 +260,7 @@ fn onset_with_a_wind_profile_weights_the_load_by_the_mode_shape() {
 /// Integrates the span with analytic end motion to `t_end`, sampling `out` every `dt`.
 fn simulate(
     s: &SpanSystem,
-    aero: Option<(&AeroTable, &Wind)>,
+    aero: icedsection::physics::span::Loads,
     ends: impl Fn(f64) -> EndMotion,
     x0: Vec<f64>,
     (t_end, dt): (f64, f64),
@@ -473,7 +473,7 @@ fn one_in_plane_mode_in_uniform_wind_is_the_section_with_the_modal_frequency() {
     let x0 = s.state_from(&EndMotion::default(), &[a0], &[0.0]);
     let (_, span_y) = simulate(
         &s,
-        Some((&table, &wind)),
+        Some((&table, &wind, &[])),
         |_| EndMotion::default(),
         x0,
         (20.0 * period, period / 8.0),
@@ -570,7 +570,7 @@ fn quasi_static_twist_conserves_energy_and_follows_the_light_section_limit() {
         let period = TAU / s.frequencies[0];
         let (_, y) = simulate(
             &s,
-            Some((&table_m, &wind)),
+            Some((&table_m, &wind, &[])),
             |_| rest,
             x0,
             (10.0 * period, period / 8.0),
@@ -800,7 +800,7 @@ fn one_pass_of_the_loads_gives_the_rates_and_the_outputs_bit_for_bit() {
     // derivative_and_work + evaluate_from (the FMU's outputs at a step's last stage, the line
     // section's spans) against derivative_with and evaluate_with, which each make their own pass:
     // galloping states with moving ends, a stretched and a slack span, dynamic and quasi-static
-    // twist.
+    // twist, uniform wind and wind speeds given at stations.
     let table =
         AeroTable::from_file(&common::resources().join("iced_conductor_illustrative.csv")).unwrap();
     let wind = Wind {
@@ -826,7 +826,13 @@ fn one_pass_of_the_loads_gives_the_rates_and_the_outputs_bit_for_bit() {
         let state: Vec<f64> = (0..s.state_len())
             .map(|i| scale * ((i as f64 * 1.7).sin() + 0.3))
             .collect();
-        let loads = Some((&table, &wind));
+        // Three station speeds along one of the spans, the uniform wind along the others.
+        let stations: &[f64] = if modes[0] == 10 {
+            &[13.0, 15.5, 17.0]
+        } else {
+            &[]
+        };
+        let loads = Some((&table, &wind, stations));
         let (d, work) = s
             .derivative_and_work(loads, [0.0; 3], &ends, &state)
             .unwrap();

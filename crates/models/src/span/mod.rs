@@ -16,7 +16,8 @@ use icedsection_fmi::bytes::{ByteReader, ByteWriter};
 use icedsection_fmi::hold::FirstOrderHold;
 use icedsection_fmi::{Clock, CoSim, Continuous, ModelError};
 use icedsection_physics::span::{
-    Direction, EndMotion, EndWork, SpanParams, SpanSystem, IN_PLANE, MAX_MODES, OUT_OF_PLANE, TWIST,
+    Direction, EndMotion, EndWork, SpanAero, SpanParams, SpanSystem, IN_PLANE, MAX_MODES,
+    MAX_WIND_STATIONS, OUT_OF_PLANE, TWIST,
 };
 use icedsection_physics::{check_wind, SectionParams, Wind};
 
@@ -48,6 +49,10 @@ pub struct Span {
     /// Initial amplitude of the first mode of each family.
     initial: [f64; 3],
     wind: Wind,
+    /// Wind speed stations along the chord (`wind_stations`, 0: U with the profile) and the
+    /// speeds U_w_i there (docs/span.md, "Wind along the span").
+    wind_stations: usize,
+    station_speeds: [f64; MAX_WIND_STATIONS],
     /// End displacements (X, Y, Z of A, then of B) held with their velocities over a step.
     ends: FirstOrderHold<6>,
     /// End accelerations (X, Y, Z of A, then of B), held constant: used by the end forces only.
@@ -62,6 +67,8 @@ pub struct Span {
     last_pass: std::cell::RefCell<LastPass>,
 }
 
+const WIND_KNOWNS: usize = 3 + MAX_WIND_STATIONS;
+
 /// The last right-hand side's knowns and what its pass of the loads gave. A step's outputs are
 /// evaluated where its last stage was (Dormand–Prince's first-same-as-last point, at the same
 /// end motion, wind and state to the bit), so they take that pass instead of a second one.
@@ -69,7 +76,8 @@ pub struct Span {
 struct LastPass {
     system: Option<Arc<SpanSystem>>,
     ends: EndMotion,
-    wind: [f64; 3],
+    /// U, ψ, ϕ and the station speeds ([`Span::wind_knowns`]).
+    wind: [f64; WIND_KNOWNS],
     state: Vec<f64>,
     derivative: Vec<f64>,
     work: Option<EndWork>,
@@ -81,7 +89,7 @@ impl LastPass {
         &self,
         system: &Arc<SpanSystem>,
         ends: &EndMotion,
-        wind: &Wind,
+        wind: &[f64; WIND_KNOWNS],
         state: &[f64],
     ) -> Option<(&[f64], &EndWork)> {
         let same = |a: &[f64], b: &[f64]| {
@@ -94,7 +102,7 @@ impl LastPass {
         };
         let hit = self.system.as_ref().is_some_and(|s| Arc::ptr_eq(s, system))
             && same(&motion(&self.ends), &motion(ends))
-            && same(&self.wind, &[wind.speed, wind.psi, wind.phi])
+            && same(&self.wind, wind)
             && same(&self.state, state);
         hit.then_some(())
             .and_then(|_| self.work.as_ref().map(|w| (&self.derivative[..], w)))
@@ -105,6 +113,7 @@ impl LastPass {
 #[derive(Debug, Clone)]
 pub struct SpanDirection {
     wind: [f64; 3],
+    stations: [f64; MAX_WIND_STATIONS],
     ends: EndMotion,
     state: Vec<f64>,
 }
@@ -167,6 +176,24 @@ impl Span {
             .collect();
         let p = (0..system.n).map(|k| q[k] * system.mass()[(k, k)] * w_max);
         q.iter().copied().chain(p).collect()
+    }
+
+    /// The coefficient table `table` and the wind the loads see ([`SpanAero`]).
+    fn aero<'a>(&'a self, table: &'a icedsection_physics::AeroTable) -> SpanAero<'a> {
+        (
+            table,
+            &self.wind,
+            &self.station_speeds[..self.wind_stations],
+        )
+    }
+
+    /// What the loads take of the wind, as numbers: U, ψ, ϕ and the station speeds in use (the
+    /// others 0).
+    fn wind_knowns(&self) -> [f64; WIND_KNOWNS] {
+        let mut k = [0.0; WIND_KNOWNS];
+        k[..3].copy_from_slice(&[self.wind.speed, self.wind.psi, self.wind.phi]);
+        k[3..3 + self.wind_stations].copy_from_slice(&self.station_speeds[..self.wind_stations]);
+        k
     }
 
     /// The span's parameters as set.
@@ -251,10 +278,10 @@ impl Span {
         let ends = self.end_motion(0.0);
         let table = self.table.data()?;
         let last = self.last_pass.borrow();
-        let st = match last.at(system, &ends, &self.wind, &self.state) {
+        let st = match last.at(system, &ends, &self.wind_knowns(), &self.state) {
             Some((derivative, work)) => system.evaluate_from(&ends, &self.state, derivative, work),
             None => system
-                .evaluate(Some((table, &self.wind)), &ends, &self.state)
+                .evaluate(Some(self.aero(table)), &ends, &self.state)
                 .ok_or("quasi-static twist: no torque balance found (torsional divergence)")?,
         };
         drop(last);
@@ -327,6 +354,8 @@ impl Continuous for Span {
                 psi: 0.0,
                 phi: 0.0,
             },
+            wind_stations: 0,
+            station_speeds: [0.0; MAX_WIND_STATIONS],
             ends: FirstOrderHold::default(),
             end_accelerations: [0.0; 6],
             table: CoefficientTable::default(),
@@ -427,11 +456,10 @@ impl Continuous for Span {
         let system = self.system.as_ref()?;
         let table = self.table.data().ok()?;
         let ends = self.end_motion(t - self.clock.time);
-        let (d, work) =
-            system.derivative_and_work(Some((table, &self.wind)), [0.0; 3], &ends, xa)?;
+        let (d, work) = system.derivative_and_work(Some(self.aero(table)), [0.0; 3], &ends, xa)?;
         let mut last = self.last_pass.borrow_mut();
         last.system = Some(system.clone());
-        (last.ends, last.wind) = (ends, [self.wind.speed, self.wind.psi, self.wind.phi]);
+        (last.ends, last.wind) = (ends, self.wind_knowns());
         last.state.clear();
         last.state.extend_from_slice(xa);
         last.derivative.clear();
@@ -452,6 +480,7 @@ impl Continuous for Span {
     fn direction(&self) -> SpanDirection {
         SpanDirection {
             wind: [0.0; 3],
+            stations: [0.0; MAX_WIND_STATIONS],
             ends: EndMotion::default(),
             state: vec![0.0; DECLARED_STATES],
         }
@@ -466,12 +495,13 @@ impl Continuous for Span {
         let d_state = self.gather(&d.state);
         let direction = Direction {
             wind: d.wind,
+            stations: d.stations,
             ends: d.ends,
             state: &d_state,
         };
         let t = system
             .tangent(
-                (table, &self.wind),
+                self.aero(table),
                 &self.end_motion(0.0),
                 &self.state,
                 &direction,
@@ -644,6 +674,66 @@ mod tests {
         b.deserialize(&bytes).unwrap();
         assert!(b.inner().params.quasi_static_twist);
         assert_eq!(b.get_real(vr::Q_TW).unwrap(), m.get_real(vr::Q_TW).unwrap());
+    }
+
+    /// The station speeds U_w_i are knowns of the directional derivatives (their seeds reach
+    /// the physics' tangent): central differences of the outputs over fresh instances, whose
+    /// initial state does not depend on the wind; without stations their columns are zero.
+    #[test]
+    fn station_speeds_are_knowns_of_the_directional_derivatives() {
+        let make = |stations: i32, speeds: [f64; 3]| {
+            let mut m = SpanModel::new(Some(resources()));
+            m.set_integer(vr::WIND_STATIONS, stations).unwrap();
+            for (i, u) in speeds.iter().enumerate() {
+                m.set_real(vr::U_W + i as u32, *u).unwrap();
+            }
+            m.set_real(vr::Q_IN1_0, 0.05).unwrap();
+            m.set_real(vr::L_E, 0.004).unwrap();
+            m.set_real(vr::PSI, 0.4).unwrap();
+            m.exit_initialization().unwrap();
+            m
+        };
+        let speeds = [10.0, 12.0, 15.0];
+        let unknowns = [
+            vr::F_A + 1,
+            vr::F_B + 1,
+            vr::ENERGY,
+            vr::DER_P_IN + 10,
+            vr::Q_TW,
+        ];
+        let m = make(3, speeds);
+        for k in 0..3 {
+            let exact = m
+                .directional_derivative(&[(vr::U_W + k as u32, 1.0)], &unknowns)
+                .unwrap();
+            let eps = 1e-5;
+            let at = |e: f64| {
+                let mut v = speeds;
+                v[k] += e;
+                let m = make(3, v);
+                unknowns.map(|u| m.get_real(u).unwrap())
+            };
+            let (p, q) = (at(eps), at(-eps));
+            for i in 0..unknowns.len() {
+                let fd = (p[i] - q[i]) / (2.0 * eps);
+                assert!(
+                    (exact[i] - fd).abs() <= 1e-6 * (1.0 + fd.abs()),
+                    "U_w_{}: unknown {}: {} vs {fd}",
+                    k + 1,
+                    unknowns[i],
+                    exact[i]
+                );
+            }
+            assert!(exact[0].abs() > 1e-3, "the station moves F_A_Y: {exact:?}");
+        }
+        let uniform = make(0, speeds);
+        let d = uniform
+            .directional_derivative(&[(vr::U_W + 1, 1.0)], &unknowns)
+            .unwrap();
+        assert!(d.iter().all(|v| *v == 0.0), "{d:?}");
+        let mut n = SpanModel::new(Some(resources()));
+        let e = n.set_integer(vr::WIND_STATIONS, 1).unwrap_err();
+        assert!(e.0.starts_with("wind_stations = 1"), "{e}");
     }
 
     /// Issue 13, defect 2 in the span (same `aero_loads`): the seed formulation refuses ϕ = 0,
