@@ -142,6 +142,45 @@ pub struct Line {
     /// The physics state (spans' (q, p), then supports').
     state: Vec<f64>,
     outputs: Outputs,
+    last_evaluation: std::cell::RefCell<LastEvaluation>,
+}
+
+/// The last right-hand side's time, state, winds and evaluation. A step's outputs (at
+/// `set_point`, then `update_outputs`) are at its last stage's point (Dormand–Prince's
+/// first-same-as-last, the same time and state to the bit), so they take that evaluation instead
+/// of two more. The model has no inputs: time and state are all its knowns.
+#[derive(Debug, Clone, Default)]
+struct LastEvaluation {
+    prepared: Option<Arc<Prepared>>,
+    time: f64,
+    state: Vec<f64>,
+    found: Option<(SpanWinds, LineEvaluation)>,
+}
+
+impl LastEvaluation {
+    fn at(
+        &self,
+        prepared: &Arc<Prepared>,
+        time: f64,
+        state: &[f64],
+    ) -> Option<&(SpanWinds, LineEvaluation)> {
+        let hit = self
+            .prepared
+            .as_ref()
+            .is_some_and(|p| Arc::ptr_eq(p, prepared))
+            && self.time.to_bits() == time.to_bits()
+            && self.state.len() == state.len()
+            && self
+                .state
+                .iter()
+                .zip(state)
+                .all(|(a, b)| a.to_bits() == b.to_bits());
+        if hit {
+            self.found.as_ref()
+        } else {
+            None
+        }
+    }
 }
 
 /// The line section as an FMU model.
@@ -410,17 +449,35 @@ impl Line {
         let p = self.prepared.as_ref()?;
         let tables = self.tables().ok()?;
         let winds = Self::winds(p, t);
-        p.system.derivative(&winds.loads(&tables), x)
+        let ev = p.system.evaluate(&winds.loads(&tables), x)?;
+        let d = ev.derivative.clone();
+        let mut last = self.last_evaluation.borrow_mut();
+        (last.prepared, last.time) = (Some(p.clone()), t);
+        last.state.clear();
+        last.state.extend_from_slice(x);
+        last.found = Some((winds, ev));
+        Some(d)
     }
 
     fn compute_outputs(&mut self) -> Result<(), ModelError> {
         let p = self.prepared.clone().ok_or("line equations not built")?;
         let tables = self.tables()?;
-        let winds = Self::winds(&p, self.clock.time);
-        let ev = p
-            .system
-            .evaluate(&winds.loads(&tables), &self.state)
-            .ok_or("the line section cannot be evaluated at this state (slack or swing beyond 1.4 rad, or no twist balance)")?;
+        let last = self
+            .last_evaluation
+            .borrow()
+            .at(&p, self.clock.time, &self.state)
+            .cloned();
+        let (winds, ev) = match last {
+            Some(found) => found,
+            None => {
+                let winds = Self::winds(&p, self.clock.time);
+                let ev = p
+                    .system
+                    .evaluate(&winds.loads(&tables), &self.state)
+                    .ok_or("the line section cannot be evaluated at this state (slack or swing beyond 1.4 rad, or no twist balance)")?;
+                (winds, ev)
+            }
+        };
         let stations = (0..self.n_spans)
             .map(|j| {
                 let ends = EndMotion {
@@ -613,6 +670,7 @@ impl Continuous for Line {
             clock: Clock::default(),
             state: Vec::new(),
             outputs: Outputs::default(),
+            last_evaluation: Default::default(),
         }
     }
 

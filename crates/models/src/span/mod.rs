@@ -596,6 +596,46 @@ mod tests {
     }
 
     #[test]
+    fn a_steps_outputs_take_its_last_stages_pass_of_the_loads() {
+        // After a step the outputs' knowns are the last right-hand side's to the bit (held end
+        // motion moving, wind stations on), so update_outputs makes no second pass; an input set
+        // since is a miss, and the outputs are then those of a fresh evaluation.
+        let mut m = initialised();
+        m.set_integer(vr::WIND_STATIONS, 3).unwrap();
+        m.set_real(vr::VZ_B, 0.01).unwrap();
+        for k in 0..3 {
+            m.do_step(0.01 * k as f64, 0.01).unwrap();
+        }
+        let span = m.inner();
+        let system = span.system.clone().unwrap();
+        let system = &system;
+        let knowns = |s: &Span| (s.end_motion(0.0), s.wind_knowns());
+        let (ends, wind) = knowns(span);
+        assert!(span
+            .last_pass
+            .borrow()
+            .at(system, &ends, &wind, &span.state)
+            .is_some());
+        let fresh = system
+            .evaluate(
+                Some(span.aero(span.table.data().unwrap())),
+                &ends,
+                &span.state,
+            )
+            .unwrap();
+        assert_eq!(span.outputs.end_force, fresh.end_force);
+        assert_eq!(span.outputs.energy, fresh.energy);
+        m.set_real(vr::U_W + 1, 12.0).unwrap();
+        let span = m.inner();
+        let (ends, wind) = knowns(span);
+        assert!(span
+            .last_pass
+            .borrow()
+            .at(system, &ends, &wind, &span.state)
+            .is_none());
+    }
+
+    #[test]
     fn serialize_round_trip_restores_everything_and_continues_identically() {
         let mut a = initialised();
         a.set_real(vr::VZ_B, 0.01).unwrap();
