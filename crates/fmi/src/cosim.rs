@@ -39,6 +39,9 @@ pub struct CoSim<M> {
     /// setter at every evaluation, which folds the hold in: its input derivative replaces the
     /// hold's rate for its own extrapolation, never adds to it.
     input_derivatives: BTreeMap<u32, f64>,
+    /// The derivative of the integrated states at the end of the last step (its last stage),
+    /// the next step's first stage while nothing has changed since: every setter clears it.
+    last_derivative: Option<Vec<f64>>,
 }
 
 /// (value reference, value at the step's start, derivative) of the inputs with a derivative.
@@ -56,6 +59,7 @@ impl<M: Continuous> CoSim<M> {
             solver,
             resources,
             input_derivatives: BTreeMap::new(),
+            last_derivative: None,
         }
     }
 
@@ -78,6 +82,7 @@ impl<M: Continuous> CoSim<M> {
     }
     /// Sets a value as the master does: a Real input's derivative is cleared with it.
     pub fn set_real(&mut self, vr: u32, v: f64) -> Result<(), ModelError> {
+        self.last_derivative = None;
         M::table().set_real(&mut self.model, vr, v)?;
         self.input_derivatives.remove(&vr);
         Ok(())
@@ -91,6 +96,7 @@ impl<M: Continuous> CoSim<M> {
         order: i32,
         value: f64,
     ) -> Result<(), ModelError> {
+        self.last_derivative = None;
         let table = M::table();
         let var = table
             .find(vr)
@@ -220,18 +226,21 @@ impl<M: Continuous> CoSim<M> {
         M::table().get_integer(&self.model, vr)
     }
     pub fn set_integer(&mut self, vr: u32, v: i32) -> Result<(), ModelError> {
+        self.last_derivative = None;
         M::table().set_integer(&mut self.model, vr, v)
     }
     pub fn get_boolean(&self, vr: u32) -> Result<bool, ModelError> {
         M::table().get_boolean(&self.model, vr)
     }
     pub fn set_boolean(&mut self, vr: u32, v: bool) -> Result<(), ModelError> {
+        self.last_derivative = None;
         M::table().set_boolean(&mut self.model, vr, v)
     }
     pub fn get_string(&self, vr: u32) -> Result<String, ModelError> {
         M::table().get_string(&self.model, vr)
     }
     pub fn set_string(&mut self, vr: u32, v: &str) -> Result<(), ModelError> {
+        self.last_derivative = None;
         M::table().set_string(&mut self.model, vr, v)
     }
 
@@ -242,6 +251,7 @@ impl<M: Continuous> CoSim<M> {
     }
 
     pub fn setup_experiment(&mut self, tolerance: Option<f64>, start_time: f64) {
+        self.last_derivative = None;
         self.model.clock_mut().setup(tolerance, start_time);
     }
 
@@ -250,6 +260,7 @@ impl<M: Continuous> CoSim<M> {
     }
 
     pub fn exit_initialization(&mut self) -> Result<Vec<String>, ModelError> {
+        self.last_derivative = None;
         let events = self.model.exit_initialization()?;
         self.solver = Self::new_solver(&self.model);
         Ok(events)
@@ -296,8 +307,13 @@ impl<M: Continuous> CoSim<M> {
                 })?;
             }
         }
+        // Interpolated inputs make each step's right-hand side its own: no carried derivative.
+        let first = match inputs.is_empty() {
+            true => self.last_derivative.clone(),
+            false => None,
+        };
         let integrated = if active.is_empty() {
-            Ok(x)
+            Ok((x, Vec::new()))
         } else if active.len() == x.len() {
             let rhs = |tau: f64, x: &Vec<f64>| match inputs.is_empty() {
                 true => model.derivatives_at(tau, x),
@@ -306,8 +322,8 @@ impl<M: Continuous> CoSim<M> {
                     .derivatives_at(tau, x),
             };
             trial_solver
-                .integrate(rhs, t0, x, t_end)
-                .map(|(y, _stats)| y)
+                .integrate_from(rhs, t0, x, first, t_end)
+                .map(|(y, last, _stats)| (y, last))
         } else {
             // The active sub-vector, integrated on its own and scattered back for the model.
             let rhs = |tau: f64, xa: &Vec<f64>| match inputs.is_empty() {
@@ -318,16 +334,16 @@ impl<M: Continuous> CoSim<M> {
             };
             let xa = active.iter().map(|&i| x[i]).collect();
             trial_solver
-                .integrate(rhs, t0, xa, t_end)
-                .map(|(xa, _stats)| {
+                .integrate_from(rhs, t0, xa, first, t_end)
+                .map(|(xa, last, _stats)| {
                     let mut x = x.clone();
                     for (&i, v) in active.iter().zip(&xa) {
                         x[i] = *v;
                     }
-                    x
+                    (x, last)
                 })
         };
-        let x = integrated.map_err(|e| {
+        let (x, last) = integrated.map_err(|e| {
             let why = match e {
                 SolverError::OverTime { t: reached } => format!(
                     "the step took longer than its wall-clock budget max_step_time = {budget} s \
@@ -352,6 +368,7 @@ impl<M: Continuous> CoSim<M> {
         })?;
         self.model = trial;
         self.solver = trial_solver;
+        self.last_derivative = (inputs.is_empty() && !last.is_empty()).then_some(last);
         Ok(())
     }
 
@@ -395,6 +412,7 @@ impl<M: Continuous> CoSim<M> {
             solver: Self::new_solver(&self.model),
             resources: self.resources.clone(),
             input_derivatives: BTreeMap::new(),
+            last_derivative: None,
         };
         for _ in 0..r.u32("input derivatives")? {
             let vr = r.u32("input derivative")?;
@@ -433,6 +451,7 @@ impl<M: Continuous> CoSim<M> {
     /// Sets the continuous states; inputs keep their set values.
     pub fn set_continuous_states(&mut self, x: &[f64]) -> Result<(), ModelError> {
         Self::checked_states(x)?;
+        self.last_derivative = None;
         let t = self.time();
         self.model.set_point(t, x, false);
         Ok(())
@@ -449,6 +468,7 @@ impl<M: Continuous> CoSim<M> {
     /// Sets the model time; states and inputs keep their values.
     pub fn set_time(&mut self, t: f64) -> Result<(), ModelError> {
         let t = check_finite("time", t)?;
+        self.last_derivative = None;
         let x = self.model.states();
         self.model.set_point(t, &x, false);
         Ok(())

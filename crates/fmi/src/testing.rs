@@ -5,7 +5,8 @@ use crate::model::Continuous;
 use crate::variables::{Causality, VarType};
 
 /// Serializing `a` at time `t` and restoring it into a new model gives the same bytes, and both
-/// then continue identically (same state bytes and outputs after a further step of `h`).
+/// then continue identically (same state bytes and outputs after a further step of `h`, and
+/// after one more once an input has changed).
 pub fn assert_round_trip_continues_identically<M: Continuous>(mut a: CoSim<M>, t: f64, h: f64) {
     let bytes = a.serialize();
     let mut b = CoSim::<M>::new(None);
@@ -25,6 +26,28 @@ pub fn assert_round_trip_continues_identically<M: Continuous>(mut a: CoSim<M>, t
             "{}: {x} vs {y}",
             v.name
         );
+    }
+    // A value set between steps reaches the next step's first stage (the derivative carried
+    // from the step before is dropped): against a restored copy, which carries none.
+    let input = M::table()
+        .variables()
+        .iter()
+        .find(|v| v.causality == Causality::Input && v.ty == VarType::Real);
+    if let Some(input) = input {
+        let mut c = CoSim::<M>::new(None);
+        c.deserialize(&a.serialize()).unwrap();
+        let changed = 0.9 * a.get_real(input.vr).unwrap() + 0.01;
+        if a.set_real(input.vr, changed).is_ok() {
+            c.set_real(input.vr, changed).unwrap();
+            a.do_step(t + h, h).unwrap();
+            c.do_step(t + h, h).unwrap();
+            assert_eq!(
+                a.serialize(),
+                c.serialize(),
+                "after {} = {changed}",
+                input.name
+            );
+        }
     }
 }
 

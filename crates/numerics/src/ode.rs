@@ -205,25 +205,47 @@ impl<S: OdeState> Dopri5<S> {
 
     /// Integrates y' = f(t, y) from t0 to t1 (> t0), returning y(t1). `f` returns `None` where the
     /// right-hand side is undefined; the step is then retried smaller.
-    pub fn integrate<F>(
+    pub fn integrate<F>(&mut self, f: F, t0: f64, y0: S, t1: f64) -> Result<(S, Stats), SolverError>
+    where
+        F: FnMut(f64, &S) -> Option<S>,
+    {
+        if t1 <= t0 {
+            return Ok((y0, Stats::default()));
+        }
+        self.integrate_from(f, t0, y0, None, t1)
+            .map(|(y, _, stats)| (y, stats))
+    }
+
+    /// [`Dopri5::integrate`] with the derivative at (t0, y0) given when it is known, and the
+    /// derivative at (t1, y(t1)) returned: the last stage of the last step (first-same-as-last,
+    /// evaluated there exactly), so that a caller integrating on from t1 with the same
+    /// right-hand side, state and inputs saves one evaluation per call. Only the caller knows
+    /// that nothing changed in between.
+    pub fn integrate_from<F>(
         &mut self,
         mut f: F,
         t0: f64,
         y0: S,
+        first: Option<S>,
         t1: f64,
-    ) -> Result<(S, Stats), SolverError>
+    ) -> Result<(S, S, Stats), SolverError>
     where
         F: FnMut(f64, &S) -> Option<S>,
     {
         let mut stats = Stats::default();
         let mut t = t0;
         let mut y = y0;
-        if t1 <= t0 {
-            return Ok((y, stats));
-        }
         let n = y.as_ref().len();
-        let k0 = f(t, &y).ok_or(SolverError::RhsFailed { t })?;
-        stats.rhs_evaluations += 1;
+        let k0 = match first {
+            Some(k) if k.as_ref().len() == n => k,
+            _ => {
+                stats.rhs_evaluations += 1;
+                f(t, &y).ok_or(SolverError::RhsFailed { t })?
+            }
+        };
+        if t1 <= t0 {
+            return Ok((y, k0, stats));
+        }
         let mut k: [S; 7] = std::array::from_fn(|_| k0.clone());
         let mut h = if self.h_next > 0.0 {
             self.h_next
@@ -272,7 +294,14 @@ impl<S: OdeState> Dopri5<S> {
                     }
                 }
                 stats.rhs_evaluations += 1;
-                match f(t + C[s] * h_try, &y_new) {
+                // The stages at the step's end (c = 1) of a landing step are at t1 exactly: the
+                // last one is the derivative returned for t1.
+                let t_stage = if landing && C[s] == 1.0 {
+                    t1
+                } else {
+                    t + C[s] * h_try
+                };
+                match f(t_stage, &y_new) {
                     Some(ks) if ks.as_ref().iter().all(|v| v.is_finite()) => k[s] = ks,
                     _ => {
                         ok = false;
@@ -316,7 +345,8 @@ impl<S: OdeState> Dopri5<S> {
                 };
                 if landing {
                     self.h_next = h;
-                    return Ok((y, stats));
+                    let last = k[0].clone();
+                    return Ok((y, last, stats));
                 }
             } else {
                 stats.rejected += 1;
@@ -431,6 +461,39 @@ mod tests {
         for i in 0..6 {
             assert!((ya[i] - y[i]).abs() < 1e-7, "component {i}");
         }
+    }
+
+    #[test]
+    fn the_carried_last_derivative_is_the_next_first_stage_bit_for_bit() {
+        // A forced oscillator (time in the right-hand side) from t0 = 0.004 to 0.01 in
+        // substeps (h_max), where t + (t1 − t) need not round to t1: the returned derivative is
+        // f(t1, y1) exactly, and integrating on with it gives the same bits as without, with one
+        // evaluation fewer.
+        let f = |t: f64, y: &[f64; 6]| {
+            Some([
+                y[3],
+                y[4],
+                y[5],
+                -9.0 * y[0] + (7.0 * t).sin(),
+                -4.0 * y[1],
+                -y[2] + t,
+            ])
+        };
+        let y0 = [0.2, -0.1, 0.05, 0.0, 1.0, 0.3];
+        let solver = || {
+            let mut s = Dopri5::new(1e-9, [1e-12; 6]);
+            s.h_max = 0.0013;
+            s
+        };
+        let (t0, t1, t2) = (0.004, 0.01, 0.017);
+        let mut a = solver();
+        let (y1, last, _) = a.integrate_from(f, t0, y0, None, t1).unwrap();
+        assert_eq!(last, f(t1, &y1).unwrap());
+        let mut b = a;
+        let (ya, sa) = a.integrate(f, t1, y1, t2).unwrap();
+        let (yb, _, sb) = b.integrate_from(f, t1, y1, Some(last), t2).unwrap();
+        assert_eq!(ya, yb);
+        assert_eq!(sb.rhs_evaluations + 1, sa.rhs_evaluations);
     }
 
     #[test]
