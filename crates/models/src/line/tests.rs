@@ -339,3 +339,254 @@ fn one_span_between_dead_ends_is_the_co_simulation_of_cablespan_and_two_towers()
     assert!(e2 > 0.4 * e1 && e2 < 0.6 * e1, "first order: {e1} -> {e2}");
     assert!(e0 < 2e-3 && e0 < 0.1 * e2, "extrapolated: {e0}");
 }
+
+/// The line study's section (examples/studies/line_wind.toml: 3 spans, the middle one 300 m,
+/// θ_ref = −38°, 3 + 3 + 1 modes, ice eccentricity `le`) in a steady wind `u` at ψ = 0, with
+/// `extra` applied last; its state matrix ∂ẋ/∂x at the static equilibrium under that wind,
+/// column by column from the exact tangent, and the rows giving each span's mid-span in-plane
+/// displacement (station s_2 = 0.5) from the state.
+fn study_linearisation(
+    le: f64,
+    u: f64,
+    extra: impl FnOnce(&mut LineModel),
+) -> (nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>) {
+    let m = line(3, |m| {
+        m.set_real(at("span2.L"), 300.0).unwrap();
+        for j in 1..=3 {
+            let set = |m: &mut LineModel, name: &str, v: f64| {
+                m.set_real(at(&format!("span{j}.{name}")), v).unwrap()
+            };
+            set(m, "theta_ref", -38f64.to_radians());
+            set(m, "q_in1_0", 0.0);
+            set(m, "L_e", le);
+            set(m, "s_2", 0.5);
+            m.set_integer(at(&format!("span{j}.n_in")), 3).unwrap();
+            m.set_integer(at(&format!("span{j}.n_out")), 3).unwrap();
+        }
+        m.set_real(at("wind.U_mean"), u).unwrap();
+        m.set_real(at("wind.psi_mean"), 0.0).unwrap();
+        m.set_real(at("wind.turbulence_intensity"), 0.0).unwrap();
+        extra(m);
+    });
+    let l = m.inner();
+    let p = l.prepared.as_ref().unwrap();
+    let sys = &p.system;
+    let tables = l.tables().unwrap();
+    let winds = Line::winds(p, 0.0);
+    let aero: Vec<_> = (0..3).map(|j| winds.aero(tables[j], j)).collect();
+    let x = sys.static_equilibrium(&winds.loads(&tables)).unwrap();
+    let n = sys.state_len();
+    let mut jac = nalgebra::DMatrix::zeros(n, n);
+    let mut mid = nalgebra::DMatrix::zeros(3, n);
+    for c in 0..n {
+        let mut dx = vec![0.0; n];
+        dx[c] = 1.0;
+        let t = sys.tangent(&aero, &x, &dx).unwrap();
+        jac.set_column(c, &nalgebra::DVector::from_vec(t.derivative));
+        for j in 0..3 {
+            let ends = EndMotion {
+                displacement: [t.points[j][0], t.points[j + 1][0]],
+                velocity: [t.points[j][1], t.points[j + 1][1]],
+                acceleration: [t.points[j][2], t.points[j + 1][2]],
+            };
+            let ds = sys.span_state(&dx, j);
+            mid[(j, c)] = sys.spans[j].displacement_at(&ends, ds, &t.twists[j], 0.5)[1];
+        }
+    }
+    (jac, mid)
+}
+
+/// The eigenvalue of `a` with the largest real part.
+fn least_damped(a: &nalgebra::DMatrix<f64>) -> nalgebra::Complex<f64> {
+    icedsection_numerics::eigen::eigenvalues(a)
+        .unwrap()
+        .into_iter()
+        .fold(nalgebra::Complex::new(f64::NEG_INFINITY, 0.0), |m, l| {
+            if l.re > m.re {
+                l
+            } else {
+                m
+            }
+        })
+}
+
+/// The line study's galloping onset (docs/studies.md, "Line section study") from the
+/// eigenvalues of the exact linearisation: the least-damped mode in still air is the section's
+/// coupled sag-exchange mode (0.217 Hz, below every single-span in-plane frequency: 0.393 Hz for
+/// the 300 m span), whose motion is mostly the spans' quasi-static shapes, which carry no
+/// structural damping (docs/span.md: C acts on the dynamic amplitudes), so its ζ is 0.00027,
+/// not the spans' 0.005. The wind adds the Den Hartog rate σ_a = ρ D U |C_D + C_L'| / (4 m)
+/// ([DenHartog1932]) to Re λ, and the onset where Re λ crosses zero equals Den Hartog's
+/// U_c = 4 m ζ ω / (ρ D |C_D + C_L'|) with that mode's ζ and ω — about 0.06 m/s, 19 times below
+/// the 1.17 m/s that ζ = 0.005 would give at the same frequency.
+#[test]
+fn the_line_study_gallops_from_the_undamped_sag_exchange_mode_den_hartog_with_its_damping() {
+    // The illustrative table at α = 38° (fmu/resources/iced_conductor_illustrative.csv):
+    // C_D(38°) and the central difference of C_L over 37°…39°.
+    let slope = 1.047510 + (0.251166 - 0.329550) / 2f64.to_radians();
+    assert!((slope + 1.198).abs() < 1e-3, "{slope}");
+    let (rho, d, m) = (1.225, 0.0286, 1.8);
+    let rate_per_speed = rho * d * slope.abs() / (4.0 * m);
+    for le in [0.0, 0.008] {
+        let still = least_damped(&study_linearisation(le, 0.0, |_| {}).0);
+        let omega = still.norm();
+        let zeta = -still.re / omega;
+        let f = still.im.abs() / std::f64::consts::TAU;
+        assert!((f - 0.2167).abs() < 5e-4, "L_e {le}: {f} Hz");
+        assert!(zeta > 1e-4 && zeta < 5e-4, "L_e {le}: zeta {zeta}");
+        // What moves: the mode by one step of inverse iteration at λ. The outer spans' mid-spans
+        // move against the middle one's (sag exchange), the clamps swing along the line by
+        // 7.2 cm per metre of it, and only 15 % of the middle span's mid-span motion is its
+        // damped sine amplitudes (a_1 − a_3 at ξ = ½): the rest is the stretch parabola of its
+        // shortened chord (for a parabola of sag 7.95 m on 300 m, δd = 3 L δL / (16 d) = 1.03 m
+        // for the clamps' 2 × 7.2 cm, [Irvine1981]; 0.85 m here, the cable also stretching).
+        if le == 0.0 {
+            // Whose damping it is: the spans' ζ = 0.005 gives 0.00015 of it, the strings'
+            // c_swing and the tower tops' ζ the other 0.00012 (each share with the other off).
+            let share = |f: fn(&mut LineModel)| {
+                // The eigenvalue nearest the coupled mode's (another may be less damped now).
+                let l =
+                    icedsection_numerics::eigen::eigenvalues(&study_linearisation(le, 0.0, f).0)
+                        .unwrap()
+                        .into_iter()
+                        .filter(|l| l.im > 0.0)
+                        .min_by(|a, b| (a.im - omega).abs().total_cmp(&(b.im - omega).abs()))
+                        .unwrap();
+                -l.re / l.norm()
+            };
+            let spans = share(|m| {
+                for k in 0..=3 {
+                    for c in ["x", "y", "z"] {
+                        m.set_real(at(&format!("support{k}.zeta_{c}")), 0.0)
+                            .unwrap();
+                    }
+                }
+                m.set_real(at("support1.c_swing"), 0.0).unwrap();
+                m.set_real(at("support2.c_swing"), 0.0).unwrap();
+            });
+            let supports = share(|m| {
+                for j in 1..=3 {
+                    for family in ["in", "out", "twist"] {
+                        m.set_real(at(&format!("span{j}.zeta_{family}")), 0.0)
+                            .unwrap();
+                    }
+                }
+            });
+            println!("zeta: spans' share {spans:.6}, supports' {supports:.6}");
+            assert!((spans - 1.5e-4).abs() < 2e-5 && (supports - 1.2e-4).abs() < 2e-5);
+            assert!((spans + supports - zeta).abs() < 0.05 * zeta);
+            let (jac, mid) = study_linearisation(le, 0.0, |_| {});
+            let n = jac.nrows();
+            let shifted = jac.map(|v| nalgebra::Complex::new(v, 0.0))
+                - nalgebra::DMatrix::identity(n, n) * (still * (1.0 + 1e-9));
+            let v = shifted
+                .lu()
+                .solve(&nalgebra::DVector::from_element(
+                    n,
+                    nalgebra::Complex::new(1.0, 0.0),
+                ))
+                .unwrap();
+            let y = mid.map(|v| nalgebra::Complex::new(v, 0.0)) * &v;
+            let v = v / y[1];
+            let (outer, other) = ((y[0] / y[1]).re, (y[2] / y[1]).re);
+            // Span 2's amplitudes start at 14 (2 × 7 states per span), support 1's φ_x at
+            // 3 × 14 + 6 (after the first dead end's 6 states); the string is 3 m long.
+            let sines = (v[14] - v[16]).re;
+            let clamp = 3.0 * v[48].re;
+            println!("mid-spans {outer:.3} 1 {other:.3}, sines {sines:.3}, clamp {clamp:.4}");
+            assert!((outer + 0.52).abs() < 0.02 && (other - outer).abs() < 1e-6);
+            assert!(sines > 0.1 && sines < 0.2, "{sines}");
+            assert!((clamp.abs() - 0.072).abs() < 0.003, "{clamp}");
+        }
+        // The wind's share of Re λ at 1 m/s is the Den Hartog rate to 5 %.
+        let windy = least_damped(&study_linearisation(le, 1.0, |_| {}).0);
+        let aero = windy.re - still.re;
+        assert!(
+            (aero / rate_per_speed - 1.0).abs() < 0.05,
+            "L_e {le}: {aero} vs {rate_per_speed} per m/s"
+        );
+        // The onset: bisection of Re λ(U) = 0.
+        let (mut lo, mut hi) = (0.0, 1.0);
+        for _ in 0..14 {
+            let u = 0.5 * (lo + hi);
+            if least_damped(&study_linearisation(le, u, |_| {}).0).re > 0.0 {
+                hi = u;
+            } else {
+                lo = u;
+            }
+        }
+        let onset = 0.5 * (lo + hi);
+        let den_hartog = 4.0 * m * zeta * omega / (rho * d * slope.abs());
+        let with_span_zeta = 4.0 * m * 0.005 * omega / (rho * d * slope.abs());
+        println!(
+            "L_e {le}: f {f:.4} Hz, zeta {zeta:.5}, Re at 1 m/s {:.5}/s (aero {aero:.5}, \
+             Den Hartog {rate_per_speed:.5}), onset {onset:.4} m/s, Den Hartog with this zeta \
+             {den_hartog:.4}, with 0.005 {with_span_zeta:.3}",
+            windy.re
+        );
+        assert!(
+            (onset / den_hartog - 1.0).abs() < 0.05,
+            "L_e {le}: onset {onset} vs {den_hartog}"
+        );
+        assert!(onset < 0.1 * with_span_zeta, "{onset} {with_span_zeta}");
+    }
+}
+
+/// The growth the line study measured at 1 m/s (docs/studies.md) is the linearisation's:
+/// released from 5 mm in every span's first in-plane sine (the study's release, scaled down to
+/// stay linear), the middle span's mid-span in-plane motion grows at Re λ of the least-damped
+/// eigenvalue, measured on its component at that eigenvalue's frequency (a Hann-windowed
+/// Fourier amplitude over 10 periods, at 150 s and 500 s: the other modes the release starts
+/// are left out, unlike in an envelope fit).
+#[test]
+fn at_one_metre_per_second_the_simulated_growth_is_the_eigenvalue_real_part() {
+    let lambda = least_damped(&study_linearisation(0.0, 1.0, |_| {}).0);
+    let mut m = line(3, |m| {
+        m.set_real(at("span2.L"), 300.0).unwrap();
+        for j in 1..=3 {
+            m.set_real(at(&format!("span{j}.theta_ref")), -38f64.to_radians())
+                .unwrap();
+            m.set_real(at(&format!("span{j}.q_in1_0")), 0.005).unwrap();
+            m.set_integer(at(&format!("span{j}.n_in")), 3).unwrap();
+            m.set_integer(at(&format!("span{j}.n_out")), 3).unwrap();
+            m.set_real(at(&format!("span{j}.s_2")), 0.5).unwrap();
+        }
+        m.set_real(at("wind.U_mean"), 1.0).unwrap();
+        m.set_real(at("wind.psi_mean"), 0.0).unwrap();
+        m.set_real(at("wind.turbulence_intensity"), 0.0).unwrap();
+    });
+    let (h, omega) = (0.05, lambda.im.abs());
+    let window = 10.0 * std::f64::consts::TAU / omega;
+    let amplitude = |samples: &[(f64, f64)], start: f64| {
+        let (mut re, mut im) = (0.0, 0.0);
+        for &(t, y) in samples
+            .iter()
+            .filter(|(t, _)| *t >= start && *t < start + window)
+        {
+            let w = 1.0 - (std::f64::consts::TAU * (t - start) / window).cos();
+            re += w * y * (omega * t).cos();
+            im += w * y * (omega * t).sin();
+        }
+        re.hypot(im)
+    };
+    let mut samples = Vec::new();
+    let mut t = 0.0;
+    while t < 500.0 + window {
+        m.do_step(t, h).unwrap();
+        t += h;
+        samples.push((t, m.get_real(at("span2.in_plane_2")).unwrap()));
+    }
+    let mean = samples.iter().map(|s| s.1).sum::<f64>() / samples.len() as f64;
+    samples.iter_mut().for_each(|s| s.1 -= mean);
+    let growth = (amplitude(&samples, 500.0) / amplitude(&samples, 150.0)).ln() / 350.0;
+    println!(
+        "Re lambda {:.5}/s, simulated growth {growth:.5}/s",
+        lambda.re
+    );
+    assert!(lambda.re > 0.005 && lambda.re < 0.0065, "{}", lambda.re);
+    assert!(
+        (growth / lambda.re - 1.0).abs() < 0.03,
+        "{growth} vs {}",
+        lambda.re
+    );
+}
