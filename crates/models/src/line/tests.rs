@@ -341,23 +341,18 @@ fn one_span_between_dead_ends_is_the_co_simulation_of_cablespan_and_two_towers()
 }
 
 /// The line study's section (examples/studies/line_wind.toml: 3 spans, the middle one 300 m,
-/// θ_ref = −38°, 3 + 3 + 1 modes, ice eccentricity `le`) in a steady wind `u` at ψ = 0, with
-/// `extra` applied last; its state matrix ∂ẋ/∂x at the static equilibrium under that wind,
-/// column by column from the exact tangent, and the rows giving each span's mid-span in-plane
-/// displacement (station s_2 = 0.5) from the state.
-fn study_linearisation(
-    le: f64,
-    u: f64,
-    extra: impl FnOnce(&mut LineModel),
-) -> (nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>) {
-    let m = line(3, |m| {
+/// θ_ref = −38°, 3 + 3 + 1 modes, ice eccentricity `le`, released from `q0` in every span's
+/// first in-plane sine, station 2 at mid-span) in a steady wind `u` at ψ = 0, with `extra`
+/// applied last.
+fn study_section(le: f64, u: f64, q0: f64, extra: impl FnOnce(&mut LineModel)) -> LineModel {
+    line(3, |m| {
         m.set_real(at("span2.L"), 300.0).unwrap();
         for j in 1..=3 {
             let set = |m: &mut LineModel, name: &str, v: f64| {
                 m.set_real(at(&format!("span{j}.{name}")), v).unwrap()
             };
             set(m, "theta_ref", -38f64.to_radians());
-            set(m, "q_in1_0", 0.0);
+            set(m, "q_in1_0", q0);
             set(m, "L_e", le);
             set(m, "s_2", 0.5);
             m.set_integer(at(&format!("span{j}.n_in")), 3).unwrap();
@@ -367,7 +362,18 @@ fn study_linearisation(
         m.set_real(at("wind.psi_mean"), 0.0).unwrap();
         m.set_real(at("wind.turbulence_intensity"), 0.0).unwrap();
         extra(m);
-    });
+    })
+}
+
+/// [`study_section`]'s state matrix ∂ẋ/∂x at the static equilibrium under its wind, column by
+/// column from the exact tangent, and the rows giving each span's mid-span in-plane
+/// displacement from the state.
+fn study_linearisation(
+    le: f64,
+    u: f64,
+    extra: impl FnOnce(&mut LineModel),
+) -> (nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>) {
+    let m = study_section(le, u, 0.0, extra);
     let l = m.inner();
     let p = l.prepared.as_ref().unwrap();
     let sys = &p.system;
@@ -541,20 +547,7 @@ fn the_line_study_gallops_from_the_undamped_sag_exchange_mode_den_hartog_with_it
 #[test]
 fn at_one_metre_per_second_the_simulated_growth_is_the_eigenvalue_real_part() {
     let lambda = least_damped(&study_linearisation(0.0, 1.0, |_| {}).0);
-    let mut m = line(3, |m| {
-        m.set_real(at("span2.L"), 300.0).unwrap();
-        for j in 1..=3 {
-            m.set_real(at(&format!("span{j}.theta_ref")), -38f64.to_radians())
-                .unwrap();
-            m.set_real(at(&format!("span{j}.q_in1_0")), 0.005).unwrap();
-            m.set_integer(at(&format!("span{j}.n_in")), 3).unwrap();
-            m.set_integer(at(&format!("span{j}.n_out")), 3).unwrap();
-            m.set_real(at(&format!("span{j}.s_2")), 0.5).unwrap();
-        }
-        m.set_real(at("wind.U_mean"), 1.0).unwrap();
-        m.set_real(at("wind.psi_mean"), 0.0).unwrap();
-        m.set_real(at("wind.turbulence_intensity"), 0.0).unwrap();
-    });
+    let mut m = study_section(0.0, 1.0, 0.005, |_| {});
     let (h, omega) = (0.05, lambda.im.abs());
     let window = 10.0 * std::f64::consts::TAU / omega;
     let amplitude = |samples: &[(f64, f64)], start: f64| {
