@@ -1,6 +1,6 @@
 //! Cost of the section and span models' doStep and right-hand side (release build), reported as
 //! microseconds per call, as a real-time factor and (span) as a ratio to the section's doStep in
-//! the same run. Run: `cargo bench --bench doStep`.
+//! the same run (the two timed in turn). Run: `cargo bench --bench doStep`.
 //! Uses `std::time::Instant` with repeated runs and reports the median.
 
 mod common;
@@ -36,22 +36,38 @@ fn galloping_model(rel_tol: f64) -> SectionModel {
     m
 }
 
-/// Median wall time of stepping a fresh model to `sim_time` with communication step `h`.
-fn time_steps<M: Continuous>(make: impl Fn() -> CoSim<M>, h: f64, sim_time: f64) -> f64 {
+/// Wall time of stepping a fresh model to `sim_time` with communication step `h`.
+fn run_steps<M: Continuous>(make: &impl Fn() -> CoSim<M>, h: f64, sim_time: f64) -> f64 {
     let steps = (sim_time / h) as usize;
-    let runs: Vec<f64> = (0..5)
-        .map(|_| {
-            let mut m = make();
-            let t0 = Instant::now();
-            for k in 0..steps {
-                let t = m.time();
-                m.do_step(t, (k + 1) as f64 * h - t).unwrap();
-            }
-            black_box(m.time());
-            t0.elapsed().as_secs_f64()
-        })
-        .collect();
-    median(runs)
+    let mut m = make();
+    let t0 = Instant::now();
+    for k in 0..steps {
+        let t = m.time();
+        m.do_step(t, (k + 1) as f64 * h - t).unwrap();
+    }
+    black_box(m.time());
+    t0.elapsed().as_secs_f64()
+}
+
+/// Median wall time of [`run_steps`] over 5 runs.
+fn time_steps<M: Continuous>(make: impl Fn() -> CoSim<M>, h: f64, sim_time: f64) -> f64 {
+    median((0..5).map(|_| run_steps(&make, h, sim_time)).collect())
+}
+
+/// Median wall times of two models' runs taken in turn, 9 of each: a ratio of the two is then
+/// measured under the same load (the shared machine's load moves within seconds).
+fn time_steps_in_turn<A: Continuous, B: Continuous>(
+    make_a: impl Fn() -> CoSim<A>,
+    make_b: impl Fn() -> CoSim<B>,
+    h: f64,
+    sim_time: f64,
+) -> (f64, f64) {
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for _ in 0..9 {
+        a.push(run_steps(&make_a, h, sim_time));
+        b.push(run_steps(&make_b, h, sim_time));
+    }
+    (median(a), median(b))
 }
 
 /// The span galloping in its first in-plane mode (illustrative table at alpha = 38 deg).
@@ -80,13 +96,9 @@ fn main() {
     println!("right-hand side (loads + 3x3 mass-matrix solve): {rhs:.1} ns/evaluation");
 
     let sim_time = 60.0;
-    let mut section_cost = 0.0;
     for (rel_tol, h) in [(1e-6, 0.01), (1e-6, 0.1), (1e-8, 0.01)] {
         let wall = time_steps(|| galloping_model(rel_tol), h, sim_time);
         let per_step = wall / (sim_time / h);
-        if (rel_tol, h) == (1e-6, 0.01) {
-            section_cost = per_step;
-        }
         println!(
             "doStep (3DOF galloping, rtol {rel_tol:e}, h = {h} s): {:.2} us/doStep, \
              {sim_time} s simulated in {:.2} ms, real-time factor {:.0}x",
@@ -100,7 +112,10 @@ fn main() {
     // at the state reached after 1 s, and the doStep's cost in right-hand sides.
     for modes in [[1, 1, 0], [1, 1, 1], [5, 3, 1], [10, 10, 0], [10, 10, 10]] {
         let h = 0.01;
-        let wall = time_steps(|| galloping_span(modes), h, sim_time);
+        // The section's doStep (rtol 1e-6, 10 ms) timed in turn with the span's.
+        let (section_wall, wall) =
+            time_steps_in_turn(|| galloping_model(1e-6), || galloping_span(modes), h, sim_time);
+        let section_cost = section_wall / (sim_time / h);
         let per_step = wall / (sim_time / h);
         let mut m = galloping_span(modes);
         for k in 0..100 {
