@@ -167,16 +167,18 @@ def test_unequal_spans_swing_the_insulators_towards_the_longer_span(fmu_dir, tmp
             (name, mono[name][-1], mean(name))
 
 
-def monolithic(case, tmp, fmu_dir, stop):
+def monolithic(case, tmp, fmu_dir, stop, outputs=None):
     """The case run as the monolithic LineSection FMU with the parameter set `line-section
-    parameters` writes (fmpy, co-simulation)."""
+    parameters` writes (fmpy, co-simulation), recording `outputs` every 0.05 s."""
     from fmpy import simulate_fmu
 
     ssv = tmp / f"{case.stem}_line.ssv"
     subprocess.run([str(TOOL), "parameters", str(case), "--out", str(ssv)], check=True,
                    capture_output=True)
     start = {name: value for name, _, value in cosim.read_ssv(ssv)}
-    outputs = ["support1.phi_x", "support2.phi_x", "span1.F_B_X", "span2.F_A_Z", "support1.F_z"]
+    if outputs is None:
+        outputs = ["support1.phi_x", "support2.phi_x", "span1.F_B_X", "span2.F_A_Z",
+                   "support1.F_z"]
     return simulate_fmu(str(fmu_dir / "LineSection.fmu"), stop_time=stop, output_interval=0.05,
                         start_values=start, output=outputs)
 
@@ -191,3 +193,59 @@ def test_fmpy_ssp_runs_the_generated_ssp_as_the_reference_master_does(fmu_dir, t
     for signal in ["span1.in_plane_2",
                    "span1.F_A_Z", "span1.T_total", "support0.z", "support1.x", "wind.U_1"]:
         assert cosim.max_difference(reference, fmpy_run, signal) < 1e-9, signal
+
+
+# The loads and motions compared under turbulence — the string's swing across and along the
+# line, its crossarm loads, a dead end's transverse load, mid-span of the middle span — and how
+# far the co-simulation may be from LineSection, a fraction of the signal's range over the run:
+# about twice the difference measured at 0.5 ms, which stays put at 0.25 and 0.125 ms (the end
+# accelerations' inertia the SSP leaves out, docs/line-generator.md, not a step error).
+TURBULENT = {"support1.phi_y": 0.02, "support1.phi_x": 0.01, "support1.F_y": 0.06,
+             "support1.F_z": 5e-3, "span1.F_A_Y": 0.02, "span2.out_of_plane_2": 5e-3,
+             "span2.in_plane_2": 5e-3}
+
+
+def test_three_stations_per_span_under_turbulence_agree_with_line_section(fmu_dir, tmp_path):
+    # The three equal spans in turbulent wind, three field stations per span (issue 20).
+    text = THREE.format(span_tension="T = 25000.0", l1=200.0).replace(
+        "U_mean = 0.0\nturbulence_intensity = 0.0\n",
+        "U_mean = 15.0\nturbulence_intensity = 0.2\nseed = 3\nstations_per_span = 3\n")
+    case, ex = generate(text, tmp_path, "stations", fmu_dir)
+    # The field's 2N + 1 stations: the supports and the mid-spans of the 200 m level chain.
+    wind = {name: value for name, _, value in ex.parameters("wind")}
+    assert [float(v) for v in wind["positions"].split(",")] == [100.0 * k for k in range(7)]
+    assert [float(v) for v in wind["heights"].split(",")] == [25.0] * 7
+    ex.record += [("wind", f"U_{k}") for k in range(1, 8) if ("wind", f"U_{k}") not in ex.record]
+    stop = 2.0
+    rec = run(ex, stop=stop)
+    mono = monolithic(case, tmp_path, fmu_dir, stop,
+                      outputs=list(TURBULENT) + [f"wind.U_{j}" for j in (1, 2, 3)])
+    t = mono["time"][1:]
+
+    def at(record, name):
+        return np.interp(t, record["time"], record[name])
+
+    # LineSection's field has the SSP's stations (same synthesis and seed): its mid-span speeds
+    # are the WindField's stations 2, 4, 6 to rounding (each station's series depends on every
+    # station's position through the coherence).
+    for j in (1, 2, 3):
+        assert np.max(np.abs(at(rec, f"wind.U_{2 * j}") - mono[f"wind.U_{j}"][1:])) < 1e-9, j
+    # The speeds differ along each span (end A, mid-span, end B).
+    for a, b in [(1, 2), (2, 3), (3, 4)]:
+        assert np.ptp(rec[f"wind.U_{a}"] - rec[f"wind.U_{b}"]) > 0.5, (a, b)
+    # Co-simulation and LineSection agree (every 0.05 s after the start).
+    error = {}
+    for name, tolerance in TURBULENT.items():
+        error[name] = np.max(np.abs(at(rec, name) - mono[name][1:]))
+        assert error[name] < tolerance * np.ptp(mono[name]), (name, error[name], np.ptp(mono[name]))
+    # The three stations matter: the same field with each span's speed the mid-span station's,
+    # uniform over the span (CableSpan's wind_stations = 0, its U wired from station 2j), moves
+    # the dead end's load and the middle span far more than co-simulation and LineSection differ.
+    for j in (1, 2, 3):
+        ssv = ex.folder / ex.components[f"span{j}"][1]
+        ssv.write_text(ssv.read_text().replace(
+            '"wind_stations"><ssv:Integer value="3"/>', '"wind_stations"><ssv:Integer value="0"/>'))
+    uniform = ex.run_libcosim(ex.build_ssp(fmu_dir, tmp_path / "uniform.ssp"), stop=stop)
+    for name in ("span1.F_A_Y", "support1.F_z", "span2.out_of_plane_2"):
+        change = np.max(np.abs(at(uniform, name) - at(rec, name)))
+        assert change > 10 * error[name], (name, change, error[name])
