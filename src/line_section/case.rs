@@ -237,10 +237,6 @@ impl Case {
             model: "windfield",
             params: params_of(&wind_model, "[wind]", &file.wind, &[])?,
         };
-        let alpha = match wind.params.get("alpha_profile") {
-            Some(Value::Real(a)) => *a,
-            _ => start_real(&wind_model, "alpha_profile"),
-        };
 
         let empty = toml::Table::new();
         let mut spans = Vec::with_capacity(n);
@@ -284,8 +280,9 @@ impl Case {
                 Some(Value::Real(a)) => *a,
                 _ => start_real(&span_model, "chord_angle"),
             };
-            // The station at the chord midpoint: the span's wind is the field's there, and its
-            // own power-law profile about that height carries it along the span.
+            // The station at the chord midpoint: the span's wind is the field's there, uniform
+            // over the span (CableSpan's alpha_profile = 0), as LineSection takes it; a profile
+            // of its own would also lower the wind at the sag, which LineSection does not.
             let (dx, dz) = (length * angle.cos(), length * angle.sin());
             let station = [x_a + dx / 2.0, z_a + dz / 2.0];
             if !(station[1].is_finite() && station[1] > 0.0) {
@@ -297,7 +294,7 @@ impl Case {
             }
             params.set("z_A", Value::Real(z_a));
             params.set("z_ref", Value::Real(station[1]));
-            params.set("alpha_profile", Value::Real(alpha));
+            params.set("alpha_profile", Value::Real(0.0));
             if stations_per_span == 3 {
                 params.set("wind_stations", Value::Integer(3, None));
             }
@@ -410,8 +407,8 @@ impl Case {
 fn derived_span_error(section: &str, key: &str) -> String {
     format!(
         "{section}: {key} is derived (z_A from [line] z_A and the spans before, z_ref and \
-         alpha_profile from the wind station at the chord midpoint, wind_stations from [wind] \
-         stations_per_span); remove it"
+         alpha_profile = 0 (its wind uniform, the chord-midpoint station's), wind_stations \
+         from [wind] stations_per_span); remove it"
     )
 }
 

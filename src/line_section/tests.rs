@@ -17,6 +17,7 @@ T = 30000.0
 
 [wind]
 U_mean = 12.0
+alpha_profile = 0.3
 spectrum = "vonkarman"
 seed = 3
 
@@ -74,6 +75,9 @@ fn stations_sit_at_the_chord_midpoints_and_heights_follow_the_chain() {
         let span = &case.spans[j].params;
         assert!((real(span.get("z_A")) - z).abs() < 1e-9);
         assert!((real(span.get("z_ref")) - station[1]).abs() < 1e-9);
+        // Uniform over the span, LineSection's wind (docs/line-section.md), whatever the
+        // field's profile: CableSpan's own would lower the wind at the sag.
+        assert_eq!(span.get("alpha_profile"), Some(&Value::Real(0.0)));
         assert!((case.spans[j].params_real("chord_angle") - angles[j]).abs() < 1e-12);
         x += dx;
         z += dz;
