@@ -205,26 +205,49 @@ TURBULENT = {"support1.phi_y": 0.02, "support1.phi_x": 0.01, "support1.F_y": 0.0
              "span2.in_plane_2": 5e-3}
 
 
-def test_three_stations_per_span_under_turbulence_agree_with_line_section(fmu_dir, tmp_path):
-    # The three equal spans in turbulent wind, three field stations per span (issue 20).
+def turbulent(wind, tmp, name, fmu_dir, stop, outputs=()):
+    """The three equal spans in turbulent wind (`wind`: more [wind] lines) as the generated SSP
+    in libcosim and as LineSection; returns (Example, co-simulation, LineSection, at) with
+    at(record, name) a signal at LineSection's output times after the start, and asserts that
+    both agree to TURBULENT's fractions of each signal's range."""
     text = THREE.format(span_tension="T = 25000.0", l1=200.0).replace(
         "U_mean = 0.0\nturbulence_intensity = 0.0\n",
-        "U_mean = 15.0\nturbulence_intensity = 0.2\nseed = 3\nstations_per_span = 3\n")
-    case, ex = generate(text, tmp_path, "stations", fmu_dir)
-    # The field's 2N + 1 stations: the supports and the mid-spans of the 200 m level chain.
-    wind = {name: value for name, _, value in ex.parameters("wind")}
-    assert [float(v) for v in wind["positions"].split(",")] == [100.0 * k for k in range(7)]
-    assert [float(v) for v in wind["heights"].split(",")] == [25.0] * 7
-    ex.record += [("wind", f"U_{k}") for k in range(1, 8) if ("wind", f"U_{k}") not in ex.record]
-    stop = 2.0
+        "U_mean = 15.0\nturbulence_intensity = 0.2\nseed = 3\n" + wind)
+    case, ex = generate(text, tmp, name, fmu_dir)
+    ex.record += [s for s in outputs if s not in ex.record]
     rec = run(ex, stop=stop)
-    mono = monolithic(case, tmp_path, fmu_dir, stop,
+    mono = monolithic(case, tmp, fmu_dir, stop,
                       outputs=list(TURBULENT) + [f"wind.U_{j}" for j in (1, 2, 3)])
     t = mono["time"][1:]
 
     def at(record, name):
         return np.interp(t, record["time"], record[name])
 
+    for name, tolerance in TURBULENT.items():
+        error = np.max(np.abs(at(rec, name) - mono[name][1:]))
+        assert error < tolerance * np.ptp(mono[name]), (name, error, np.ptp(mono[name]))
+    return ex, rec, mono, at
+
+
+def test_one_station_per_span_in_a_wind_profile_agrees_with_line_section(fmu_dir, tmp_path):
+    # A steep profile: the SSP's spans take the station's wind uniform, as LineSection does
+    # (their own profile about it lowered the wind at the sag: span2.out_of_plane_2 was 0.084 m
+    # off LineSection, 6 % of its range).
+    _, rec, mono, at = turbulent("alpha_profile = 0.3\n", tmp_path, "profile", fmu_dir, 2.0)
+    for j in (1, 2, 3):
+        assert np.max(np.abs(at(rec, f"wind.U_{j}") - mono[f"wind.U_{j}"][1:])) < 1e-9, j
+
+
+def test_three_stations_per_span_under_turbulence_agree_with_line_section(fmu_dir, tmp_path):
+    # Three field stations per span (issue 20); co-simulation and LineSection agree (turbulent).
+    stop = 2.0
+    speeds = [("wind", f"U_{k}") for k in range(1, 8)]
+    ex, rec, mono, at = turbulent("stations_per_span = 3\n", tmp_path, "stations", fmu_dir,
+                                  stop, speeds)
+    # The field's 2N + 1 stations: the supports and the mid-spans of the 200 m level chain.
+    wind = {name: value for name, _, value in ex.parameters("wind")}
+    assert [float(v) for v in wind["positions"].split(",")] == [100.0 * k for k in range(7)]
+    assert [float(v) for v in wind["heights"].split(",")] == [25.0] * 7
     # LineSection's field has the SSP's stations (same synthesis and seed): its mid-span speeds
     # are the WindField's stations 2, 4, 6 to rounding (each station's series depends on every
     # station's position through the coherence).
@@ -233,11 +256,6 @@ def test_three_stations_per_span_under_turbulence_agree_with_line_section(fmu_di
     # The speeds differ along each span (end A, mid-span, end B).
     for a, b in [(1, 2), (2, 3), (3, 4)]:
         assert np.ptp(rec[f"wind.U_{a}"] - rec[f"wind.U_{b}"]) > 0.5, (a, b)
-    # Co-simulation and LineSection agree (every 0.05 s after the start).
-    error = {}
-    for name, tolerance in TURBULENT.items():
-        error[name] = np.max(np.abs(at(rec, name) - mono[name][1:]))
-        assert error[name] < tolerance * np.ptp(mono[name]), (name, error[name], np.ptp(mono[name]))
     # The three stations matter: the same field with each span's speed the mid-span station's,
     # uniform over the span (CableSpan's wind_stations = 0, its U wired from station 2j), moves
     # the dead end's load and the middle span far more than co-simulation and LineSection differ.
@@ -247,5 +265,6 @@ def test_three_stations_per_span_under_turbulence_agree_with_line_section(fmu_di
             '"wind_stations"><ssv:Integer value="3"/>', '"wind_stations"><ssv:Integer value="0"/>'))
     uniform = ex.run_libcosim(ex.build_ssp(fmu_dir, tmp_path / "uniform.ssp"), stop=stop)
     for name in ("span1.F_A_Y", "support1.F_z", "span2.out_of_plane_2"):
+        error = np.max(np.abs(at(rec, name) - mono[name][1:]))
         change = np.max(np.abs(at(uniform, name) - at(rec, name)))
-        assert change > 10 * error[name], (name, change, error[name])
+        assert change > 10 * error, (name, change, error)
