@@ -113,8 +113,12 @@ fn main() {
     for modes in [[1, 1, 0], [1, 1, 1], [5, 3, 1], [10, 10, 0], [10, 10, 10]] {
         let h = 0.01;
         // The section's doStep (rtol 1e-6, 10 ms) timed in turn with the span's.
-        let (section_wall, wall) =
-            time_steps_in_turn(|| galloping_model(1e-6), || galloping_span(modes), h, sim_time);
+        let (section_wall, wall) = time_steps_in_turn(
+            || galloping_model(1e-6),
+            || galloping_span(modes),
+            h,
+            sim_time,
+        );
         let section_cost = section_wall / (sim_time / h);
         let per_step = wall / (sim_time / h);
         let mut m = galloping_span(modes);
