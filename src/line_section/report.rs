@@ -6,7 +6,9 @@
 use std::fmt::Write as _;
 use std::path::Path;
 
-use icedsection_analysis::plotting::{draw_legend, plot_error as err, write_figure, Figure, FONT};
+use icedsection_analysis::plotting::{
+    draw_legend, plot_error as err, write_figure, Figure, FONT, TAB10,
+};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -415,16 +417,11 @@ pub fn run(
     Ok(text)
 }
 
-/// Distinct colours on white, one per span or support (matplotlib's tab10).
-const COLOURS: [RGBColor; 7] = [
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-];
+/// One colour per span or support: tab10's first seven.
+const COLOURS: [RGBColor; 7] = {
+    let t = TAB10;
+    [t[0], t[1], t[2], t[3], t[4], t[5], t[6]]
+};
 
 fn colour(i: usize) -> RGBColor {
     COLOURS[i % COLOURS.len()]

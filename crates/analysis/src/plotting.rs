@@ -9,6 +9,21 @@ use plotters::prelude::*;
 /// Font family name under which the bundled font is registered.
 pub const FONT: &str = "sans-serif";
 
+/// Distinct colours on white, in matplotlib's tab10 order (blue, orange, green, red, purple,
+/// brown, pink, grey, olive, cyan).
+pub const TAB10: [RGBColor; 10] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+];
+
 /// Registers Ubuntu Light, shipped inside the epaint_default_fonts crate: no system fonts needed.
 pub fn register_font() {
     static ONCE: Once = Once::new();
