@@ -8,7 +8,7 @@ use nalgebra::Complex;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::plotting::{draw_legend, plot_error as err, write_figure, Figure, FONT};
+use crate::plotting::{draw_legend, plot_error as err, write_figure, Figure, FONT, TAB10};
 
 /// One series of roots: a label and the roots of every configuration in order.
 pub struct RootSeries {
@@ -18,16 +18,11 @@ pub struct RootSeries {
     pub first: Vec<Complex<f64>>,
 }
 
-const PALETTE: [RGBColor; 8] = [
-    RGBColor(31, 119, 180),
-    RGBColor(214, 39, 40),
-    RGBColor(44, 160, 44),
-    RGBColor(148, 103, 189),
-    RGBColor(255, 127, 14),
-    RGBColor(23, 190, 207),
-    RGBColor(140, 86, 75),
-    RGBColor(0, 0, 0),
-];
+/// tab10's blue, red, green, purple, orange, cyan and brown, then black.
+const PALETTE: [RGBColor; 8] = {
+    let t = TAB10;
+    [t[0], t[3], t[2], t[4], t[1], t[9], t[5], RGBColor(0, 0, 0)]
+};
 
 /// Root loci in the s-plane; `x_range`/`y_range` = None: from the data.
 pub fn write_root_loci(
