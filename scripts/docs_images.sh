@@ -67,3 +67,20 @@ study examples/studies/section_turbulence.toml
 copy "$out/studies/section_turbulence/amplitude_y.png" study_section_turbulence.png
 study examples/studies/span_wind.toml
 copy "$out/studies/span_wind/amplitude_y_2.png" study_span_wind.png
+
+# docs/studies.md: the line section study (56 runs of LineSection, ~9 min on 2 workers).
+study examples/studies/line_wind.toml
+copy "$out/studies/line_wind/amplitude_span2.in_plane_2.png" study_line_wind.png
+
+# docs/windfield.md
+$py scripts/plot_windfield.py out/WindField.fmu "$out/windfield.png" >/dev/null
+copy "$out/windfield.png" windfield.png
+
+# docs/cosim.md: the coupling study (~1 min).
+$py examples/coupling_study.py out "$out/coupling" >/dev/null
+copy "$out/coupling/coupling_study.png" coupling_study.png
+
+# README and docs/line-section.md: the galloping five-span section (~40 s).
+$py examples/line_section/galloping_run.py examples/line_section/galloping_five_span.toml \
+  --out "$out/line_section_galloping" --docs "$out/line_section_galloping.png" >/dev/null
+copy "$out/line_section_galloping.png" line_section_galloping.png
