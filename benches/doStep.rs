@@ -135,7 +135,7 @@ fn main() {
         println!(
             "span doStep ({}+{}+{} in-plane+out-of-plane+twist modes, rtol 1e-6, h = {h} s): \
              {:.1} us/doStep = {:.1}x the section's, real-time factor {:.0}x; right-hand side \
-             {:.2} us ({:.1} per doStep)",
+             {:.2} us (the doStep costs {:.1} of them)",
             modes[0],
             modes[1],
             modes[2],

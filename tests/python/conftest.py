@@ -45,6 +45,16 @@ def fmu_from_env(env, filename):
     return str(path.resolve())
 
 
+def fmu_folder(fmu_path, names):
+    """The folder of `fmu_path` (out/), which must hold every FMU of `names`; fails the test
+    naming the first one missing."""
+    d = pathlib.Path(fmu_path).parent
+    for name in names:
+        if not (d / name).exists():
+            pytest.fail(f"{d / name} not found: build the FMUs with `make fmu-host`")
+    return d
+
+
 @pytest.fixture(scope="session")
 def fmu_path():
     return fmu_from_env("ICEDSECTION_FMU", "IcedSection.fmu")

@@ -12,6 +12,7 @@ import pytest
 from fmpy import simulate_fmu
 from fmpy.ssp.ssd import read_ssd, validate_tree
 from lxml import etree
+from conftest import fmu_folder
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "examples"))
@@ -24,11 +25,7 @@ FMUS = ["IcedSection.fmu", "WindSource.fmu", "SupportTower.fmu", "CableSpan.fmu"
 
 @pytest.fixture(scope="module")
 def fmu_dir(fmu_path):
-    d = pathlib.Path(fmu_path).parent
-    for name in FMUS:
-        if not (d / name).exists():
-            pytest.fail(f"{d / name} not found: build the FMUs with `make fmu`")
-    return d
+    return fmu_folder(fmu_path, FMUS)
 
 
 @pytest.fixture(scope="module", params=sorted(STOP))

@@ -10,6 +10,7 @@ import sys
 
 import numpy as np
 import pytest
+from conftest import fmu_folder
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "examples"))
@@ -23,10 +24,7 @@ G = 9.81
 
 @pytest.fixture(scope="module")
 def fmu_dir(fmu_path):
-    d = pathlib.Path(fmu_path).parent
-    for name in FMUS:
-        if not (d / name).exists():
-            pytest.fail(f"{d / name} not found: build the FMUs with `make fmu-host`")
+    d = fmu_folder(fmu_path, FMUS)
     if not TOOL.exists():
         pytest.fail(f"{TOOL} not found: cargo build --release --bin line-section")
     return d

@@ -308,10 +308,8 @@ impl<M: Continuous> CoSim<M> {
             }
         }
         // Interpolated inputs make each step's right-hand side its own: no carried derivative.
-        let first = match inputs.is_empty() {
-            true => self.last_derivative.clone(),
-            false => None,
-        };
+        // Taken, not copied: a failed step only costs the next one its first evaluation.
+        let first = self.last_derivative.take().filter(|_| inputs.is_empty());
         let integrated = if active.is_empty() {
             Ok((x, Vec::new()))
         } else if active.len() == x.len() {

@@ -345,7 +345,7 @@ impl<S: OdeState> Dopri5<S> {
                 };
                 if landing {
                     self.h_next = h;
-                    let last = k[0].clone();
+                    let [last, ..] = k;
                     return Ok((y, last, stats));
                 }
             } else {

@@ -606,33 +606,24 @@ mod tests {
         for k in 0..3 {
             m.do_step(0.01 * k as f64, 0.01).unwrap();
         }
+        // Whether the outputs' knowns now are those of the last right-hand side.
+        let hit = |s: &Span| {
+            let system = s.system.as_ref().unwrap();
+            let ends = s.end_motion(0.0);
+            let last = s.last_pass.borrow();
+            last.at(system, &ends, &s.wind_knowns(), &s.state).is_some()
+        };
         let span = m.inner();
-        let system = span.system.clone().unwrap();
-        let system = &system;
-        let knowns = |s: &Span| (s.end_motion(0.0), s.wind_knowns());
-        let (ends, wind) = knowns(span);
-        assert!(span
-            .last_pass
-            .borrow()
-            .at(system, &ends, &wind, &span.state)
-            .is_some());
+        assert!(hit(span));
+        let system = span.system.as_ref().unwrap();
+        let table = span.table.data().unwrap();
         let fresh = system
-            .evaluate(
-                Some(span.aero(span.table.data().unwrap())),
-                &ends,
-                &span.state,
-            )
+            .evaluate(Some(span.aero(table)), &span.end_motion(0.0), &span.state)
             .unwrap();
         assert_eq!(span.outputs.end_force, fresh.end_force);
         assert_eq!(span.outputs.energy, fresh.energy);
         m.set_real(vr::U_W + 1, 12.0).unwrap();
-        let span = m.inner();
-        let (ends, wind) = knowns(span);
-        assert!(span
-            .last_pass
-            .borrow()
-            .at(system, &ends, &wind, &span.state)
-            .is_none());
+        assert!(!hit(m.inner()));
     }
 
     #[test]
